@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(orient VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "3D rotations on the command line: Euler angles, quaternions, matrices, axis-angle")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # build/<preset>/orient
+
+option(ORIENT_WERROR "Treat compiler warnings as errors" OFF)
+option(ORIENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ORIENT_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# Every target links this one INTERFACE target: one place for warnings and sanitizers.
+add_library(orient_warnings INTERFACE)
+target_compile_options(orient_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wnull-dereference -Wdouble-promotion
+  $<$<BOOL:${ORIENT_WERROR}>:-Werror>)
+if(ORIENT_SANITIZE)
+  target_compile_options(orient_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=all)
+  target_link_options(orient_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+add_subdirectory(src)
+
+if(ORIENT_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS orient RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES man/orient.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs whatever orient needs that is missing (Debian 12, as root), builds the release
+# preset, and prints a lecture example. Safe to run again: it installs nothing twice.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake ninja-build g++ libglm-dev libcli11-dev nlohmann-json3-dev catch2 groff-base)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+preset=${ORIENT_PRESET:-release}
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset"
+echo "setup: built build/$preset/orient. The lecture's R(45, 45, 45) as a quaternion (w x y z):"
+echo "\$ orient euler2quat 45 45 45"
+"build/$preset/orient" euler2quat 45 45 45

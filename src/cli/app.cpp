@@ -1,0 +1,89 @@
+// The top of the program: global options, dispatch, and the one place where errors become
+// messages and exit statuses.
+#include "cli/app.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/errors.hpp"
+#include "io/errors.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+constexpr const char* kDescription =
+    "orient: convert, compose and apply 3D rotations.\n"
+    "Euler angles (12 sequences, intrinsic and extrinsic), unit quaternions, rotation\n"
+    "matrices, axis-angle and rotation vectors; values on the command line or records\n"
+    "on standard input.";
+
+constexpr const char* kFooter =
+    "Conventions: quaternions w x y z; matrices row-major acting on column vectors\n"
+    "(p' = M p); Euler --order xyz means R = Rz Ry Rx with angles given x y z; degrees\n"
+    "unless --radians. Every command takes the same convention flags.\n\n"
+    "Examples:\n"
+    "  orient euler2quat 45 45 45\n"
+    "  orient quat2mat --4x4 0.9238795325112867 0.3826834323650898 0 0\n"
+    "  orient compose 0 1 0 0  0 0 1 0\n\n"
+    "Run 'orient COMMAND --help' for the values and options of a command.\n"
+    "Exit status: 0 success, 1 check mismatch, 2 usage, 3 invalid input, 4 I/O failure.";
+
+int usage_error(const std::string& what, const std::string& command) {
+  std::fprintf(stderr, "orient: %s\nTry 'orient %s--help'.\n", what.c_str(),
+               command.empty() ? "" : (command + " ").c_str());
+  return kUsage;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  // A closed pipe shows up as EPIPE from write, handled quietly (orient ... | head -1).
+  std::signal(SIGPIPE, SIG_IGN);
+
+  CLI::App app(kDescription, "orient");
+  app.footer(kFooter);
+  app.set_version_flag("--version", std::string("orient ") + ORIENT_VERSION);
+  app.require_subcommand(1);
+  int status = kSuccess;
+  setup_convert(app, status);
+  setup_compose(app, status);
+  setup_rotate(app, status);
+
+  auto command = [&app]() -> std::string {
+    const auto subs = app.get_subcommands();
+    return subs.empty() ? std::string() : subs.front()->get_name();
+  };
+
+  try {
+    app.parse(argc, argv);
+    return status;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (command().empty() && argc > 1 && argv[1][0] != '-') {
+      return usage_error(std::string("unknown command '") + argv[1] + "'", "");
+    }
+    return usage_error(e.what(), command());
+  } catch (const UsageError& e) {
+    return usage_error(e.what(), command());
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
+    return kInvalidInput;
+  } catch (const io::BrokenPipe&) {
+    return kIoFailure;
+  } catch (const io::IoError& e) {
+    std::fprintf(stderr, "orient: %s\n", e.what());
+    return kIoFailure;
+  }
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,97 @@
+// compose A B [C ...]: the product A B C, the rightmost applied first (the lecture's
+// q'' = q' q is `compose q' q`).
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/errors.hpp"
+#include "core/quaternion.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct ComposeOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  Rep to = Rep::quat;  // default: the --from
+  std::string left;       // a factor fixed on the left of every record's product
+  std::string right;      // ... and on the right
+};
+
+// The number of values per factor for `n` values of `rep`: matrices may be 3x3 or 4x4.
+std::size_t factor_size(Rep rep, std::size_t n) {
+  for (std::size_t c : value_counts(rep)) {
+    if (n != 0 && n % c == 0) return c;
+  }
+  return 0;
+}
+
+int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  Notes fixed_notes;
+  auto fixed = [&](const std::string& flag, const std::string& text) -> std::optional<Quat> {
+    if (text.empty()) return std::nullopt;
+    const std::vector<double> v = parse_values(flag, text);
+    try {
+      return decode(o.from, v, conv, fixed_notes);
+    } catch (const InvalidValue& e) {
+      throw UsageError(flag + ": " + e.what());
+    }
+  };
+  const std::optional<Quat> left = fixed("--left", o.left);
+  const std::optional<Quat> right = fixed("--right", o.right);
+  const std::size_t fixed_count = (left ? 1U : 0U) + (right ? 1U : 0U);
+
+  Mapping m;
+  m.accepts = [&](std::size_t n) {
+    const std::size_t size = factor_size(o.from, n);
+    return size != 0 && n / size + fixed_count >= 2;
+  };
+  m.expects = "2 or more rotations of " + describe_values(o.from, conv) +
+              (fixed_count != 0 ? " (with --left/--right, 1 or more)" : "");
+  m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+    const std::size_t size = factor_size(o.from, in.size());
+    Quat q = left.value_or(Quat(1, 0, 0, 0));
+    for (std::size_t at = 0; at < in.size(); at += size) {
+      try {
+        q = product(q, decode(o.from, in.subspan(at, size), conv, notes));
+      } catch (const InvalidValue& e) {  // point at the value within the whole record
+        throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at)
+                                                          : static_cast<int>(at) + e.value_index());
+      }
+    }
+    if (right) q = product(q, *right);
+    encode(o.to, normalize(q), conv, out, notes);
+  };
+  return run_mapping(o.common, args, m);
+}
+
+}  // namespace
+
+void setup_compose(CLI::App& app, int& status) {
+  auto opts = std::make_shared<ComposeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compose", "Compose rotations: A B C is the product A*B*C, the rightmost applied first");
+  cmd->allow_extras();
+  add_rep_option(*cmd, "--from", opts->from, "Representation of the factors (default quat)");
+  CLI::Option* to = add_rep_option(*cmd, "--to", opts->to,
+                                   "Representation written (default: the --from)");
+  cmd->add_option("--left", opts->left, "A factor applied last, on the left of every product");
+  cmd->add_option("--right", opts->right,
+                  "A factor applied first, on the right of every product");
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: the factors one after another (two quaternions = 8 values). A rotation by q\n"
+      "followed by q' is q'' = q' q: `orient compose q' q`.\n\nExample (i j = k):\n"
+      "  $ orient compose 0 1 0 0  0 0 1 0\n"
+      "  0 0 0 1\n");
+  cmd->callback([cmd, opts, to, &status] {
+    if (to->count() == 0) opts->to = opts->from;
+    status = run_compose(*opts, cmd->remaining());
+  });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,113 @@
+// convert --from R --to R, and the fixed names euler2quat, quat2mat, ... which are convert
+// with --from and --to preset: one code path, decode then encode.
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/options.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct ConvertOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  Rep to = Rep::quat;
+};
+
+int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  Mapping m;
+  m.accepts = [from = o.from](std::size_t n) {
+    for (std::size_t c : value_counts(from)) {
+      if (c == n) return true;
+    }
+    return false;
+  };
+  m.expects = describe_values(o.from, conv);
+  m.map = [&o, &conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+    encode(o.to, decode(o.from, in, conv, notes), conv, out, notes);
+  };
+  return run_mapping(o.common, args, m);
+}
+
+struct Alias {
+  const char* name;
+  Rep from;
+  Rep to;
+  const char* example;  // a lecture example and its exact output
+};
+
+constexpr Alias kAliases[] = {
+    {"euler2quat", Rep::euler, Rep::quat,
+     "  $ orient euler2quat 45 45 45\n"
+     "  0.8446231986207332 0.1913417161825449 0.46193976625564337 0.1913417161825449\n"},
+    {"euler2mat", Rep::euler, Rep::mat,
+     "  $ orient euler2mat 0 0 90\n"
+     "  0 -1 0 1 0 0 0 0 1\n"},
+    {"quat2mat", Rep::quat, Rep::mat,
+     "  $ orient quat2mat 0.7071067811865476 0 0 0.7071067811865476\n"
+     "  0 -1 0 1 0 0 0 0 1\n"},
+    {"quat2euler", Rep::quat, Rep::euler,
+     "  $ orient quat2euler 0.8446231986207332 0.1913417161825449 0.46193976625564337 "
+     "0.1913417161825449\n"
+     "  45 45 45\n"},
+    {"mat2quat", Rep::mat, Rep::quat,
+     "  $ orient mat2quat 1 0 0  0 -1 0  0 0 -1\n"
+     "  0 1 0 0\n"},
+    {"mat2euler", Rep::mat, Rep::euler,
+     "  $ orient mat2euler 0 -1 0  1 0 0  0 0 1\n"
+     "  0 0 90\n"},
+    {"axis2quat", Rep::axis, Rep::quat,
+     "  $ orient axis2quat 1 0 0 45\n"
+     "  0.9238795325112867 0.3826834323650898 0 0\n"},
+    {"quat2axis", Rep::quat, Rep::axis,
+     "  $ orient quat2axis 0 0 0 1\n"
+     "  0 0 1 180\n"},
+};
+
+std::string values_help(Rep from) {
+  return "Values: " + describe_values(from, Convention{}) +
+         " on the command line, or records on standard input (one per line).\n";
+}
+
+}  // namespace
+
+void setup_convert(CLI::App& app, int& status) {
+  auto add = [&app, &status](const std::string& name, const std::string& summary, Rep from,
+                             Rep to, bool choose_reps, const std::string& footer) {
+    auto opts = std::make_shared<ConvertOptions>();
+    opts->from = from;
+    opts->to = to;
+    CLI::App* cmd = app.add_subcommand(name, summary);
+    cmd->allow_extras();
+    if (choose_reps) {
+      add_rep_option(*cmd, "--from", opts->from,
+                     "Representation read: euler quat mat axis rotvec (default quat)");
+      add_rep_option(*cmd, "--to", opts->to,
+                     "Representation written: euler quat mat axis rotvec (default quat)");
+    }
+    add_common_options(*cmd, opts->common);
+    cmd->footer(footer);
+    cmd->callback([cmd, opts, &status] { status = run_convert(*opts, cmd->remaining()); });
+  };
+
+  add("convert", "Convert between any two representations (every <a>2<b> is convert)",
+      Rep::quat, Rep::quat, true,
+      "Values: as --from says: euler 3 angles, quat w x y z, mat 9 or 16 entries, axis "
+      "ax ay az angle, rotvec rx ry rz.\n\nExample:\n"
+      "  $ orient convert --from axis --to rotvec 0 0 1 90\n"
+      "  0 0 1.5707963267948966\n");
+  for (const Alias& a : kAliases) {
+    const std::string summary = "Convert " + std::string(rep_name(a.from)) + " to " +
+                                std::string(rep_name(a.to)) + " (convert --from " +
+                                std::string(rep_name(a.from)) + " --to " +
+                                std::string(rep_name(a.to)) + ")";
+    add(a.name, summary, a.from, a.to, false,
+        values_help(a.from) + "\nExample:\n" + a.example);
+  }
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,73 @@
+// rotate: p' = q p q^-1 for a rotation, then a point.
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/errors.hpp"
+#include "core/quaternion.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct RotateOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  std::string by;  // a rotation fixed for every record; then each record is a point
+};
+
+int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  std::optional<Quat> by;
+  if (!o.by.empty()) {
+    Notes notes;
+    try {
+      by = decode(o.from, parse_values("--by", o.by), conv, notes);
+    } catch (const InvalidValue& e) {
+      throw UsageError(std::string("--by: ") + e.what());
+    }
+  }
+  Mapping m;
+  m.accepts = [&](std::size_t n) {
+    if (by) return n == 3;
+    for (std::size_t c : value_counts(o.from)) {
+      if (n == c + 3) return true;
+    }
+    return false;
+  };
+  m.expects = by ? std::string("3 point coordinates (x y z)")
+                 : describe_values(o.from, conv) + " then 3 point coordinates";
+  m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+    const std::size_t rot = in.size() - 3;
+    for (std::size_t n = rot; n < in.size(); ++n) {
+      if (!std::isfinite(in[n])) {
+        throw InvalidValue("not a finite number in the point", static_cast<int>(n));
+      }
+    }
+    const Quat q = by ? *by : decode(o.from, in.first(rot), conv, notes);
+    const Vec3 p = rotate(q, Vec3(in[rot], in[rot + 1], in[rot + 2]));
+    out.insert(out.end(), {p.x, p.y, p.z});
+  };
+  return run_mapping(o.common, args, m);
+}
+
+}  // namespace
+
+void setup_rotate(CLI::App& app, int& status) {
+  auto opts = std::make_shared<RotateOptions>();
+  CLI::App* cmd = app.add_subcommand("rotate", "Rotate points: p' = q p q^-1");
+  cmd->allow_extras();
+  add_rep_option(*cmd, "--from", opts->from, "Representation of the rotation (default quat)");
+  cmd->add_option("--by", opts->by, "A rotation fixed for every record; records are points");
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: the rotation's values, then the point's x y z.\n\n"
+      "Example (90 degrees about z takes x to y):\n"
+      "  $ orient rotate 0.7071067811865476 0 0 0.7071067811865476  1 0 0\n"
+      "  0 1 0\n");
+  cmd->callback([cmd, opts, &status] { status = run_rotate(*opts, cmd->remaining()); });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,13 @@
+// One setup function per command file (CLI11's examples/subcom_in_files). Each adds its
+// subcommand to `app`; when that subcommand runs, its exit status is stored in `status`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace orient::cli {
+
+void setup_convert(CLI::App& app, int& status);  // convert and every <a>2<b>
+void setup_compose(CLI::App& app, int& status);
+void setup_rotate(CLI::App& app, int& status);
+
+}  // namespace orient::cli

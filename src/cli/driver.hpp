@@ -1,0 +1,34 @@
+// The record flow every command shares: values from the command line or records from a
+// stream, mapped one by one, written out; errors and warnings reported with positions.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cli/options.hpp"
+#include "core/representation.hpp"
+
+namespace orient::cli {
+
+/// What a command does to one record. It knows nothing of formats or positions.
+struct Mapping {
+  /// The value counts the command takes per record, and what they are, for messages.
+  std::function<bool(std::size_t)> accepts;
+  std::string expects;
+  /// Maps one record's values to output values; throws InvalidValue for a bad value.
+  std::function<void(std::span<const double> in, std::vector<double>& out, Notes& notes)> map;
+};
+
+/// Runs `mapping` over `args` (the values given on the command line, one record printed as
+/// text) or, when there are none, over the records of --input or standard input.
+/// Returns the exit status; throws UsageError, io::InputError, io::IoError.
+int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
+                const Mapping& mapping);
+
+/// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
+std::vector<double> parse_values(const std::string& flag, const std::string& text);
+
+}  // namespace orient::cli

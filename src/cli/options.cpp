@@ -1,0 +1,71 @@
+#include "cli/options.hpp"
+
+#include "cli/errors.hpp"
+
+namespace orient::cli {
+
+Convention CommonOptions::convention() const {
+  Convention c;
+  const std::optional<EulerOrder> o = parse_euler_order(order);
+  if (!o) {
+    throw UsageError("--order " + order +
+                     ": expected one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz "
+                     "(lower case extrinsic, upper case intrinsic)");
+  }
+  c.order = *o;
+  c.unit = radians ? AngleUnit::radians : AngleUnit::degrees;
+  c.scalar_last = scalar_last;
+  c.row_vectors = row_vectors;
+  c.column_major = column_major;
+  c.homogeneous = homogeneous;
+  c.canonical = canonical;
+  return c;
+}
+
+void add_common_options(CLI::App& cmd, CommonOptions& o) {
+  const std::string conventions = "Conventions";
+  cmd.add_option("--order", o.order,
+                 "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; "
+                 "lower case extrinsic (fixed axes), upper case intrinsic (moving axes)")
+      ->group(conventions);
+  cmd.add_flag("--radians", o.radians,
+               "Angles in radians (default degrees); a rotation vector is always radians")
+      ->group(conventions);
+  cmd.add_flag("--scalar-last", o.scalar_last, "Quaternions as x y z w (default w x y z)")
+      ->group(conventions);
+  cmd.add_flag("--row-vectors", o.row_vectors,
+               "Matrices act on row vectors, P' = P M: read and write the transpose")
+      ->group(conventions);
+  cmd.add_flag("--column-major", o.column_major,
+               "Matrix entries listed column by column (OpenGL memory order)")
+      ->group(conventions);
+  cmd.add_flag("--4x4", o.homogeneous, "Write matrices as 4x4 homogeneous (16 values)")
+      ->group(conventions);
+  cmd.add_flag("--canonical", o.canonical, "Write quaternions with w >= 0")->group(conventions);
+
+  const std::string output = "Input and output";
+  cmd.add_option("--precision", o.precision,
+                 "Digits after the point (default: shortest text that reads back exactly)")
+      ->check(CLI::Range(0, 17))
+      ->group(output);
+  cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
+      ->group(output);
+  cmd.add_option("--output", o.output, "Write records to FILE (default standard output)")
+      ->group(output);
+  cmd.add_flag("--keep-going", o.keep_going,
+               "Report each invalid record, skip it and go on (exit status still 3)")
+      ->group(output);
+  cmd.add_flag("--strict", o.strict,
+               "Reject quaternions and matrices that need more than rounding to be a rotation")
+      ->group(output);
+}
+
+CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help) {
+  std::map<std::string, Rep> names;
+  for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
+    names.emplace(rep_name(r), r);
+  }
+  return cmd.add_option(flag, rep, help)->transform(CLI::CheckedTransformer(names, CLI::ignore_case));
+}
+
+}  // namespace orient::cli

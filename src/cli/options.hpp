@@ -1,0 +1,38 @@
+// The options every command shares: conventions, output, error policy. Defined once.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/representation.hpp"
+
+namespace orient::cli {
+
+struct CommonOptions {
+  // Conventions (SPEC.md): the same flags on every command, so a pipeline keeps one set.
+  std::string order = "xyz";
+  bool radians = false;
+  bool scalar_last = false;
+  bool row_vectors = false;
+  bool column_major = false;
+  bool homogeneous = false;
+  bool canonical = false;
+  // Output and error policy.
+  int precision = -1;
+  bool strict = false;
+  bool keep_going = false;
+  std::string input;   // empty: standard input
+  std::string output;  // empty: standard output
+
+  /// The Convention these flags describe. Throws UsageError for a bad --order.
+  Convention convention() const;
+};
+
+/// Adds the shared options to a command; `opts` must outlive the parse.
+void add_common_options(CLI::App& cmd, CommonOptions& opts);
+
+/// Adds a --from / --to style option taking a representation name.
+CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help);
+
+}  // namespace orient::cli

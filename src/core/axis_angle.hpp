@@ -1,0 +1,30 @@
+// Axis-angle (ax ay az angle) and rotation vector (axis times angle, radians).
+#pragma once
+
+#include "core/types.hpp"
+
+namespace orient {
+
+struct AxisAngle {
+  Vec3 axis;     // unit length
+  double angle;  // in [0, pi] radians
+};
+
+/// q = (cos(angle/2), sin(angle/2) axis/|axis|). The axis need not be unit length; a zero
+/// axis with a zero angle is the identity. Precondition: the axis is non-zero unless the
+/// angle is 0, otherwise throws InvalidValue.
+Quat axis_angle_to_quat(const Vec3& axis, double angle, AngleUnit unit);
+
+/// The axis and angle of a unit quaternion, angle = 2 atan2(|u|, |w|) in [0, pi] (precise
+/// near 0 and 180 degrees). The identity has axis (1, 0, 0) and angle 0, so the axis is
+/// always unit length. At exactly 180 degrees, axis and -axis are the same rotation: the
+/// axis of the canonical quaternion is returned.
+AxisAngle quat_to_axis_angle(const Quat& q);
+
+/// q of the rotation vector r: angle |r| (radians) about r/|r|; r = 0 is the identity.
+Quat rotvec_to_quat(const Vec3& r);
+
+/// angle * axis of quat_to_axis_angle: |r| in [0, pi].
+Vec3 quat_to_rotvec(const Quat& q);
+
+}  // namespace orient

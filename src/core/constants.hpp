@@ -1,0 +1,32 @@
+// Every tolerance orient uses, named once. Each is used where its precondition is checked.
+#pragma once
+
+#include <numbers>
+
+namespace orient {
+
+inline constexpr double kPi = std::numbers::pi;
+
+/// Rounding tolerance: a quaternion whose norm differs from 1 by more than this, or a
+/// matrix whose |M^T M - I| exceeds it, is still accepted (normalised or projected) but is
+/// reported as a warning, or rejected under --strict. Homework answers rounded to 3 or more
+/// decimals stay within it.
+inline constexpr double kRoundingTolerance = 1e-3;
+
+/// A quaternion with a norm below this has no direction worth trusting: "zero quaternion".
+inline constexpr double kMinQuatNorm = 1e-12;
+
+/// A matrix with max |M^T M - I| above this is not a rotation at all ("far from
+/// orthogonal"). Loose enough for two-decimal homework printouts (the lecture's airplane
+/// matrix is 0.03 off), tight enough to refuse a scaled or sheared matrix.
+inline constexpr double kOrthogonalityLimit = 0.1;
+
+/// Below this |M^T M - I| a matrix is orthogonal to double precision and is not projected.
+inline constexpr double kOrthogonalEpsilon = 1e-13;
+
+/// Middle Euler angle within this (radians) of a singular value is gimbal lock: the third
+/// angle is set to 0. Setting it moves the rotation by at most about this angle, so the
+/// written angles still reproduce the rotation to 1e-12.
+inline constexpr double kGimbalLockTolerance = 1e-12;
+
+}  // namespace orient

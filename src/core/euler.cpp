@@ -1,0 +1,134 @@
+#include "core/euler.hpp"
+
+#include <cctype>
+#include <cmath>
+
+#include "core/constants.hpp"
+#include "core/quaternion.hpp"
+
+namespace orient {
+
+namespace {
+
+double wrap_angle(double a) {  // [-2pi, 2pi] -> (-pi, pi]
+  if (a > kPi) return a - 2 * kPi;
+  if (a <= -kPi) return a + 2 * kPi;
+  return a;
+}
+
+// Extrinsic sequence i, j, k: R = R_k(t3) R_j(t2) R_i(t1). When the middle angle is
+// singular only t1 + t3 (or t3 - t1) is defined: `zero_first` chooses which of t1, t3 is
+// set to 0.
+EulerAngles extrinsic_angles(std::array<int, 3> axes, const Quat& q, bool zero_first) {
+  const int i = axes[0];
+  const int j = axes[1];
+  const bool proper = axes[0] == axes[2];
+  const int k = proper ? 3 - i - j : axes[2];
+  // Sign of the permutation (i, j, k) of (0, 1, 2).
+  const double eps = static_cast<double>((i - j) * (j - k) * (k - i) / 2);
+  const double e[3] = {q.x, q.y, q.z};
+
+  // Tait-Bryan sequences become proper ones by a rotation of the quaternion's frame.
+  double a, b, c, d;
+  if (proper) {
+    a = q.w;
+    b = e[i];
+    c = e[j];
+    d = e[k] * eps;
+  } else {
+    a = q.w - e[j];
+    b = e[i] + e[k] * eps;
+    c = e[j] + q.w;
+    d = e[k] * eps - e[i];
+  }
+
+  double middle = 2 * std::atan2(std::hypot(c, d), std::hypot(a, b));  // [0, pi]
+  const double half_sum = std::atan2(b, a);
+  const double half_diff = std::atan2(d, c);
+  const bool at_zero = std::abs(middle) <= kGimbalLockTolerance;
+  const bool at_pi = std::abs(middle - kPi) <= kGimbalLockTolerance;
+
+  double first, third;
+  if (!at_zero && !at_pi) {
+    first = half_sum - half_diff;
+    third = half_sum + half_diff;
+  } else if (zero_first) {  // only t1 + t3 (at 0) or t3 - t1 (at pi) is defined
+    first = 0;
+    third = at_zero ? 2 * half_sum : 2 * half_diff;
+  } else {
+    third = 0;
+    first = at_zero ? 2 * half_sum : -2 * half_diff;
+  }
+  if (!proper) {
+    third *= eps;
+    middle -= kPi / 2;
+  }
+  return {Vec3(wrap_angle(first), middle, wrap_angle(third)), at_zero || at_pi};
+}
+
+}  // namespace
+
+std::string EulerOrder::name() const {
+  std::string s;
+  for (int a : axes) {
+    const char letter = static_cast<char>('x' + a);
+    s += intrinsic ? static_cast<char>(std::toupper(letter)) : letter;
+  }
+  return s;
+}
+
+std::optional<EulerOrder> parse_euler_order(std::string_view text) {
+  if (text.size() != 3) return std::nullopt;
+  EulerOrder order;
+  const bool upper = std::isupper(static_cast<unsigned char>(text[0])) != 0;
+  for (std::size_t n = 0; n < 3; ++n) {
+    const char ch = text[n];
+    if ((std::isupper(static_cast<unsigned char>(ch)) != 0) != upper) return std::nullopt;
+    const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (lower < 'x' || lower > 'z') return std::nullopt;
+    order.axes[n] = lower - 'x';
+  }
+  if (order.axes[0] == order.axes[1] || order.axes[1] == order.axes[2]) return std::nullopt;
+  order.intrinsic = upper;
+  return order;
+}
+
+const std::array<EulerOrder, 24>& all_euler_orders() {
+  static const std::array<EulerOrder, 24> orders = [] {
+    std::array<EulerOrder, 24> all{};
+    const char* names[12] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                             "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+    for (std::size_t n = 0; n < 12; ++n) {
+      all[n] = *parse_euler_order(names[n]);
+      all[n + 12] = all[n];
+      all[n + 12].intrinsic = true;
+    }
+    return all;
+  }();
+  return orders;
+}
+
+Quat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit) {
+  // Intrinsic (a, b, c) about i, j, k is extrinsic (c, b, a) about k, j, i: one product
+  // order for both, so the two spellings give the same bits.
+  const bool in = order.intrinsic;
+  Quat q(1, 0, 0, 0);
+  for (int n = 0; n < 3; ++n) {
+    const int at = in ? 2 - n : n;
+    const Quat r = axis_rotation(order.axes[static_cast<std::size_t>(at)], angles[at], unit);
+    q = product(r, q);  // each rotation about a fixed axis applies after the previous ones
+  }
+  return q;
+}
+
+EulerAngles quat_to_euler(const EulerOrder& order, const Quat& q) {
+  if (!order.intrinsic) return extrinsic_angles(order.axes, q, /*zero_first=*/false);
+  // Intrinsic (A, B, C) about i, j, k is extrinsic (C, B, A) about k, j, i. The written
+  // third angle C is the extrinsic first, and that is the one set to 0 at gimbal lock.
+  EulerAngles r = extrinsic_angles({order.axes[2], order.axes[1], order.axes[0]}, q,
+                                   /*zero_first=*/true);
+  std::swap(r.angles.x, r.angles.z);
+  return r;
+}
+
+}  // namespace orient

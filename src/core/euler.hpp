@@ -1,0 +1,49 @@
+// Euler angles in all 12 sequences, intrinsic and extrinsic: 24 conventions, one method.
+//
+// Lower-case sequences are extrinsic (fixed axes), upper-case intrinsic (moving axes), as
+// scipy's Rotation.from_euler. Extrinsic "xyz" with angles (a, b, c) is
+// R = Rz(c) Ry(b) Rx(a), the lecture's R(theta_x, theta_y, theta_z); intrinsic "XYZ" is
+// R = Rx(a) Ry(b) Rz(c), OpenGL's glRotatef(a,x) glRotatef(b,y) glRotatef(c,z).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/types.hpp"
+
+namespace orient {
+
+struct EulerOrder {
+  std::array<int, 3> axes{0, 1, 2};  // 0 = x, 1 = y, 2 = z, in the order the angles are given
+  bool intrinsic = false;
+
+  /// Proper Euler (xyx, zxz, ...) repeats its first axis; Tait-Bryan (xyz, ...) does not.
+  bool proper() const { return axes[0] == axes[2]; }
+  /// "xyz", "ZXZ", ...
+  std::string name() const;
+  bool operator==(const EulerOrder&) const = default;
+};
+
+/// "xyz" ... "ZYZ"; nullopt for anything else (mixed case, repeated neighbours, ...).
+std::optional<EulerOrder> parse_euler_order(std::string_view text);
+
+/// All 24 conventions: the 12 sequences extrinsic, then the 12 intrinsic.
+const std::array<EulerOrder, 24>& all_euler_orders();
+
+/// The rotation of the three angles, given in the order of the sequence letters.
+Quat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit);
+
+struct EulerAngles {
+  Vec3 angles;       // radians, in the order of the sequence letters
+  bool gimbal_lock;  // the middle angle is singular; the third angle was set to 0
+};
+
+/// Angles of a unit quaternion, by the direct method of Bernardes and Viollet (2022), which
+/// works for all 12 sequences with atan2 only (no asin/acos, precise everywhere).
+/// Ranges: first and third in (-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi]
+/// (proper Euler). Precondition: q is a unit quaternion.
+EulerAngles quat_to_euler(const EulerOrder& order, const Quat& q);
+
+}  // namespace orient

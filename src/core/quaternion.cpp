@@ -1,0 +1,118 @@
+#include "core/quaternion.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+
+namespace orient {
+
+namespace {
+
+constexpr double kSqrtHalf = 0.70710678118654752440;   // sqrt(1/2)
+constexpr double kSqrt3Half = 0.86602540378443864676;  // sqrt(3)/2
+
+Vec3 vec(const Quat& q) {
+  return {q.x, q.y, q.z};
+}
+
+void require_nonzero(double n) {
+  if (!(n >= kMinQuatNorm)) {
+    throw InvalidValue("zero quaternion: norm " + std::to_string(n) + " has no direction");
+  }
+}
+
+}  // namespace
+
+Quat product(const Quat& a, const Quat& b) {
+  const Vec3 u1 = vec(a);
+  const Vec3 u2 = vec(b);
+  const Vec3 u = a.w * u2 + b.w * u1 + glm::cross(u1, u2);
+  return {a.w * b.w - glm::dot(u1, u2), u.x, u.y, u.z};
+}
+
+Quat conjugate(const Quat& q) {
+  return {q.w, -q.x, -q.y, -q.z};
+}
+
+double norm(const Quat& q) {
+  return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+}
+
+Quat inverse(const Quat& q) {
+  const double n = norm(q);
+  require_nonzero(n);
+  const Quat c = conjugate(q);
+  const double n2 = n * n;
+  return {c.w / n2, c.x / n2, c.y / n2, c.z / n2};
+}
+
+Quat normalize(const Quat& q) {
+  const double n = norm(q);
+  require_nonzero(n);
+  return {q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+Quat canonical(const Quat& q) {
+  bool flip = q.w < 0;
+  if (q.w == 0) {
+    const double first = q.x != 0 ? q.x : (q.y != 0 ? q.y : q.z);
+    flip = first < 0;
+  }
+  // Adding 0.0 turns any -0 into +0.
+  return flip ? Quat(-q.w + 0.0, -q.x + 0.0, -q.y + 0.0, -q.z + 0.0)
+              : Quat(q.w + 0.0, q.x + 0.0, q.y + 0.0, q.z + 0.0);
+}
+
+SinCos sincos(double angle, AngleUnit unit) {
+  if (unit == AngleUnit::radians) return {std::sin(angle), std::cos(angle)};
+  // Reduce to [-45, 45] degrees exactly (fmod and the subtraction of a multiple of 90 are
+  // exact in binary floating point), then rotate by the quadrant.
+  const double r = std::fmod(angle, 360.0);
+  const double quadrant = std::nearbyint(r / 90.0);
+  const double rem_degrees = r - 90.0 * quadrant;
+  const double rem = rem_degrees * (kPi / 180.0);
+  double s = std::sin(rem);
+  double c = std::cos(rem);
+  // 30 and 45 degrees, the homework angles, correctly rounded (sin of the rounded pi/4 is
+  // one ulp below sqrt(1/2), and sin of the rounded pi/6 is one ulp below 0.5).
+  if (std::abs(rem_degrees) == 45) {
+    s = std::copysign(kSqrtHalf, rem_degrees);
+    c = kSqrtHalf;
+  } else if (std::abs(rem_degrees) == 30) {
+    s = std::copysign(0.5, rem_degrees);
+    c = kSqrt3Half;
+  }
+  switch ((static_cast<int>(quadrant) % 4 + 4) % 4) {
+    case 0: return {s, c};
+    case 1: return {c, -s};
+    case 2: return {-s, -c};
+    default: return {-c, s};
+  }
+}
+
+Quat axis_rotation(int axis, double angle, AngleUnit unit) {
+  const SinCos h = sincos(angle / 2, unit);
+  Quat q(h.cos, 0, 0, 0);
+  q[axis] = h.sin;  // GLM's operator[] indexes x, y, z, w in storage order.
+  return q;
+}
+
+Vec3 rotate(const Quat& q, const Vec3& v) {
+  const Vec3 u = vec(q);
+  const double s = q.w;
+  // q^-1 = qbar / |q|^2: dividing by the computed |q|^2 keeps a rounded unit quaternion
+  // from scaling the point by 1 + 2e-16.
+  const double n2 = s * s + glm::dot(u, u);
+  return ((s * s - glm::dot(u, u)) * v + 2.0 * glm::dot(u, v) * u + 2.0 * s * glm::cross(u, v)) /
+         n2;
+}
+
+double angle_between(const Quat& a, const Quat& b) {
+  const Quat d = product(conjugate(a), b);
+  // atan2 of the half-angle's sine and cosine: exact near 0 and near 180, unlike acos.
+  return 2.0 * std::atan2(glm::length(vec(d)), std::abs(d.w));
+}
+
+}  // namespace orient

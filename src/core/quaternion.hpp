@@ -1,0 +1,46 @@
+// Quaternion algebra as in the lecture: q = (s, u) = w + xi + yj + zk.
+#pragma once
+
+#include "core/types.hpp"
+
+namespace orient {
+
+/// q1 q2 = (s1 s2 - u1.u2, s1 u2 + s2 u1 + u1 x u2), the Hamilton product.
+Quat product(const Quat& a, const Quat& b);
+
+/// (s, -u).
+Quat conjugate(const Quat& q);
+
+/// |q| = sqrt(q qbar).
+double norm(const Quat& q);
+
+/// qbar / |q|^2. Precondition: |q| >= kMinQuatNorm, otherwise throws InvalidValue.
+Quat inverse(const Quat& q);
+
+/// q / |q|. Precondition: |q| >= kMinQuatNorm, otherwise throws InvalidValue.
+Quat normalize(const Quat& q);
+
+/// The representative of {q, -q} with w > 0, or with w = 0 and the first non-zero
+/// vector component positive.
+Quat canonical(const Quat& q);
+
+/// (cos(angle/2), sin(angle/2) e_axis): rotation by `angle` about coordinate axis 0, 1 or 2.
+Quat axis_rotation(int axis, double angle, AngleUnit unit);
+
+/// R_q(v) = vector part of q (0, v) q^-1 = ((s^2 - u.u) v + 2u (u.v) + 2s (u x v)) / |q|^2.
+/// Precondition: |q| >= kMinQuatNorm.
+Vec3 rotate(const Quat& q, const Vec3& v);
+
+/// The angle in radians, in [0, pi], of the rotation taking a to b (q and -q alike).
+/// Precondition: a and b are unit quaternions.
+double angle_between(const Quat& a, const Quat& b);
+
+/// sin and cos of an angle, exact at multiples of 90 degrees when given in degrees
+/// (cos 90 = 0, not 6.1e-17), so that integer-degree inputs give exact zeros.
+struct SinCos {
+  double sin;
+  double cos;
+};
+SinCos sincos(double angle, AngleUnit unit);
+
+}  // namespace orient

@@ -1,0 +1,193 @@
+#include "core/representation.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/axis_angle.hpp"
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "core/matrix.hpp"
+#include "core/quaternion.hpp"
+
+namespace orient {
+
+namespace {
+
+constexpr std::array<std::string_view, 5> kRepNames = {"euler", "quat", "mat", "axis", "rotvec"};
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+double from_radians(double a, AngleUnit unit) {
+  return unit == AngleUnit::degrees ? a * (180 / kPi) : a;
+}
+
+// Position of matrix entry (row, col) in the list of n x n values.
+std::size_t matrix_index(int row, int col, int n, const Convention& conv) {
+  // --row-vectors lists the transpose; --column-major lists columns first. Both at once
+  // cancel out, which is why OpenGL's column-major memory of a column-vector matrix reads
+  // as the row-major text of the row-vector matrix.
+  const bool by_columns = conv.column_major != conv.row_vectors;
+  return static_cast<std::size_t>(by_columns ? col * n + row : row * n + col);
+}
+
+Mat3 read_matrix(std::span<const double> v, const Convention& conv) {
+  const int n = v.size() == 16 ? 4 : 3;
+  Mat3 m;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const std::size_t at = matrix_index(r, c, n, conv);
+      if (r < 3 && c < 3) {
+        element(m, r, c) = v[at];
+        continue;
+      }
+      // Precondition of a 4x4: a pure rotation, last row and column 0 0 0 1.
+      const double expected = (r == 3 && c == 3) ? 1.0 : 0.0;
+      if (std::abs(v[at] - expected) > kRoundingTolerance) {
+        throw InvalidValue("4x4 matrix is not a pure rotation: m" + std::to_string(r + 1) +
+                               std::to_string(c + 1) + " is " + number_text(v[at]) +
+                               ", expected " + number_text(expected),
+                           static_cast<int>(at));
+      }
+    }
+  }
+  return m;
+}
+
+Quat matrix_to_unit_quat(const Mat3& raw, Notes& notes) {
+  const double det = glm::determinant(raw);
+  if (det < 0) {
+    throw InvalidValue("matrix is a reflection, not a rotation: determinant " + number_text(det));
+  }
+  const double err = orthogonality_error(raw);
+  if (err > kOrthogonalityLimit || !(det > 0)) {
+    throw InvalidValue("matrix is far from orthogonal: max |M^T M - I| is " + number_text(err) +
+                       ", determinant " + number_text(det));
+  }
+  notes.orthogonality_error = err;
+  const Mat3 m = err > kOrthogonalEpsilon ? nearest_rotation(raw) : raw;
+  return normalize(mat_to_quat(m));
+}
+
+}  // namespace
+
+bool Notes::renormalised() const {
+  return std::abs(quat_norm - 1) > kRoundingTolerance;
+}
+bool Notes::projected() const {
+  return orthogonality_error > kRoundingTolerance;
+}
+
+std::optional<Rep> parse_rep(std::string_view name) {
+  for (std::size_t n = 0; n < kRepNames.size(); ++n) {
+    if (kRepNames[n] == name) return static_cast<Rep>(n);
+  }
+  return std::nullopt;
+}
+
+std::string_view rep_name(Rep rep) {
+  return kRepNames[static_cast<std::size_t>(rep)];
+}
+
+std::span<const std::size_t> value_counts(Rep rep) {
+  static constexpr std::size_t three[] = {3};
+  static constexpr std::size_t four[] = {4};
+  static constexpr std::size_t mat[] = {9, 16};
+  switch (rep) {
+    case Rep::quat:
+    case Rep::axis: return four;
+    case Rep::mat: return mat;
+    case Rep::euler:
+    case Rep::rotvec: break;
+  }
+  return three;
+}
+
+std::string describe_values(Rep rep, const Convention& conv) {
+  const char* unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
+  switch (rep) {
+    case Rep::euler: return "3 angles in " + std::string(unit) + " (" + conv.order.name() + ")";
+    case Rep::quat: return conv.scalar_last ? "4 values (x y z w)" : "4 values (w x y z)";
+    case Rep::mat: return "9 or 16 matrix entries";
+    case Rep::axis: return "4 values (ax ay az angle in " + std::string(unit) + ")";
+    case Rep::rotvec: return "3 values (rx ry rz, radians)";
+  }
+  return {};
+}
+
+Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+  bool count_ok = false;
+  for (std::size_t n : value_counts(rep)) count_ok = count_ok || n == v.size();
+  if (!count_ok) {
+    throw InvalidValue("expected " + describe_values(rep, conv) + " for " +
+                       std::string(rep_name(rep)) + ", found " + std::to_string(v.size()));
+  }
+  for (std::size_t n = 0; n < v.size(); ++n) {
+    if (!std::isfinite(v[n])) {
+      throw InvalidValue("not a finite number: " + number_text(v[n]), static_cast<int>(n));
+    }
+  }
+  switch (rep) {
+    case Rep::euler: return euler_to_quat(conv.order, Vec3(v[0], v[1], v[2]), conv.unit);
+    case Rep::quat: {
+      const Quat q = conv.scalar_last ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
+      notes.quat_norm = norm(q);
+      return normalize(q);
+    }
+    case Rep::mat: return matrix_to_unit_quat(read_matrix(v, conv), notes);
+    case Rep::axis: return axis_angle_to_quat(Vec3(v[0], v[1], v[2]), v[3], conv.unit);
+    case Rep::rotvec: return rotvec_to_quat(Vec3(v[0], v[1], v[2]));
+  }
+  return {};
+}
+
+void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out,
+            Notes& notes) {
+  switch (rep) {
+    case Rep::euler: {
+      const EulerAngles e = quat_to_euler(conv.order, q);
+      notes.gimbal_lock = notes.gimbal_lock || e.gimbal_lock;
+      for (int n = 0; n < 3; ++n) out.push_back(from_radians(e.angles[n], conv.unit));
+      return;
+    }
+    case Rep::quat: {
+      const Quat c = conv.canonical ? canonical(q) : q;
+      if (conv.scalar_last) {
+        out.insert(out.end(), {c.x, c.y, c.z, c.w});
+      } else {
+        out.insert(out.end(), {c.w, c.x, c.y, c.z});
+      }
+      return;
+    }
+    case Rep::mat: {
+      const Mat3 m = quat_to_mat(q);
+      const int n = conv.homogeneous ? 4 : 3;
+      const std::size_t base = out.size();
+      out.resize(base + static_cast<std::size_t>(n * n), 0.0);
+      for (int r = 0; r < n; ++r) {
+        for (int c = 0; c < n; ++c) {
+          const double value = (r < 3 && c < 3) ? element(m, r, c) : (r == c ? 1.0 : 0.0);
+          out[base + matrix_index(r, c, n, conv)] = value;
+        }
+      }
+      return;
+    }
+    case Rep::axis: {
+      const AxisAngle a = quat_to_axis_angle(q);
+      out.insert(out.end(), {a.axis.x, a.axis.y, a.axis.z, from_radians(a.angle, conv.unit)});
+      return;
+    }
+    case Rep::rotvec: {
+      const Vec3 r = quat_to_rotvec(q);
+      out.insert(out.end(), {r.x, r.y, r.z});
+      return;
+    }
+  }
+}
+
+}  // namespace orient

@@ -1,0 +1,62 @@
+// The conversion hub: every representation to and from the unit quaternion, under the
+// conventions of the command line. `convert` and every <a>2<b> command are decode + encode.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/euler.hpp"
+#include "core/types.hpp"
+
+namespace orient {
+
+enum class Rep { euler, quat, mat, axis, rotvec };
+
+/// "euler", "quat", "mat", "axis", "rotvec"; nullopt for anything else.
+std::optional<Rep> parse_rep(std::string_view name);
+std::string_view rep_name(Rep rep);
+
+/// How values are written, shared by input and output so one set of flags serves a pipeline.
+struct Convention {
+  EulerOrder order;                       // --order, default xyz (extrinsic)
+  AngleUnit unit = AngleUnit::degrees;    // --radians: Euler angles and the axis-angle angle
+  bool scalar_last = false;               // --scalar-last: x y z w
+  bool row_vectors = false;               // --row-vectors: matrices are the transpose (P' = P R)
+  bool column_major = false;              // --column-major: entries listed column by column
+  bool homogeneous = false;               // --4x4: write 16 entries (input accepts 9 or 16)
+  bool canonical = false;                 // --canonical: write quaternions with w >= 0
+};
+
+/// What decoding and encoding noticed, for the caller to report. Nothing here is an error.
+struct Notes {
+  double quat_norm = 1;             // norm of an input quaternion before normalisation
+  double orthogonality_error = 0;   // max |M^T M - I| of an input matrix before projection
+  bool gimbal_lock = false;         // written Euler angles had their third angle set to 0
+
+  /// Normalised / projected by more than rounding (kRoundingTolerance) would explain.
+  bool renormalised() const;
+  bool projected() const;
+};
+
+/// The numbers of values a representation takes: {3}, {4}, or {9, 16} for matrices.
+std::span<const std::size_t> value_counts(Rep rep);
+
+/// "w x y z", "3 angles (xyz)", ...: what the values are, for messages and help.
+std::string describe_values(Rep rep, const Convention& conv);
+
+/// The unit quaternion of `values` read as `rep`. Throws InvalidValue (with the index of
+/// the offending value where there is one) for a wrong count, a NaN or infinity, a zero
+/// quaternion, a zero axis with a non-zero angle, a reflection, a singular matrix, a matrix
+/// far from orthogonal (kOrthogonalityLimit) or a 4x4 matrix that is not a pure rotation.
+/// A non-unit quaternion is normalised and a slightly non-orthogonal matrix replaced by the
+/// nearest rotation; `notes` says by how much.
+Quat decode(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes);
+
+/// Appends the values of unit quaternion q written as `rep` to `out`.
+void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out,
+            Notes& notes);
+
+}  // namespace orient

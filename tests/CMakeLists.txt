@@ -1,0 +1,34 @@
+include(Catch)
+
+# Catch2's main, compiled once for every test program.
+add_library(orient_test_main OBJECT support/main.cpp)
+target_link_libraries(orient_test_main PUBLIC Catch2::Catch2)
+
+# The core library, tested directly: one file per module, the generic property tester,
+# and the lecture's examples.
+add_executable(orient_core_tests
+  core/test_quaternion.cpp
+  core/test_euler.cpp
+  core/test_matrix.cpp
+  core/test_axis_angle.cpp
+  core/test_interpolate.cpp
+  core/test_representation.cpp
+  core/test_properties.cpp
+  io/test_number.cpp
+  io/test_text.cpp
+  lecture/test_lecture.cpp)
+target_include_directories(orient_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orient_core_tests PRIVATE orient_test_main orient_io orient_warnings)
+catch_discover_tests(orient_core_tests TEST_PREFIX "core: ")
+
+# The binary, run as a user runs it: exit statuses, messages, numbers.
+add_executable(orient_cli_tests
+  support/process.cpp
+  cli/test_cli.cpp
+  cli/test_errors.cpp
+  lecture/test_lecture_cli.cpp)
+target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")
+target_link_libraries(orient_cli_tests PRIVATE orient_test_main orient_io orient_warnings)
+add_dependencies(orient_cli_tests orient)
+catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: ")

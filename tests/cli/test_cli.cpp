@@ -1,0 +1,188 @@
+// The binary end to end: help and its examples, every conversion pair, the convention
+// flags, and streams of text records.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <sstream>
+
+#include "support/process.hpp"
+
+using orient::test::numbers;
+using orient::test::run_orient;
+using orient::test::run_shell;
+using orient::test::words;
+
+namespace {
+
+const std::vector<std::string> kCommands = {"convert",   "euler2quat", "euler2mat", "quat2mat",
+                                            "quat2euler", "mat2quat",  "mat2euler", "axis2quat",
+                                            "quat2axis", "compose",    "rotate"};
+
+// 90 degrees about z in every representation, derived by hand (default conventions).
+const std::map<std::string, std::vector<double>> kRz90 = {
+    {"euler", {0, 0, 90}},
+    {"quat", {0.7071067811865476, 0, 0, 0.7071067811865476}},
+    {"mat", {0, -1, 0, 1, 0, 0, 0, 0, 1}},
+    {"axis", {0, 0, 1, 90}},
+    {"rotvec", {0, 0, 1.5707963267948966}},
+};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<double>& values) {
+  for (double v : values) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    args.push_back(s.str());
+  }
+  return args;
+}
+
+}  // namespace
+
+TEST_CASE("cli: orient --help lists every command; --version names the version") {
+  const auto r = run_orient({"--help"});
+  CHECK(r.status == 0);
+  for (const auto& c : kCommands) CHECK(r.out.find(c) != std::string::npos);
+  const auto v = run_orient({"--version"});
+  CHECK(v.status == 0);
+  CHECK(v.out.rfind("orient 0.", 0) == 0);
+}
+
+TEST_CASE("cli: every command's --help shows an example whose output is exactly what it prints") {
+  for (const auto& c : kCommands) {
+    const auto help = run_orient({c, "--help"});
+    INFO(c << "\n" << help.out);
+    REQUIRE(help.status == 0);
+    CHECK(help.out.find("--order") != std::string::npos);
+    const std::size_t at = help.out.find("  $ orient ");
+    REQUIRE(at != std::string::npos);
+    const std::size_t eol = help.out.find('\n', at);
+    const std::size_t end = help.out.find('\n', eol + 1);
+    const std::string command = help.out.substr(at + 11, eol - at - 11);
+    const std::string shown = help.out.substr(eol + 1, end - eol - 1);
+    const auto run = run_orient(words(command));
+    CHECK(run.status == 0);
+    CHECK("  " + run.out == shown + "\n");
+  }
+}
+
+TEST_CASE("cli: convert between every pair of representations (90 degrees about z)") {
+  for (const auto& [from, in] : kRz90) {
+    for (const auto& [to, expected] : kRz90) {
+      const auto r = run_orient(with({"convert", "--from", from, "--to", to}, in));
+      INFO(from << " -> " << to << ": " << r.out << r.err);
+      REQUIRE(r.status == 0);
+      const std::vector<double> got = numbers(r.out);
+      REQUIRE(got.size() == expected.size());
+      for (std::size_t n = 0; n < got.size(); ++n) CHECK(got[n] == Approx(expected[n]).margin(1e-15));
+    }
+  }
+}
+
+TEST_CASE("cli: the <a>2<b> commands are convert with --from and --to preset") {
+  const auto a = run_orient(words("euler2quat 10 20 30"));
+  const auto b = run_orient(words("convert --from euler --to quat 10 20 30"));
+  CHECK(a.out == b.out);
+  const auto c = run_orient(words("quat2axis 0.5 0.5 0.5 0.5"));
+  const std::vector<double> expected = {1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0),
+                                        120};  // (1,1,1)/sqrt 3, cos 60 = 0.5
+  const std::vector<double> got = numbers(c.out);
+  REQUIRE(got.size() == 4);
+  for (std::size_t n = 0; n < 4; ++n) CHECK(got[n] == Approx(expected[n]).margin(1e-13));
+}
+
+TEST_CASE("cli: negative values are plain arguments, -.5 included, and commas separate") {
+  const auto a = run_orient(words("euler2quat -30 0 0"));
+  REQUIRE(a.status == 0);
+  CHECK(numbers(a.out)[1] == Approx(-0.25881904510252074));
+  const auto b = run_orient(words("quat2mat -.5 .5 .5 .5"));
+  CHECK(b.status == 0);
+  const auto c = run_orient(words("euler2quat 45,45,45"));
+  CHECK(c.out == run_orient(words("euler2quat 45 45 45")).out);
+}
+
+TEST_CASE("cli: --radians, --scalar-last, --canonical and --precision") {
+  CHECK(numbers(run_orient(words("euler2quat --radians 0 0 3.141592653589793")).out)[3] == 1);
+  CHECK(run_orient(words("euler2quat --scalar-last 0 0 90")).out ==
+        "0 0 0.7071067811865476 0.7071067811865476\n");
+  CHECK(run_orient(words("quat2euler --radians 0 0 0 1")).out == "0 0 3.141592653589793\n");
+  CHECK(run_orient(words("compose --canonical 0 1 0 0  0 1 0 0")).out == "1 0 0 0\n");
+  CHECK(run_orient(words("euler2quat --precision 3 45 45 45")).out == "0.845 0.191 0.462 0.191\n");
+}
+
+TEST_CASE("cli: matrices in and out: --4x4, --column-major, --row-vectors") {
+  CHECK(run_orient(words("euler2mat 0 0 90")).out == "0 -1 0 1 0 0 0 0 1\n");
+  CHECK(run_orient(words("euler2mat --row-vectors 0 0 90")).out == "0 1 0 -1 0 0 0 0 1\n");
+  CHECK(run_orient(words("euler2mat --column-major 0 0 90")).out == "0 1 0 -1 0 0 0 0 1\n");
+  CHECK(run_orient(words("euler2mat --4x4 0 0 90")).out == "0 -1 0 0 1 0 0 0 0 0 1 0 0 0 0 1\n");
+  CHECK(run_orient(words("mat2euler 0 -1 0 0 1 0 0 0 0 0 1 0 0 0 0 1")).out == "0 0 90\n");
+  CHECK(run_orient(words("mat2euler --column-major 0 1 0 -1 0 0 0 0 1")).out == "0 0 90\n");
+}
+
+TEST_CASE("cli: Euler orders, intrinsic and extrinsic, proper and Tait-Bryan") {
+  // Intrinsic ZYX (yaw, pitch, roll) = extrinsic xyz with the angles reversed.
+  CHECK(run_orient(words("euler2quat --order ZYX 30 20 10")).out ==
+        run_orient(words("euler2quat --order xyz 10 20 30")).out);
+  // Intrinsic XYZ is glRotatef's order: 90 about x, then about the new y.
+  CHECK(run_orient(words("euler2mat --order XYZ 90 90 0")).out == "0 0 1 1 0 0 0 1 0\n");
+  CHECK(run_orient(words("euler2mat --order xyz 90 90 0")).out == "0 1 0 0 0 -1 -1 0 0\n");
+  // 90 about z then, in zxz, nothing else: (90, 0, 0) at gimbal lock.
+  const auto r = run_orient(words("quat2euler --order zxz 0.7071067811865476 0 0 0.7071067811865476"));
+  CHECK(numbers(r.out) == std::vector<double>{90, 0, 0});
+  CHECK(r.err.find("gimbal lock") != std::string::npos);
+}
+
+TEST_CASE("cli: compose applies the rightmost first; --left and --right fix a factor") {
+  // 90 about x, then 90 about z: takes y to z (x first) then z stays: rotate confirms.
+  const std::string qx = "0.7071067811865476 0.7071067811865476 0 0";
+  const std::string qz = "0.7071067811865476 0 0 0.7071067811865476";
+  const auto c = run_orient(words("compose " + qz + " " + qx));
+  const auto p = run_orient(words("rotate " + c.out + " 0 1 0"));
+  const std::vector<double> got = numbers(p.out);
+  CHECK(got[0] == Approx(0).margin(1e-15));
+  CHECK(got[1] == Approx(0).margin(1e-15));
+  CHECK(got[2] == Approx(1));
+  const auto s = run_orient({"compose", "--left", qz}, qx + "\n");
+  CHECK(s.out == c.out);
+  const auto t = run_orient({"compose", "--right", qx}, qz + "\n");
+  CHECK(t.out == c.out);
+  CHECK(run_orient(words("compose --from euler --to euler 0 0 30  0 0 60")).out == "0 0 90\n");
+}
+
+TEST_CASE("cli: rotate a point, and rotate a stream of points with --by") {
+  const auto r = run_orient(words("rotate 0.9238795325112867 0.3826834323650898 0 0  0 1 0"));
+  const std::vector<double> p = numbers(r.out);
+  CHECK(p[0] == 0);
+  CHECK(p[1] == Approx(std::sqrt(0.5)));
+  CHECK(p[2] == Approx(std::sqrt(0.5)));
+  const auto s = run_orient({"rotate", "--from", "euler", "--by", "0 0 90"}, "1 0 0\n0 1 0\n");
+  CHECK(s.out == "0 1 0\n-1 0 0\n");
+}
+
+TEST_CASE("cli: a text stream is converted record by record") {
+  const auto r = run_orient({"euler2quat"}, "0 0 0\n\n# comment\n0 0 180\n90 0 0\n");
+  REQUIRE(r.status == 0);
+  // cos 45 = sin 45 = sqrt(1/2), correctly rounded 0.7071067811865476.
+  CHECK(r.out == "1 0 0 0\n0 0 0 1\n0.7071067811865476 0.7071067811865476 0 0\n");
+}
+
+TEST_CASE("cli: a pipeline of two commands keeps the rotation") {
+  const auto r = run_shell("\"$ORIENT\" euler2quat | \"$ORIENT\" quat2mat --4x4", "0 0 90\n");
+  CHECK(r.status == 0);
+  CHECK(r.out == "0 -1 0 0 1 0 0 0 0 0 1 0 0 0 0 1\n");
+}
+
+TEST_CASE("cli: --input and --output files") {
+  char name[] = "/tmp/orient-io-XXXXXX";
+  const int fd = mkstemp(name);
+  REQUIRE(fd >= 0);
+  close(fd);
+  const std::string in = std::string(name) + ".in", out = std::string(name) + ".out";
+  run_shell("printf '0 0 90\\n' > " + in);
+  const auto r = run_orient({"euler2quat", "--input", in, "--output", out});
+  CHECK(r.status == 0);
+  CHECK(run_shell("cat " + out).out == "0.7071067811865476 0 0 0.7071067811865476\n");
+  std::remove(name);
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+}

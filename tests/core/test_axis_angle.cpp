@@ -1,0 +1,65 @@
+#include <catch2/catch.hpp>
+
+#include "core/axis_angle.hpp"
+#include "core/errors.hpp"
+#include "support/reference.hpp"
+
+using namespace orient;
+using orient::test::kPi;
+
+TEST_CASE("axis_angle_to_quat: the lecture's pitch, yaw and roll by +-45 degrees") {
+  const double c = 0.9238795325112867, s = 0.3826834323650898;  // cos, sin 22.5
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {1.0, -1.0}) {
+      Vec3 u(0.0);
+      u[axis] = 1;
+      const Quat q = axis_angle_to_quat(u, sign * 45, AngleUnit::degrees);
+      CHECK(q.w == c);
+      CHECK(q[axis] == sign * s);
+    }
+  }
+}
+
+TEST_CASE("axis_angle_to_quat: the axis need not be unit length; zero axis and angle is identity") {
+  const Quat q = axis_angle_to_quat(Vec3(0, 0, 5), 90, AngleUnit::degrees);
+  CHECK(q.w == Approx(std::sqrt(0.5)));
+  CHECK(q.z == Approx(std::sqrt(0.5)));
+  const Quat one = axis_angle_to_quat(Vec3(0, 0, 0), 0, AngleUnit::degrees);
+  CHECK(one.w == 1);
+  CHECK_THROWS_AS(axis_angle_to_quat(Vec3(0, 0, 0), 10, AngleUnit::degrees), InvalidValue);
+}
+
+TEST_CASE("quat_to_axis_angle: precise near 0 degrees, where acos(w) loses half the digits") {
+  const double tiny = 1e-10;
+  const AxisAngle a = quat_to_axis_angle(test::from_axis(Vec3(0, 1, 0), tiny));
+  CHECK(a.angle == Approx(tiny).epsilon(1e-14));
+  CHECK(a.axis.y == Approx(1));
+}
+
+TEST_CASE("quat_to_axis_angle: precise near 180 degrees, angle from 0 to 180") {
+  const Vec3 u = glm::normalize(Vec3(1, -2, 3));
+  const AxisAngle a = quat_to_axis_angle(test::from_axis(u, kPi - 1e-9));
+  CHECK(a.angle == Approx(kPi - 1e-9).epsilon(1e-15));
+  CHECK(glm::length(a.axis - u) < 1e-15);
+  // The long way round (-u, 2 pi - angle) comes back as the short way.
+  const AxisAngle b = quat_to_axis_angle(test::from_axis(u, kPi + 0.5));
+  CHECK(b.angle == Approx(kPi - 0.5));
+  CHECK(b.axis.x == Approx(-u.x));
+}
+
+TEST_CASE("quat_to_axis_angle: the identity has the unit axis (1, 0, 0) and angle 0") {
+  const AxisAngle a = quat_to_axis_angle(Quat(1, 0, 0, 0));
+  CHECK(a.angle == 0);
+  CHECK(a.axis.x == 1);
+  CHECK(quat_to_axis_angle(Quat(-1, 0, 0, 0)).angle == 0);
+}
+
+TEST_CASE("rotvec: 90 degrees about z is (0, 0, pi/2), tiny vectors are exact, 0 is identity") {
+  const Vec3 r = quat_to_rotvec(test::from_axis(Vec3(0, 0, 1), kPi / 2));
+  CHECK(r.z == Approx(kPi / 2));
+  CHECK(r.x == 0);
+  const Quat t = rotvec_to_quat(Vec3(1e-12, 0, 0));
+  CHECK(t.x == Approx(5e-13).epsilon(1e-15));
+  CHECK(quat_to_rotvec(t).x == Approx(1e-12).epsilon(1e-14));
+  CHECK(rotvec_to_quat(Vec3(0, 0, 0)).w == 1);
+}

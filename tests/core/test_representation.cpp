@@ -1,0 +1,143 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/representation.hpp"
+#include "support/reference.hpp"
+
+using namespace orient;
+
+namespace {
+std::vector<double> enc(Rep rep, const Quat& q, const Convention& c = {}) {
+  std::vector<double> out;
+  Notes notes;
+  encode(rep, q, c, out, notes);
+  return out;
+}
+Quat dec(Rep rep, std::vector<double> v, const Convention& c = {}) {
+  Notes notes;
+  return decode(rep, v, c, notes);
+}
+// 90 degrees about z: p' = M p with M = [[0,-1,0],[1,0,0],[0,0,1]].
+const Quat kRz90(std::sqrt(0.5), 0, 0, std::sqrt(0.5));
+}  // namespace
+
+TEST_CASE("encode mat: row-major, column vectors; --row-vectors and --column-major transpose") {
+  const std::vector<double> m = enc(Rep::mat, kRz90);
+  const std::vector<double> expected = {0, -1, 0, 1, 0, 0, 0, 0, 1};
+  const std::vector<double> transposed = {0, 1, 0, -1, 0, 0, 0, 0, 1};
+  REQUIRE(m.size() == 9);
+  for (std::size_t n = 0; n < 9; ++n) CHECK(m[n] == Approx(expected[n]).margin(1e-15));
+  Convention rv;
+  rv.row_vectors = true;
+  Convention cm;
+  cm.column_major = true;
+  Convention both;
+  both.row_vectors = both.column_major = true;
+  const std::vector<double> a = enc(Rep::mat, kRz90, rv), b = enc(Rep::mat, kRz90, cm),
+                            c = enc(Rep::mat, kRz90, both);
+  for (std::size_t n = 0; n < 9; ++n) {
+    CHECK(a[n] == Approx(transposed[n]).margin(1e-15));
+    CHECK(b[n] == Approx(transposed[n]).margin(1e-15));
+    CHECK(c[n] == Approx(expected[n]).margin(1e-15));
+  }
+}
+
+TEST_CASE("encode mat --4x4: homogeneous with 0 0 0 1, and 16 values decode back") {
+  Convention c;
+  c.homogeneous = true;
+  const std::vector<double> m = enc(Rep::mat, kRz90, c);
+  const std::vector<double> expected = {0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  REQUIRE(m.size() == 16);
+  for (std::size_t n = 0; n < 16; ++n) CHECK(m[n] == Approx(expected[n]).margin(1e-15));
+  CHECK(test::quat_gap(dec(Rep::mat, m), kRz90) < 1e-15);
+}
+
+TEST_CASE("decode mat: a 4x4 with a translation is not a rotation") {
+  std::vector<double> m = {1, 0, 0, 5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  try {
+    dec(Rep::mat, m);
+    FAIL("no error");
+  } catch (const InvalidValue& e) {
+    CHECK(std::string(e.what()).find("m14") != std::string::npos);
+    CHECK(e.value_index() == 3);
+  }
+}
+
+TEST_CASE("decode quat: scalar first by default, x y z w with --scalar-last") {
+  Convention sl;
+  sl.scalar_last = true;
+  CHECK(test::quat_gap(dec(Rep::quat, {0, 0, 0, 1}, sl), Quat(1, 0, 0, 0)) == 0);
+  CHECK(test::quat_gap(dec(Rep::quat, {0, 0, 0, 1}), Quat(0, 0, 0, 1)) == 0);
+  const std::vector<double> out = enc(Rep::quat, Quat(0.5, 0.1, 0.2, 0.3), sl);
+  CHECK(out == std::vector<double>{0.1, 0.2, 0.3, 0.5});
+}
+
+TEST_CASE("decode quat: normalised, with the norm noted; rounding alone is not renormalised") {
+  Notes notes;
+  const Quat q = decode(Rep::quat, std::vector<double>{0, 0, 0, 2}, Convention{}, notes);
+  CHECK(q.z == 1);
+  CHECK(notes.quat_norm == 2);
+  CHECK(notes.renormalised());
+  Notes rounded;
+  decode(Rep::quat, std::vector<double>{0.7071, 0, 0, 0.7071}, Convention{}, rounded);
+  CHECK(!rounded.renormalised());
+}
+
+TEST_CASE("decode: a NaN, an infinity, a zero quaternion and a wrong count are invalid") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  try {
+    dec(Rep::quat, {1, nan, 0, 0});
+    FAIL("no error");
+  } catch (const InvalidValue& e) {
+    CHECK(e.value_index() == 1);
+  }
+  CHECK_THROWS_AS(dec(Rep::euler, {inf, 0, 0}), InvalidValue);
+  CHECK_THROWS_WITH(dec(Rep::quat, {0, 0, 0, 0}), Catch::Contains("zero quaternion"));
+  CHECK_THROWS_WITH(dec(Rep::quat, {1, 0, 0}), Catch::Contains("found 3"));
+  CHECK_THROWS_WITH(dec(Rep::mat, {1, 0, 0, 0, 1, 0, 0, 0}), Catch::Contains("found 8"));
+}
+
+TEST_CASE("decode mat: a reflection, a singular and a far-from-orthogonal matrix are invalid") {
+  CHECK_THROWS_WITH(dec(Rep::mat, {1, 0, 0, 0, 1, 0, 0, 0, -1}), Catch::Contains("reflection"));
+  CHECK_THROWS_WITH(dec(Rep::mat, {1, 0, 0, 0, 1, 0, 0, 0, 0}), Catch::Contains("far from orthogonal"));
+  CHECK_THROWS_WITH(dec(Rep::mat, {2, 0, 0, 0, 1, 0, 0, 0, 1}), Catch::Contains("far from orthogonal"));
+}
+
+TEST_CASE("decode mat: a rounded matrix is projected, and noted beyond rounding") {
+  Notes notes;
+  // Rz(90) rounded to two decimals is exact; Rz(30) to two decimals is not.
+  const Quat q = decode(Rep::mat, std::vector<double>{0.87, -0.5, 0, 0.5, 0.87, 0, 0, 0, 1},
+                        Convention{}, notes);
+  CHECK(notes.projected());
+  CHECK(test::quat_gap(q, test::from_axis(Vec3(0, 0, 1), std::atan2(0.5, 0.87))) < 1e-15);
+}
+
+TEST_CASE("decode axis and rotvec; encode axis in degrees unless radians") {
+  const Quat q = dec(Rep::axis, {0, 0, 2, 90});
+  CHECK(test::quat_gap(q, kRz90) < test::kFewUlps);
+  CHECK(test::quat_gap(dec(Rep::rotvec, {0, 0, test::kPi / 2}), kRz90) < test::kFewUlps);
+  const std::vector<double> a = enc(Rep::axis, kRz90);
+  CHECK(a[2] == Approx(1));
+  CHECK(a[3] == Approx(90));
+  Convention rad;
+  rad.unit = AngleUnit::radians;
+  CHECK(enc(Rep::axis, kRz90, rad)[3] == Approx(test::kPi / 2));
+}
+
+TEST_CASE("encode euler: gimbal lock is noted") {
+  Notes notes;
+  std::vector<double> out;
+  encode(Rep::euler, dec(Rep::euler, {10, 90, 0}), Convention{}, out, notes);
+  CHECK(notes.gimbal_lock);
+  CHECK(out[2] == 0);
+}
+
+TEST_CASE("parse_rep and rep_name: the five fixed names") {
+  for (const char* n : {"euler", "quat", "mat", "axis", "rotvec"}) CHECK(rep_name(*parse_rep(n)) == n);
+  CHECK(!parse_rep("matrix"));
+}
