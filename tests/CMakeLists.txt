@@ -32,3 +32,14 @@ target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE
 target_link_libraries(orient_cli_tests PRIVATE orient_test_main orient_io orient_warnings)
 add_dependencies(orient_cli_tests orient)
 catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: ")
+
+# The man page renders without a warning and names every command.
+add_test(NAME "docs: man page renders cleanly and names every command"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_SOURCE_DIR}/man/orient.1 $<TARGET_FILE:orient>)
+
+# Every example in examples/ is run and compared with its expected output.
+foreach(example lecture pipeline)
+  add_test(NAME "example: ${example}"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_example.sh
+            ${PROJECT_SOURCE_DIR}/examples/${example}.sh $<TARGET_FILE:orient>)
+endforeach()

@@ -118,7 +118,9 @@ Quat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit) 
     const Quat r = axis_rotation(order.axes[static_cast<std::size_t>(at)], angles[at], unit);
     q = product(r, q);  // each rotation about a fixed axis applies after the previous ones
   }
-  return q;
+  // The factors are rounded: (sqrt 1/2)^2 rounds to 0.5000000000000001. Normalising takes
+  // such drift out (R(90, 90, 0) is exactly (0.5, 0.5, 0.5, -0.5)).
+  return normalize(q);
 }
 
 EulerAngles quat_to_euler(const EulerOrder& order, const Quat& q) {
