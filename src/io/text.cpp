@@ -23,11 +23,14 @@ std::string shown(std::string_view field) {
 }  // namespace
 
 std::string Position::text() const {
+  // Appended piece by piece: GCC 12 at -O3 warns falsely (-Wrestrict) on ":" + string.
+  std::string s = source;
   if (line == 0) {
-    return column == 0 ? source : source + ": value " + std::to_string(column);
+    if (column != 0) s.append(": value ").append(std::to_string(column));
+    return s;
   }
-  std::string s = source + ":" + std::to_string(line);
-  if (column != 0) s += ":" + std::to_string(column);
+  s.append(":").append(std::to_string(line));
+  if (column != 0) s.append(":").append(std::to_string(column));
   return s;
 }
 
