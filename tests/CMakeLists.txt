@@ -15,7 +15,8 @@ add_executable(orient_core_tests
   core/test_representation.cpp
   core/test_properties.cpp
   io/test_number.cpp
-  io/test_text.cpp
+  io/test_formats.cpp
+  io/test_argument.cpp
   lecture/test_lecture.cpp)
 target_include_directories(orient_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orient_core_tests PRIVATE orient_test_main orient_io orient_warnings)

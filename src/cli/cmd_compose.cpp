@@ -66,6 +66,23 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
     if (right) q = product(q, *right);
     encode(o.to, normalize(q), conv, out, notes);
   };
+  // Named records: factors w1 x1 y1 z1 w2 ... (the most that are present), or, with
+  // --left or --right, one factor under the plain names or nested {"quat": [...]}.
+  const std::vector<io::Layout> single = rotation_layouts(o.from, o.to, conv);
+  constexpr int kMaxNamedFactors = 9;
+  for (int k = kMaxNamedFactors; k >= 2; --k) {
+    for (std::size_t count : value_counts(o.from)) {
+      io::Layout l;
+      l.out = single.front().out;
+      for (int f = 1; f <= k; ++f) {
+        for (const std::string& name : field_names(o.from, conv, count)) {
+          l.in.push_back(name + std::to_string(f));
+        }
+      }
+      m.layouts.push_back(std::move(l));
+    }
+  }
+  if (fixed_count != 0) m.layouts.insert(m.layouts.end(), single.begin(), single.end());
   return run_mapping(o.common, args, m);
 }
 

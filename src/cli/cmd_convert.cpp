@@ -30,6 +30,7 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   m.map = [&o, &conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
     encode(o.to, decode(o.from, in, conv, notes), conv, out, notes);
   };
+  m.layouts = rotation_layouts(o.from, o.to, conv);
   return run_mapping(o.common, args, m);
 }
 

@@ -50,6 +50,18 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     const Vec3 p = rotate(q, Vec3(in[rot], in[rot + 1], in[rot + 2]));
     out.insert(out.end(), {p.x, p.y, p.z});
   };
+  // Named records: the rotation's fields and px py pz; with --by, px py pz or x y z.
+  const std::vector<std::string> p = {"px", "py", "pz"}, xyz = {"x", "y", "z"};
+  if (by) {
+    m.layouts.push_back({p, p, false, "", 0});
+    m.layouts.push_back({xyz, xyz, false, "", 0});
+  } else {
+    for (std::size_t count : value_counts(o.from)) {
+      std::vector<std::string> in = field_names(o.from, conv, count);
+      in.insert(in.end(), p.begin(), p.end());
+      m.layouts.push_back({in, p, false, "", 0});
+    }
+  }
   return run_mapping(o.common, args, m);
 }
 

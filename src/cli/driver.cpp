@@ -1,12 +1,16 @@
 #include "cli/driver.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <memory>
+#include <cstring>
 
 #include "cli/errors.hpp"
 #include "core/errors.hpp"
+#include "io/format.hpp"
 #include "io/number.hpp"
 #include "io/text.hpp"
 
@@ -18,19 +22,18 @@ namespace {
 class Diagnostics {
  public:
   void warn(const io::Position& where, const std::string& what) {
-    constexpr int kNamed = 5;
     if (++count_ <= kNamed) {
       std::fprintf(stderr, "orient: warning: %s: %s\n", where.text().c_str(), what.c_str());
     }
   }
   ~Diagnostics() {
-    constexpr int kNamed = 5;
     if (count_ > kNamed) {
       std::fprintf(stderr, "orient: warning: %d more warnings not shown\n", count_ - kNamed);
     }
   }
 
  private:
+  static constexpr int kNamed = 5;
   int count_ = 0;
 };
 
@@ -83,7 +86,66 @@ bool looks_like_option(const std::string& arg) {
          (std::isalpha(static_cast<unsigned char>(arg[1])) != 0 || arg[1] == '-');
 }
 
+// Standard input or output, or a file opened here and closed at the end of the run.
+class Fd {
+ public:
+  explicit Fd(int standard) : fd_(standard) {}
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  ~Fd() {
+    if (owned_) ::close(fd_);
+  }
+  void open(const std::string& path, int flags, const char* purpose) {
+    fd_ = ::open(path.c_str(), flags | O_CLOEXEC, 0666);
+    if (fd_ < 0) {
+      throw io::IoError("cannot open " + path + " for " + purpose + ": " + std::strerror(errno));
+    }
+    owned_ = true;
+  }
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+  bool owned_ = false;
+};
+
+int run_command_line(const CommonOptions& opts, const std::vector<std::string>& args,
+                     const Mapping& mapping, io::Output& output, Diagnostics& diag) {
+  io::Record rec;
+  std::size_t value_number = 0;
+  for (const std::string& arg : args) {
+    if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
+    io::append_argument(rec, arg, value_number);
+  }
+  if (!mapping.accepts(rec.values.size())) {
+    throw UsageError("expected " + mapping.expects + ", found " +
+                     std::to_string(rec.values.size()) + " values");
+  }
+  std::vector<double> out;
+  map_record(mapping, rec, {"command line", 0, 0}, out, opts.strict, diag);
+  const std::unique_ptr<io::Writer> writer =
+      io::make_writer(opts.output_format.empty() ? io::Format::text
+                                                 : *io::parse_format(opts.output_format),
+                      output, opts.precision);
+  writer->write(rec, out);
+  writer->finish();
+  output.flush();
+  return kSuccess;
+}
+
 }  // namespace
+
+std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv) {
+  const std::size_t out_count = to == Rep::mat && conv.homogeneous ? 16 : value_counts(to)[0];
+  const std::vector<std::string> out = field_names(to, conv, out_count);
+  std::vector<io::Layout> layouts;
+  for (auto it = value_counts(from).rbegin(); it != value_counts(from).rend(); ++it) {
+    layouts.push_back({field_names(from, conv, *it), out, false, "", 0});
+  }
+  const std::size_t group = to == Rep::mat ? (conv.homogeneous ? 4 : 3) : 0;
+  layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), group});
+  return layouts;
+}
 
 std::vector<double> parse_values(const std::string& flag, const std::string& text) {
   io::Record rec;
@@ -103,61 +165,57 @@ std::vector<double> parse_values(const std::string& flag, const std::string& tex
 int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
                 const Mapping& mapping) {
   Diagnostics diag;
-  std::vector<double> out;
 
-  std::FILE* out_file = stdout;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> owned(nullptr, &std::fclose);
-  if (!opts.output.empty()) {
-    owned.reset(std::fopen(opts.output.c_str(), "w"));
-    if (!owned) throw io::IoError("cannot open " + opts.output + " for writing");
-    out_file = owned.get();
-  }
-  io::Writer writer(out_file, opts.precision);
+  Fd out_fd(STDOUT_FILENO);
+  if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
+  io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
 
-  if (!args.empty()) {  // values on the command line: one record, written as text
-    io::Record rec;
-    std::size_t value_number = 0;
-    for (const std::string& arg : args) {
-      if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
-      io::append_argument(rec, arg, value_number);
-    }
-    if (!mapping.accepts(rec.values.size())) {
-      throw UsageError("expected " + mapping.expects + ", found " +
-                       std::to_string(rec.values.size()) + " values");
-    }
-    map_record(mapping, rec, {"command line", 0, 0}, out, opts.strict, diag);
-    writer.write(out);
-    writer.flush();
-    return kSuccess;
-  }
+  if (!args.empty()) return run_command_line(opts, args, mapping, output, diag);
 
-  std::ifstream file;
-  std::istream* in = &std::cin;
+  Fd in_fd(STDIN_FILENO);
   std::string source = "stdin";
   if (!opts.input.empty()) {
-    file.open(opts.input);
-    if (!file) throw io::IoError("cannot open " + opts.input + " for reading");
-    in = &file;
+    in_fd.open(opts.input, O_RDONLY, "reading");
     source = opts.input;
   }
-  io::TextReader reader(*in, source);
+  io::FdSource bytes(in_fd.get(), source);
+  io::LineInput input(bytes, source);
+
+  io::InputSpec spec;
+  spec.layouts = mapping.layouts;
+  if (!opts.columns.empty()) {  // --columns: these fields, whatever the command's names
+    io::Layout picked;
+    picked.in = parse_list(opts.columns);
+    picked.out = mapping.layouts.empty() ? std::vector<std::string>{} : mapping.layouts[0].out;
+    spec.layouts = {picked};
+  }
+  const io::Format in_format =
+      opts.format.empty() ? io::detect_format(input) : *io::parse_format(opts.format);
+  const io::Format out_format =
+      opts.output_format.empty() ? in_format : *io::parse_format(opts.output_format);
+  const std::unique_ptr<io::Reader> reader = io::make_reader(in_format, input, spec);
+  const std::unique_ptr<io::Writer> writer = io::make_writer(out_format, output, opts.precision);
+
   io::Record rec;
+  std::vector<double> out;
   int status = kSuccess;
   for (;;) {
     try {
-      if (!reader.next(rec)) break;
+      if (!reader->next(rec)) break;
       map_record(mapping, rec, {source, rec.line, 0}, out, opts.strict, diag);
-      writer.write(out);
+      writer->write(rec, out);
     } catch (const io::InputError& e) {
       if (!opts.keep_going) {
-        writer.flush();  // every record before the bad one is written first
+        writer->finish();  // every record before the bad one is written, well formed
+        output.flush();
         throw;
       }
       std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
       status = kInvalidInput;
     }
   }
-  writer.flush();
+  writer->finish();
+  output.flush();
   return status;
 }
 

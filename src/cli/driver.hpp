@@ -10,6 +10,7 @@
 
 #include "cli/options.hpp"
 #include "core/representation.hpp"
+#include "io/record.hpp"
 
 namespace orient::cli {
 
@@ -20,6 +21,8 @@ struct Mapping {
   std::string expects;
   /// Maps one record's values to output values; throws InvalidValue for a bad value.
   std::function<void(std::span<const double> in, std::vector<double>& out, Notes& notes)> map;
+  /// How records with named fields name the values, tried in order (see io::Layout).
+  std::vector<io::Layout> layouts;
 };
 
 /// Runs `mapping` over `args` (the values given on the command line, one record printed as
@@ -30,5 +33,9 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
 
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
+
+/// The layouts of a record holding one rotation of `from` (flat names, and nested
+/// {"<from>": [...]}) whose output is one rotation of `to`.
+std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv);
 
 }  // namespace orient::cli

@@ -22,6 +22,22 @@ Convention CommonOptions::convention() const {
   return c;
 }
 
+std::vector<std::string> parse_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string::npos) end = text.size();
+    std::string item = text.substr(at, end - at);
+    while (!item.empty() && item.front() == ' ') item.erase(0, 1);
+    while (!item.empty() && item.back() == ' ') item.pop_back();
+    if (item.empty()) throw UsageError("--columns " + text + ": an empty field name");
+    items.push_back(item);
+    at = end + 1;
+  }
+  return items;
+}
+
 void add_common_options(CLI::App& cmd, CommonOptions& o) {
   const std::string conventions = "Conventions";
   cmd.add_option("--order", o.order,
@@ -51,6 +67,20 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
       ->group(output);
   cmd.add_option("--output", o.output, "Write records to FILE (default standard output)")
+      ->group(output);
+  const std::set<std::string> formats = {"csv", "jsonl", "json", "text"};
+  cmd.add_option("--format", o.format, "Input format: csv jsonl json text (default: detected)")
+      ->check(CLI::IsMember(formats))
+      ->group(output);
+  cmd.add_option("--output-format", o.output_format,
+                 "Output format: csv jsonl json text (default: the input's)")
+      ->check(CLI::IsMember(formats))
+      ->group(output);
+  cmd.add_option("--columns", o.columns,
+                 "Input fields holding the values, by name, in order (a,b,c)")
+      ->group(output);
+  cmd.add_flag("--unbuffered", o.unbuffered,
+               "Write each record as soon as it is converted (always so on a terminal)")
       ->group(output);
   cmd.add_flag("--keep-going", o.keep_going,
                "Report each invalid record, skip it and go on (exit status still 3)")

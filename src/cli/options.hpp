@@ -22,8 +22,12 @@ struct CommonOptions {
   int precision = -1;
   bool strict = false;
   bool keep_going = false;
-  std::string input;   // empty: standard input
-  std::string output;  // empty: standard output
+  bool unbuffered = false;
+  std::string input;          // empty: standard input
+  std::string output;         // empty: standard output
+  std::string format;         // empty: detected
+  std::string output_format;  // empty: the input's (text for command-line values)
+  std::string columns;        // --columns a,b,c: the input fields holding the values
 
   /// The Convention these flags describe. Throws UsageError for a bad --order.
   Convention convention() const;
@@ -31,6 +35,9 @@ struct CommonOptions {
 
 /// Adds the shared options to a command; `opts` must outlive the parse.
 void add_common_options(CLI::App& cmd, CommonOptions& opts);
+
+/// "a,b,c" -> {"a", "b", "c"}.
+std::vector<std::string> parse_list(const std::string& text);
 
 /// Adds a --from / --to style option taking a representation name.
 CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help);

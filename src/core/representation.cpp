@@ -120,6 +120,28 @@ std::string describe_values(Rep rep, const Convention& conv) {
   return {};
 }
 
+std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count) {
+  switch (rep) {
+    case Rep::euler: return {"alpha", "beta", "gamma"};
+    case Rep::quat: return conv.scalar_last ? std::vector<std::string>{"x", "y", "z", "w"}
+                                            : std::vector<std::string>{"w", "x", "y", "z"};
+    case Rep::mat: {
+      const int n = count == 16 ? 4 : 3;
+      std::vector<std::string> names;
+      for (int a = 1; a <= n; ++a) {
+        for (int b = 1; b <= n; ++b) {
+          const int row = conv.column_major ? b : a, col = conv.column_major ? a : b;
+          names.push_back("m" + std::to_string(row) + std::to_string(col));
+        }
+      }
+      return names;
+    }
+    case Rep::axis: return {"ax", "ay", "az", "angle"};
+    case Rep::rotvec: return {"rx", "ry", "rz"};
+  }
+  return {};
+}
+
 Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
   bool count_ok = false;
   for (std::size_t n : value_counts(rep)) count_ok = count_ok || n == v.size();

@@ -47,6 +47,12 @@ std::span<const std::size_t> value_counts(Rep rep);
 /// "w x y z", "3 angles (xyz)", ...: what the values are, for messages and help.
 std::string describe_values(Rep rep, const Convention& conv);
 
+/// The names of the values of `rep` in records with named fields, in the order the values
+/// are listed (SPEC.md): quat w x y z (x y z w with --scalar-last); mat m11 m12 ... m33,
+/// or m11 ... m44 for count 16, column by column with --column-major; euler alpha beta
+/// gamma (the angles in sequence order); axis ax ay az angle; rotvec rx ry rz.
+std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count);
+
 /// The unit quaternion of `values` read as `rep`. Throws InvalidValue (with the index of
 /// the offending value where there is one) for a wrong count, a NaN or infinity, a zero
 /// quaternion, a zero axis with a non-zero angle, a reflection, a singular matrix, a matrix

@@ -1,8 +1,5 @@
 #include "io/text.hpp"
 
-#include <cerrno>
-#include <cstring>
-
 #include "io/number.hpp"
 
 namespace orient::io {
@@ -13,14 +10,73 @@ bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
+class TextReader : public Reader {
+ public:
+  explicit TextReader(LineInput& in) : in_(in) {}
+
+  bool next(Record& rec) override {
+    std::string_view line;
+    while (in_.next(line)) {
+      rec.clear();
+      rec.line = in_.line_number();
+      std::size_t at = 0;
+      while (at < line.size() && is_space(line[at])) ++at;
+      if (at == line.size() || line[at] == '#') continue;
+      while (at < line.size()) {
+        std::size_t end = at;
+        while (end < line.size() && !is_space(line[end])) ++end;
+        const std::string_view field = line.substr(at, end - at);
+        const std::optional<double> v = parse_number(field);
+        if (!v) throw InputError({in_.name(), rec.line, at + 1}, "not a number: " + shown(field));
+        rec.values.push_back(*v);
+        rec.columns.push_back(at + 1);
+        at = end;
+        while (at < line.size() && is_space(line[at])) ++at;
+      }
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  LineInput& in_;
+};
+
+class TextWriter : public Writer {
+ public:
+  TextWriter(Output& out, int precision) : out_(out), precision_(precision) {}
+
+  void write(const Record&, std::span<const double> values) override {
+    std::string& b = out_.buffer();
+    for (std::size_t n = 0; n < values.size(); ++n) {
+      if (n != 0) b += ' ';
+      append_number(b, values[n], precision_);
+    }
+    b += '\n';
+    out_.end_record();
+  }
+
+ private:
+  Output& out_;
+  int precision_;
+};
+
+}  // namespace
+
+std::unique_ptr<Reader> make_text_reader(LineInput& in) {
+  return std::make_unique<TextReader>(in);
+}
+
+std::unique_ptr<Writer> make_text_writer(Output& out, int precision) {
+  return std::make_unique<TextWriter>(out, precision);
+}
+
 std::string shown(std::string_view field) {
   constexpr std::size_t kMaxShown = 40;
   std::string s(field.substr(0, kMaxShown));
   if (field.size() > kMaxShown) s += "...";
   return "\"" + s + "\"";
 }
-
-}  // namespace
 
 std::string Position::text() const {
   // Appended piece by piece: GCC 12 at -O3 warns falsely (-Wrestrict) on ":" + string.
@@ -32,66 +88,6 @@ std::string Position::text() const {
   s.append(":").append(std::to_string(line));
   if (column != 0) s.append(":").append(std::to_string(column));
   return s;
-}
-
-bool TextReader::next(Record& record) {
-  while (std::getline(in_, line_)) {
-    ++line_number_;
-    record.clear();
-    record.line = line_number_;
-    std::size_t at = 0;
-    while (at < line_.size() && is_space(line_[at])) ++at;
-    if (at == line_.size() || line_[at] == '#') continue;
-    while (at < line_.size()) {
-      std::size_t end = at;
-      while (end < line_.size() && !is_space(line_[end])) ++end;
-      const std::string_view field(line_.data() + at, end - at);
-      const std::optional<double> v = parse_number(field);
-      if (!v) {
-        throw InputError({source_, line_number_, at + 1}, "not a number: " + shown(field));
-      }
-      record.values.push_back(*v);
-      record.columns.push_back(at + 1);
-      at = end;
-      while (at < line_.size() && is_space(line_[at])) ++at;
-    }
-    return true;
-  }
-  if (in_.bad()) throw IoError(source_ + ": read error");
-  return false;
-}
-
-Writer::~Writer() {
-  try {
-    flush();
-  } catch (...) {  // flushed explicitly on every normal path; nothing to report here
-  }
-}
-
-void Writer::write(std::span<const double> values) {
-  for (std::size_t n = 0; n < values.size(); ++n) {
-    if (n != 0) buffer_ += ' ';
-    append_number(buffer_, values[n], precision_);
-  }
-  buffer_ += '\n';
-  constexpr std::size_t kFlushAt = 1 << 16;
-  if (buffer_.size() >= kFlushAt) flush();
-}
-
-void Writer::flush() {
-  if (!buffer_.empty()) {
-    const std::size_t written = std::fwrite(buffer_.data(), 1, buffer_.size(), out_);
-    const bool complete = written == buffer_.size();
-    buffer_.clear();
-    if (!complete) {
-      if (errno == EPIPE) throw BrokenPipe();
-      throw IoError(std::string("cannot write output: ") + std::strerror(errno));
-    }
-  }
-  if (std::fflush(out_) != 0) {
-    if (errno == EPIPE) throw BrokenPipe();
-    throw IoError(std::string("cannot write output: ") + std::strerror(errno));
-  }
 }
 
 void append_argument(Record& record, const std::string& arg, std::size_t& value_number) {

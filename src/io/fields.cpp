@@ -1,0 +1,87 @@
+#include "io/fields.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace orient::io::detail {
+
+std::string expected_names(const InputSpec& spec) {
+  std::string s;
+  for (const Layout& l : spec.layouts) {
+    if (!s.empty()) s += " or ";
+    for (std::size_t n = 0; n < l.in.size(); ++n) s += (n == 0 ? "" : ",") + l.in[n];
+  }
+  return s;
+}
+
+void append_csv_field(std::string& out, std::string_view text) {
+  const bool quote = text.find_first_of(",\"\r\n") != std::string_view::npos ||
+                     (!text.empty() && (text.front() == ' ' || text.back() == ' '));
+  if (!quote) {
+    out.append(text);
+    return;
+  }
+  out += '"';
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
+std::string csv_unquote(std::string_view raw) {
+  if (raw.size() < 2 || raw.front() != '"' || raw.back() != '"') return std::string(raw);
+  std::string s;
+  for (std::size_t n = 1; n + 1 < raw.size(); ++n) {
+    s += raw[n];
+    if (raw[n] == '"' && n + 2 < raw.size() && raw[n + 1] == '"') ++n;
+  }
+  return s;
+}
+
+void append_json_string(std::string& out, std::string_view text) {
+  bool plain = true;
+  for (char c : text) {
+    plain = plain && c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
+  }
+  if (plain) {
+    out += '"';
+    out.append(text);
+    out += '"';
+    return;
+  }
+  out += nlohmann::json(std::string(text)).dump(-1, ' ', false,
+                                                nlohmann::json::error_handler_t::replace);
+}
+
+bool is_json_number(std::string_view t) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i > from;
+  };
+  if (i < t.size() && t[i] == '-') ++i;
+  if (i < t.size() && t[i] == '0') {
+    ++i;
+  } else if (!digits()) {
+    return false;
+  }
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == t.size();
+}
+
+std::string json_to_text(std::string_view raw) {
+  if (raw.empty() || raw.front() != '"') return std::string(raw);
+  if (raw.find('\\') == std::string_view::npos) return std::string(raw.substr(1, raw.size() - 2));
+  return nlohmann::json::parse(raw).get<std::string>();
+}
+
+}  // namespace orient::io::detail

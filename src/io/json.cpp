@@ -1,0 +1,471 @@
+// JSON Lines (one record a line) and JSON (one top-level array of records, read and
+// written as a stream). A record is an array of numbers (positional) or an object.
+//
+// Records are scanned by hand: nlohmann-json's DOM per line measured about ten times, and
+// its SAX interface about four times, slower than the CSV path (bench/README.md). The
+// scanner validates what it reads; nlohmann-json unescapes keys and strings that hold
+// escapes and escapes the strings written.
+#include <nlohmann/json.hpp>
+
+#include "io/fields.hpp"
+#include "io/number.hpp"
+#include "io/text.hpp"
+
+namespace orient::io {
+
+namespace {
+
+constexpr int kMaxDepth = 256;  // deeper nesting is refused rather than risking the stack
+
+struct Member {
+  std::string key;
+  std::string_view raw;  // the value as written
+  std::size_t column = 0;
+  std::size_t first = 0, count = 0;  // numbers[first, first + count) when numeric
+  bool numeric = false;              // a number or an array of numbers
+  bool scalar = false;               // a single number
+};
+
+// One JSON value, held whole in memory (a line, or one element of a document).
+class Scanner {
+ public:
+  Scanner(std::string_view s, const std::string& source, std::size_t line, std::size_t column0)
+      : s_(s), source_(source), line_(line), column0_(column0) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError({source_, line_, column0_ + i_}, what);
+  }
+  [[noreturn]] void unexpected(const char* expected) const {
+    if (i_ >= s_.size()) fail(std::string("unexpected end of the record: expected ") + expected);
+    fail(std::string("expected ") + expected + ", found " + shown(s_.substr(i_, 12)));
+  }
+  void ws() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_;
+  }
+  int peek() const { return i_ < s_.size() ? static_cast<unsigned char>(s_[i_]) : -1; }
+  bool eat(char c) {
+    if (peek() != c) return false;
+    ++i_;
+    return true;
+  }
+  std::size_t column() const { return column0_ + i_; }
+  std::size_t at() const { return i_; }
+  std::string_view since(std::size_t from) const { return s_.substr(from, i_ - from); }
+  void end() {
+    ws();
+    if (i_ != s_.size()) unexpected("the end of the record");
+  }
+
+  std::string_view string() {
+    const std::size_t from = i_;
+    if (!eat('"')) unexpected("a string");
+    for (;;) {
+      if (i_ >= s_.size()) fail("unterminated string");
+      const unsigned char c = static_cast<unsigned char>(s_[i_++]);
+      if (c == '"') return since(from);
+      if (c < 0x20) fail("control character in a string");
+      if (c == '\\') {
+        if (i_ >= s_.size()) fail("unterminated string");
+        const char e = s_[i_++];
+        if (e == 'u') {
+          for (int n = 0; n < 4; ++n, ++i_) {
+            if (i_ >= s_.size() || !std::isxdigit(static_cast<unsigned char>(s_[i_]))) {
+              fail("bad \\u escape in a string");
+            }
+          }
+        } else if (std::string_view("\"\\/bfnrt").find(e) == std::string_view::npos) {
+          fail("bad escape in a string");
+        }
+      }
+    }
+  }
+
+  double number() {
+    const std::size_t from = i_;
+    while (i_ < s_.size() && std::string_view("+-.0123456789eE").find(s_[i_]) != std::string_view::npos) ++i_;
+    const std::string_view t = since(from);
+    const std::optional<double> v = detail::is_json_number(t) ? parse_number(t) : std::nullopt;
+    if (!v) {
+      i_ = from;
+      unexpected("a number");
+    }
+    return *v;
+  }
+
+  // An array of numbers, nested arrays flattened; false (position unchanged) if any
+  // element is not a number or an array of numbers.
+  bool numbers(std::vector<double>& out, std::vector<std::size_t>& columns, int depth = 0) {
+    const std::size_t from = i_, size = out.size();
+    if (depth > kMaxDepth) fail("nested too deeply");
+    if (!eat('[')) return false;
+    ws();
+    if (eat(']')) return true;
+    for (;;) {
+      ws();
+      const int c = peek();
+      if (c == '[') {
+        if (!numbers(out, columns, depth + 1)) break;
+      } else if (c == '-' || (c >= '0' && c <= '9')) {
+        columns.push_back(column());
+        out.push_back(number());
+      } else {
+        break;
+      }
+      ws();
+      if (eat(']')) return true;
+      if (!eat(',')) break;
+    }
+    i_ = from;
+    out.resize(size);
+    columns.resize(size);
+    return false;
+  }
+
+  void skip_value(int depth = 0) {
+    if (depth > kMaxDepth) fail("nested too deeply");
+    ws();
+    const int c = peek();
+    if (c == '"') {
+      string();
+    } else if (c == '{' || c == '[') {
+      const char close = c == '{' ? '}' : ']';
+      ++i_;
+      ws();
+      if (eat(close)) return;
+      for (;;) {
+        if (c == '{') {
+          ws();
+          string();
+          ws();
+          if (!eat(':')) unexpected("':'");
+        }
+        skip_value(depth + 1);
+        ws();
+        if (eat(close)) return;
+        if (!eat(',')) unexpected(c == '{' ? "',' or '}'" : "',' or ']'");
+      }
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      number();
+    } else {
+      for (const char* lit : {"true", "false", "null"}) {
+        if (s_.substr(i_).starts_with(lit)) {
+          i_ += std::char_traits<char>::length(lit);
+          return;
+        }
+      }
+      unexpected("a JSON value");
+    }
+  }
+
+ private:
+  std::string_view s_;
+  const std::string& source_;
+  std::size_t line_, column0_;
+  std::size_t i_ = 0;
+};
+
+std::string key_text(std::string_view raw) {
+  if (raw.find('\\') == std::string_view::npos) return std::string(raw.substr(1, raw.size() - 2));
+  return nlohmann::json::parse(raw).get<std::string>();
+}
+
+// Parses one record (an array of numbers or an object) into `rec`.
+class RecordParser {
+ public:
+  explicit RecordParser(const InputSpec& spec) : spec_(spec) {}
+
+  void parse(std::string_view text, const std::string& source, std::size_t line,
+             std::size_t column0, Record& rec) {
+    rec.clear();
+    rec.line = line;
+    Scanner sc(text, source, line, column0);
+    sc.ws();
+    if (sc.peek() == '[') {
+      if (!sc.numbers(rec.values, rec.columns)) sc.fail("expected an array of numbers");
+      sc.end();
+      return;
+    }
+    if (!sc.eat('{')) sc.unexpected("a record: an array of numbers or an object");
+    members_.clear();
+    numbers_.clear();
+    number_columns_.clear();
+    sc.ws();
+    if (!sc.eat('}')) {
+      for (;;) {
+        sc.ws();
+        Member m;
+        m.key = key_text(sc.string());
+        sc.ws();
+        if (!sc.eat(':')) sc.unexpected("':'");
+        sc.ws();
+        m.column = sc.column();
+        const std::size_t from = sc.at();
+        m.first = numbers_.size();
+        const int c = sc.peek();
+        if (c == '-' || (c >= '0' && c <= '9')) {
+          number_columns_.push_back(sc.column());
+          numbers_.push_back(sc.number());
+          m.numeric = m.scalar = true;
+        } else if (c == '[' && sc.numbers(numbers_, number_columns_)) {
+          m.numeric = true;
+        } else {
+          sc.skip_value();
+        }
+        m.count = numbers_.size() - m.first;
+        m.raw = sc.since(from);
+        members_.push_back(std::move(m));
+        sc.ws();
+        if (sc.eat('}')) break;
+        if (!sc.eat(',')) sc.unexpected("',' or '}'");
+      }
+    }
+    sc.end();
+    pick(rec, source, line, column0);
+  }
+
+ private:
+  const Member* find(const std::string& key, bool scalar) const {
+    for (const Member& m : members_) {
+      if (m.key == key) return (scalar ? m.scalar : m.numeric) ? &m : nullptr;
+    }
+    return nullptr;
+  }
+
+  void pick(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
+    for (const Layout& l : spec_.layouts) {
+      bool all = !l.in.empty();
+      for (const std::string& name : l.in) all = all && find(name, !l.nested) != nullptr;
+      if (!all) continue;
+      rec.layout = &l;
+      std::size_t first_used = members_.size();
+      for (const std::string& name : l.in) {
+        const Member* m = find(name, !l.nested);
+        first_used = std::min(first_used, static_cast<std::size_t>(m - members_.data()));
+        for (std::size_t n = m->first; n < m->first + m->count; ++n) {
+          rec.values.push_back(numbers_[n]);
+          rec.columns.push_back(number_columns_[n]);
+        }
+      }
+      for (std::size_t n = 0; n < members_.size(); ++n) {
+        const Member& m = members_[n];
+        if (n == first_used) rec.values_at = rec.passthrough.size();
+        if (std::find(l.in.begin(), l.in.end(), m.key) != l.in.end()) continue;
+        rec.passthrough.push_back({m.key, std::string(m.raw), Field::Kind::json});
+      }
+      return;
+    }
+    throw InputError({source, line, column0},
+                     "the object names no rotation fields: expected " +
+                         detail::expected_names(spec_) + " (or --columns)");
+  }
+
+  const InputSpec& spec_;
+  std::vector<Member> members_;
+  std::vector<double> numbers_;
+  std::vector<std::size_t> number_columns_;
+};
+
+class JsonlReader : public Reader {
+ public:
+  JsonlReader(LineInput& in, const InputSpec& spec) : in_(in), parser_(spec) {}
+
+  bool next(Record& rec) override {
+    std::string_view line;
+    while (in_.next(line)) {
+      if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+      parser_.parse(line, in_.name(), in_.line_number(), 1, rec);
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  LineInput& in_;
+  RecordParser parser_;
+};
+
+// A document holding one array of records, read element by element in constant memory.
+class JsonDocumentReader : public Reader {
+ public:
+  JsonDocumentReader(LineInput& in, const InputSpec& spec) : in_(in), parser_(spec) {}
+
+  bool next(Record& rec) override {
+    if (state_ == State::done) return false;
+    if (state_ == State::start) {
+      skip_ws();
+      if (get() != '[') fatal("expected '[' to open the array of records");
+      state_ = State::first;
+    }
+    skip_ws();
+    if (state_ == State::first && peek() == ']') return close();
+    if (state_ == State::between) {
+      const int c = get();
+      if (c == ']') return close();
+      if (c != ',') fatal("expected ',' or ']' between records");
+      skip_ws();
+    }
+    state_ = State::between;
+    const std::size_t line = line_, column = column_;
+    capture();
+    parser_.parse(element_, in_.name(), line, column, rec);
+    return true;
+  }
+
+ private:
+  enum class State { start, first, between, done };
+
+  int peek() { return in_.peek(); }
+  int get() {
+    const int c = in_.get();
+    if (c == '\n') {
+      ++line_;
+      column_ = 1;
+    } else if (c >= 0) {
+      ++column_;
+    }
+    return c;
+  }
+  void skip_ws() {
+    while (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r') get();
+  }
+  [[noreturn]] void fatal(const std::string& what) {
+    state_ = State::done;
+    throw InputError({in_.name(), line_, column_}, what);
+  }
+  bool close() {
+    skip_ws();
+    if (peek() >= 0) fatal("unexpected text after the array of records");
+    state_ = State::done;
+    return false;
+  }
+  // Copies one element (an array or object) into element_, strings respected.
+  void capture() {
+    element_.clear();
+    const int open = peek();
+    if (open != '{' && open != '[') fatal("expected a record: an array of numbers or an object");
+    int depth = 0;
+    bool in_string = false;
+    for (;;) {
+      const int c = get();
+      if (c < 0) fatal("unexpected end of the document inside a record");
+      element_ += static_cast<char>(c);
+      if (element_.size() > kMaxLine) fatal("record longer than " + std::to_string(kMaxLine) + " bytes");
+      if (in_string) {
+        if (c == '\\') {
+          const int e = get();
+          if (e < 0) fatal("unexpected end of the document inside a string");
+          element_ += static_cast<char>(e);
+        } else if (c == '"') {
+          in_string = false;
+        }
+      } else if (c == '"') {
+        in_string = true;
+      } else if (c == '{' || c == '[') {
+        ++depth;
+      } else if ((c == '}' || c == ']') && --depth == 0) {
+        return;
+      }
+    }
+  }
+
+  LineInput& in_;
+  RecordParser parser_;
+  State state_ = State::start;
+  std::size_t line_ = 1, column_ = 1;
+  std::string element_;
+};
+
+class JsonWriter : public Writer {
+ public:
+  JsonWriter(Output& out, int precision, bool document)
+      : out_(out), precision_(precision), document_(document) {}
+
+  void write(const Record& in, std::span<const double> values) override {
+    std::string& b = out_.buffer();
+    if (document_) b += count_++ == 0 ? "[\n" : ",\n";
+    if (in.layout == nullptr) {
+      array(values, 0);
+    } else {
+      object(in, values);
+    }
+    if (!document_) b += '\n';
+    out_.end_record();
+  }
+
+  void finish() override {
+    if (!document_) return;
+    out_.buffer() += count_ == 0 ? "[]\n" : "\n]\n";
+  }
+
+ private:
+  void array(std::span<const double> values, std::size_t group) {
+    std::string& b = out_.buffer();
+    b += '[';
+    for (std::size_t n = 0; n < values.size(); ++n) {
+      if (n != 0) b += ',';
+      if (group != 0 && n % group == 0) b += '[';
+      append_number(b, values[n], precision_);
+      if (group != 0 && n % group == group - 1) b += ']';
+    }
+    b += ']';
+  }
+
+  void object(const Record& in, std::span<const double> values) {
+    std::string& b = out_.buffer();
+    const Layout& l = *in.layout;
+    b += '{';
+    bool first = true;
+    auto key = [&](std::string_view k) {
+      if (!first) b += ',';
+      first = false;
+      detail::append_json_string(b, k);
+      b += ':';
+    };
+    for (std::size_t i = 0; i <= in.passthrough.size(); ++i) {
+      if (i == in.values_at) {
+        if (l.nested) {
+          key(l.nested_out);
+          array(values, l.group);
+        } else {
+          for (std::size_t n = 0; n < values.size() && n < l.out.size(); ++n) {
+            key(l.out[n]);
+            append_number(b, values[n], precision_);
+          }
+        }
+      }
+      if (i == in.passthrough.size()) break;
+      const Field& f = in.passthrough[i];
+      key(f.name);
+      if (f.kind == Field::Kind::json) {
+        b.append(f.text);
+      } else {
+        const std::string text = detail::csv_unquote(f.text);
+        if (detail::is_json_number(text)) {
+          b.append(text);
+        } else {
+          detail::append_json_string(b, text);
+        }
+      }
+    }
+    b += '}';
+  }
+
+  Output& out_;
+  int precision_;
+  bool document_;
+  std::size_t count_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Reader> make_jsonl_reader(LineInput& in, const InputSpec& spec) {
+  return std::make_unique<JsonlReader>(in, spec);
+}
+std::unique_ptr<Reader> make_json_reader(LineInput& in, const InputSpec& spec) {
+  return std::make_unique<JsonDocumentReader>(in, spec);
+}
+std::unique_ptr<Writer> make_json_writer(Output& out, int precision, bool document) {
+  return std::make_unique<JsonWriter>(out, precision, document);
+}
+
+}  // namespace orient::io

@@ -1,0 +1,33 @@
+// Bytes out: a buffer written to a file descriptor in large pieces, or after every record
+// when the output is a terminal or --unbuffered.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace orient::io {
+
+class Output {
+ public:
+  Output(int fd, bool per_record) : fd_(fd), per_record_(per_record) {}
+  ~Output();
+  Output(const Output&) = delete;
+  Output& operator=(const Output&) = delete;
+
+  std::string& buffer() { return buf_; }
+  /// A record is complete: write it now if flushing per record, or when the buffer is full.
+  void end_record() {
+    if (per_record_ || buf_.size() >= kFlushAt) flush();
+  }
+  /// Writes everything buffered. Throws BrokenPipe when the reader has gone, IoError
+  /// otherwise.
+  void flush();
+
+ private:
+  static constexpr std::size_t kFlushAt = 1 << 16;
+  int fd_;
+  bool per_record_;
+  std::string buf_;
+};
+
+}  // namespace orient::io

@@ -1,0 +1,133 @@
+#include "io/source.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "io/errors.hpp"
+
+namespace orient::io {
+
+namespace {
+constexpr std::size_t kChunk = 1 << 16;
+bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
+}  // namespace
+
+std::size_t FdSource::read(char* buf, std::size_t n) {
+  for (;;) {
+    const ssize_t got = ::read(fd_, buf, n);
+    if (got >= 0) return static_cast<std::size_t>(got);
+    if (errno == EINTR) continue;
+    throw IoError("cannot read " + name_ + ": " + std::strerror(errno));
+  }
+}
+
+LineInput::LineInput(ByteSource& src, std::string name)
+    : src_(src), name_(std::move(name)), buf_(kChunk) {}
+
+bool LineInput::fill() {
+  if (eof_) return false;
+  if (begin_ > 0) {  // keep the unread bytes at the front
+    std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+  }
+  if (buf_.size() - end_ < kChunk / 2) buf_.resize(end_ + kChunk);
+  const std::size_t got = src_.read(buf_.data() + end_, buf_.size() - end_);
+  if (got == 0) {
+    eof_ = true;
+    return false;
+  }
+  end_ += got;
+  return true;
+}
+
+bool LineInput::next(std::string_view& line) {
+  std::size_t scanned = begin_;
+  for (;;) {
+    const void* nl = std::memchr(buf_.data() + scanned, '\n', end_ - scanned);
+    if (nl != nullptr) {
+      const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
+      std::size_t len = at - begin_;
+      if (len > 0 && buf_[begin_ + len - 1] == '\r') --len;
+      line = std::string_view(buf_.data() + begin_, len);
+      begin_ = at + 1;
+      line_ = next_line_++;
+      return true;
+    }
+    if (end_ - begin_ > kMaxLine) {
+      // Too long: drop it up to its newline, then report it.
+      line_ = next_line_++;
+      for (;;) {
+        begin_ = end_ = 0;
+        if (!fill()) break;
+        const void* skip = std::memchr(buf_.data(), '\n', end_);
+        if (skip != nullptr) {
+          begin_ = static_cast<std::size_t>(static_cast<const char*>(skip) - buf_.data()) + 1;
+          break;
+        }
+      }
+      buf_.resize(kChunk);
+      buf_.shrink_to_fit();
+      throw InputError({name_, line_, 0},
+                       "line longer than " + std::to_string(kMaxLine) + " bytes: skipped");
+    }
+    const std::size_t kept = end_ - begin_;
+    if (!fill()) {
+      if (kept == 0) return false;
+      std::size_t len = end_ - begin_;  // a last line without a newline
+      if (len > 0 && buf_[begin_ + len - 1] == '\r') --len;
+      line = std::string_view(buf_.data() + begin_, len);
+      begin_ = end_;
+      line_ = next_line_++;
+      return true;
+    }
+    scanned = begin_ + kept;  // fill() moved the unread bytes to the front
+  }
+}
+
+int LineInput::peek_significant(int k) {
+  std::size_t at = begin_;
+  int seen = -1;
+  for (;;) {
+    while (at < end_) {
+      if (!is_blank(buf_[at]) && ++seen == k) return static_cast<unsigned char>(buf_[at]);
+      ++at;
+    }
+    const std::size_t offset = at - begin_;
+    if (offset > kMaxLine || !fill()) return -1;
+    at = begin_ + offset;
+  }
+}
+
+bool LineInput::first_line_contains(char c) {
+  std::size_t at = begin_;
+  bool content = false;
+  for (;;) {
+    while (at < end_) {
+      const char ch = buf_[at++];
+      if (ch == '\n' && content) return false;
+      if (!is_blank(ch)) content = true;
+      if (ch == c) return true;
+    }
+    const std::size_t offset = at - begin_;
+    if (offset > kMaxLine || !fill()) return false;
+    at = begin_ + offset;
+  }
+}
+
+int LineInput::peek() {
+  if (begin_ == end_ && !fill()) return -1;
+  return static_cast<unsigned char>(buf_[begin_]);
+}
+
+int LineInput::get() {
+  const int c = peek();
+  if (c >= 0) ++begin_;
+  return c;
+}
+
+}  // namespace orient::io

@@ -1,0 +1,71 @@
+// Bytes in: a source of bytes, and a buffered reader of lines over it that never holds
+// more than one line (bounded by kMaxLine) however the bytes arrive.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace orient::io {
+
+/// Where bytes come from: a file descriptor in the program, pieces of any size in tests.
+class ByteSource {
+ public:
+  virtual ~ByteSource() = default;
+  /// Reads up to `n` bytes into `buf`; 0 at the end. Throws IoError on a read error.
+  virtual std::size_t read(char* buf, std::size_t n) = 0;
+};
+
+/// A POSIX file descriptor (not closed here).
+class FdSource : public ByteSource {
+ public:
+  FdSource(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
+  std::size_t read(char* buf, std::size_t n) override;
+
+ private:
+  int fd_;
+  std::string name_;
+};
+
+/// A longest record line: beyond it the line is skipped and reported, so a huge line or
+/// binary garbage without newlines costs bounded memory.
+inline constexpr std::size_t kMaxLine = 1 << 20;
+
+/// Lines of a byte source, "\n" or "\r\n" terminated (the last may lack it).
+class LineInput {
+ public:
+  LineInput(ByteSource& src, std::string name);
+
+  /// The next line without its terminator, valid until the next call; false at the end.
+  /// Throws InputError for a line longer than kMaxLine (and skips it, so that the caller
+  /// may go on with the next line).
+  bool next(std::string_view& line);
+
+  /// The k-th (0-based) byte that is not whitespace, looking ahead without consuming
+  /// anything; -1 when the input ends first. Used to detect the format.
+  int peek_significant(int k);
+
+  /// Whether the first line that is not blank holds `c`, without consuming anything.
+  bool first_line_contains(char c);
+
+  /// Consumes and returns the next byte, or -1 at the end (for the JSON document reader).
+  int get();
+  int peek();
+
+  std::size_t line_number() const { return line_; }  // of the line last returned
+  const std::string& name() const { return name_; }
+
+ private:
+  bool fill();  // reads more bytes; false at the end
+
+  ByteSource& src_;
+  std::string name_;
+  std::vector<char> buf_;
+  std::size_t begin_ = 0, end_ = 0;
+  bool eof_ = false;
+  std::size_t line_ = 0;
+  std::size_t next_line_ = 1;
+};
+
+}  // namespace orient::io
