@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # build/<preset>/orie
 option(ORIENT_WERROR "Treat compiler warnings as errors" OFF)
 option(ORIENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ORIENT_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(ORIENT_BUILD_BENCH "Build the benchmark programs in bench/" OFF)
 
 # Every target links this one INTERFACE target: one place for warnings and sanitizers.
 add_library(orient_warnings INTERFACE)
@@ -29,6 +30,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_subdirectory(src)
+
+if(ORIENT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(ORIENT_BUILD_TESTS)
   enable_testing()

@@ -61,11 +61,12 @@ void report(const Notes& notes, const io::Position& where, bool strict, Diagnost
 }
 
 // Maps one record, turning core errors into input errors at the offending value's column.
-void map_record(const Mapping& mapping, const io::Record& rec, io::Position where,
+// (The position is built only when there is something to say: this is the hot path.)
+void map_record(const Mapping& mapping, const io::Record& rec, const std::string& source,
                 std::vector<double>& out, bool strict, Diagnostics& diag) {
   if (!mapping.accepts(rec.values.size())) {
-    throw io::InputError(where, "expected " + mapping.expects + ", found " +
-                                    std::to_string(rec.values.size()) + " values");
+    throw io::InputError({source, rec.line, 0}, "expected " + mapping.expects + ", found " +
+                                                    std::to_string(rec.values.size()) + " values");
   }
   Notes notes;
   out.clear();
@@ -73,12 +74,15 @@ void map_record(const Mapping& mapping, const io::Record& rec, io::Position wher
     mapping.map(rec.values, out, notes);
   } catch (const InvalidValue& e) {
     const int at = e.value_index();
+    io::Position where{source, rec.line, 0};
     if (at >= 0 && static_cast<std::size_t>(at) < rec.columns.size()) {
       where.column = rec.columns[static_cast<std::size_t>(at)];
     }
     throw io::InputError(where, e.what());
   }
-  report(notes, where, strict, diag);
+  if (notes.renormalised() || notes.projected() || notes.gimbal_lock) {
+    report(notes, {source, rec.line, 0}, strict, diag);
+  }
 }
 
 bool looks_like_option(const std::string& arg) {
@@ -122,7 +126,7 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
                      std::to_string(rec.values.size()) + " values");
   }
   std::vector<double> out;
-  map_record(mapping, rec, {"command line", 0, 0}, out, opts.strict, diag);
+  map_record(mapping, rec, "command line", out, opts.strict, diag);
   const std::unique_ptr<io::Writer> writer =
       io::make_writer(opts.output_format.empty() ? io::Format::text
                                                  : *io::parse_format(opts.output_format),
@@ -202,7 +206,7 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   for (;;) {
     try {
       if (!reader->next(rec)) break;
-      map_record(mapping, rec, {source, rec.line, 0}, out, opts.strict, diag);
+      map_record(mapping, rec, source, out, opts.strict, diag);
       writer->write(rec, out);
     } catch (const io::InputError& e) {
       if (!opts.keep_going) {

@@ -21,6 +21,12 @@ inline constexpr double kMinQuatNorm = 1e-12;
 /// matrix is 0.03 off), tight enough to refuse a scaled or sheared matrix.
 inline constexpr double kOrthogonalityLimit = 0.1;
 
+/// Within one ulp of 1 (DBL_EPSILON), |q|^2 cannot tell a unit quaternion from its
+/// rounding: (sqrt 1/2, sqrt 1/2, 0, 0) correctly rounded has |q|^2 = 1 + 2.2e-16, and
+/// renormalising it would only move its components by rounding noise. Beyond it (the
+/// product (0.5000000000000001, ...) of R(90, 90, 0) has 1 + 4.4e-16) it is corrected.
+inline constexpr double kUnitSquaredNoise = 2.220446049250313e-16;
+
 /// Below this |M^T M - I| a matrix is orthogonal to double precision and is not projected.
 inline constexpr double kOrthogonalEpsilon = 1e-13;
 

@@ -1,6 +1,8 @@
 #include "core/euler.hpp"
 
+#include <array>
 #include <cctype>
+#include <utility>
 #include <cmath>
 
 #include "core/constants.hpp"
@@ -108,19 +110,54 @@ const std::array<EulerOrder, 24>& all_euler_orders() {
   return orders;
 }
 
+namespace {
+
+// q <- r q for r = (cos a/2, sin a/2 e_K): the lecture's product for r's one non-zero
+// component, (c w - s v_K, c v + s w e_K + s e_K x v).
+template <std::size_t K>
+void apply_axis(double& w, double (&v)[3], SinCos h) {
+  constexpr std::size_t N = (K + 1) % 3, P = (K + 2) % 3;
+  const double w0 = w, vk = v[K], vn = v[N], vp = v[P];
+  w = h.cos * w0 - h.sin * vk;
+  v[K] = h.cos * vk + h.sin * w0;
+  v[N] = h.cos * vn - h.sin * vp;
+  v[P] = h.cos * vp + h.sin * vn;
+}
+
+// The extrinsic sequence A, B, C: R = R_C R_B R_A. One template for every sequence,
+// instantiated per axis triple so that the axes are known to the compiler (with runtime
+// indices the quaternion lives in memory, and this is the hot path of euler2quat).
+template <std::size_t A, std::size_t B, std::size_t C>
+Quat extrinsic_product(SinCos a, SinCos b, SinCos c) {
+  double w = 1, v[3] = {0, 0, 0};
+  apply_axis<A>(w, v, a);
+  apply_axis<B>(w, v, b);
+  apply_axis<C>(w, v, c);
+  // The factors are rounded: (sqrt 1/2)^2 rounds to 0.5000000000000001. Normalising takes
+  // such drift out (R(90, 90, 0) is exactly (0.5, 0.5, 0.5, -0.5)).
+  return renormalize(Quat(w, v[0], v[1], v[2]));
+}
+
+using ProductFn = Quat (*)(SinCos, SinCos, SinCos);
+template <std::size_t... I>
+constexpr std::array<ProductFn, sizeof...(I)> product_table(std::index_sequence<I...>) {
+  return {&extrinsic_product<I / 9, (I / 3) % 3, I % 3>...};
+}
+constexpr auto kProducts = product_table(std::make_index_sequence<27>());
+
+}  // namespace
+
 Quat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit) {
   // Intrinsic (a, b, c) about i, j, k is extrinsic (c, b, a) about k, j, i: one product
   // order for both, so the two spellings give the same bits.
-  const bool in = order.intrinsic;
-  Quat q(1, 0, 0, 0);
-  for (int n = 0; n < 3; ++n) {
-    const int at = in ? 2 - n : n;
-    const Quat r = axis_rotation(order.axes[static_cast<std::size_t>(at)], angles[at], unit);
-    q = product(r, q);  // each rotation about a fixed axis applies after the previous ones
+  const std::array<int, 3>& ax = order.axes;
+  const SinCos h0 = sincos(angles[0] / 2, unit);
+  const SinCos h1 = sincos(angles[1] / 2, unit);
+  const SinCos h2 = sincos(angles[2] / 2, unit);
+  if (order.intrinsic) {
+    return kProducts[static_cast<std::size_t>(ax[2] * 9 + ax[1] * 3 + ax[0])](h2, h1, h0);
   }
-  // The factors are rounded: (sqrt 1/2)^2 rounds to 0.5000000000000001. Normalising takes
-  // such drift out (R(90, 90, 0) is exactly (0.5, 0.5, 0.5, -0.5)).
-  return normalize(q);
+  return kProducts[static_cast<std::size_t>(ax[0] * 9 + ax[1] * 3 + ax[2])](h0, h1, h2);
 }
 
 EulerAngles quat_to_euler(const EulerOrder& order, const Quat& q) {

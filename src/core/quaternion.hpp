@@ -20,6 +20,13 @@ Quat inverse(const Quat& q);
 /// q / |q|. Precondition: |q| >= kMinQuatNorm, otherwise throws InvalidValue.
 Quat normalize(const Quat& q);
 
+/// q / |q| for q within rounding of unit length (a product of unit quaternions), by one
+/// Newton step for 1/|q|: q (3 - |q|^2) / 2, whose error is O((|q|^2 - 1)^2). No square
+/// root and no division: this is on the hot path of every conversion. A q whose |q|^2 is
+/// within kUnitSquaredNoise of 1 is returned unchanged.
+/// Precondition: | |q|^2 - 1 | < 1e-8; use normalize() otherwise.
+Quat renormalize(const Quat& q);
+
 /// The representative of {q, -q} with w > 0, or with w = 0 and the first non-zero
 /// vector component positive.
 Quat canonical(const Quat& q);

@@ -76,13 +76,6 @@ Quat matrix_to_unit_quat(const Mat3& raw, Notes& notes) {
 
 }  // namespace
 
-bool Notes::renormalised() const {
-  return std::abs(quat_norm - 1) > kRoundingTolerance;
-}
-bool Notes::projected() const {
-  return orthogonality_error > kRoundingTolerance;
-}
-
 std::optional<Rep> parse_rep(std::string_view name) {
   for (std::size_t n = 0; n < kRepNames.size(); ++n) {
     if (kRepNames[n] == name) return static_cast<Rep>(n);
@@ -131,7 +124,10 @@ std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_
       for (int a = 1; a <= n; ++a) {
         for (int b = 1; b <= n; ++b) {
           const int row = conv.column_major ? b : a, col = conv.column_major ? a : b;
-          names.push_back("m" + std::to_string(row) + std::to_string(col));
+          // (Built by append: GCC 12 at -O3 warns falsely, -Wrestrict, on "m" + string.)
+          std::string name = "m";
+          name.append(std::to_string(row)).append(std::to_string(col));
+          names.push_back(std::move(name));
         }
       }
       return names;

@@ -2,12 +2,14 @@
 // conventions of the command line. `convert` and every <a>2<b> command are decode + encode.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/euler.hpp"
 #include "core/types.hpp"
 
@@ -37,8 +39,8 @@ struct Notes {
   bool gimbal_lock = false;         // written Euler angles had their third angle set to 0
 
   /// Normalised / projected by more than rounding (kRoundingTolerance) would explain.
-  bool renormalised() const;
-  bool projected() const;
+  bool renormalised() const { return std::abs(quat_norm - 1) > kRoundingTolerance; }
+  bool projected() const { return orthogonality_error > kRoundingTolerance; }
 };
 
 /// The numbers of values a representation takes: {3}, {4}, or {9, 16} for matrices.

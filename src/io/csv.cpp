@@ -2,6 +2,8 @@
 // line breaks, CRLF or LF line ends, blank lines skipped. A first row with a field that is
 // not a number is a header naming the fields.
 #include <algorithm>
+#include <charconv>
+#include <cstring>
 
 #include "io/fields.hpp"
 #include "io/number.hpp"
@@ -23,9 +25,20 @@ std::string_view trim(std::string_view s) {
 }
 
 // Splits one complete record (quotes balanced) into raw fields.
-void split(std::string_view text, std::vector<RawField>& out) {
+void split(std::string_view text, bool has_quotes, std::vector<RawField>& out) {
   out.clear();
   std::size_t at = 0;
+  if (!has_quotes) {  // the common case: one pass, no quote state
+    std::size_t start = 0;
+    for (; at < text.size(); ++at) {
+      if (text[at] == ',') {
+        out.push_back({text.substr(start, at - start), start + 1});
+        start = at + 1;
+      }
+    }
+    out.push_back({text.substr(start), start + 1});
+    return;
+  }
   for (;;) {
     const std::size_t start = at;
     bool quoted = false;
@@ -46,46 +59,100 @@ class CsvReader : public Reader {
   bool next(Record& rec) override {
     if (fatal_) return false;
     std::string_view text;
-    if (!read_record(text)) return false;
-    split(text, fields_);
+    if (!read_line(text)) return false;
     if (!started_) {
       started_ = true;
+      complete(text);
+      split(text, has_quotes_, fields_);
       if (is_header()) {
         read_header(rec.line = in_.line_number());
-        if (!read_record(text)) return false;
-        split(text, fields_);
+        if (!read_line(text)) return false;
       }
     }
     rec.clear();
     rec.line = line_;
+    if (fast(text, rec)) return true;
+    rec.clear();
+    complete(text);
+    split(text, has_quotes_, fields_);
     if (layout_ == nullptr) return positional(rec);
     return named(rec);
   }
 
  private:
-  // The next non-blank record; a quoted field may continue on the following lines.
-  bool read_record(std::string_view& text) {
-    std::string_view line;
-    do {
-      if (!in_.next(line)) return false;
-    } while (trim(line).empty());
-    line_ = in_.line_number();
-    if (std::count(line.begin(), line.end(), '"') % 2 == 0) {
-      text = line;
-      return true;
+  // The common record: every field a plain number (no quotes, no '+'), read straight
+  // through with from_chars. Anything else returns false for the general path, which
+  // also makes the error messages.
+  bool fast(std::string_view text, Record& rec) {
+    const char* const begin = text.data();
+    const char* const end = begin + text.size();
+    const bool named = layout_ != nullptr;
+    std::vector<double>& values = named ? numbers_ : rec.values;
+    std::vector<std::size_t>& columns = named ? starts_ : rec.columns;
+    values.clear();
+    columns.clear();
+    ends_.clear();
+    for (const char* p = begin;;) {
+      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+      double v = 0;
+      const auto [q, ec] = std::from_chars(p, end, v);
+      if (ec != std::errc()) return false;
+      values.push_back(v);
+      columns.push_back(static_cast<std::size_t>(p - begin) + 1);
+      p = q;
+      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+      if (named) ends_.push_back(static_cast<std::size_t>(p - begin));
+      if (p == end) break;
+      if (*p != ',') return false;
+      ++p;
     }
+    if (!named) return true;
+    if (numbers_.size() != header_.size()) return false;
+    rec.layout = layout_;
+    for (std::size_t f : field_of_slot_) {
+      rec.values.push_back(numbers_[f]);
+      rec.columns.push_back(starts_[f]);
+    }
+    bool placed = false;
+    for (std::size_t f = 0; f < numbers_.size(); ++f) {
+      if (slot_of_field_[f] >= 0) {
+        if (!placed) rec.values_at = rec.passthrough.size();
+        placed = true;
+        continue;
+      }
+      const std::size_t from = starts_[f] - 1;
+      rec.passthrough.push_back(
+          {header_[f], std::string(text.substr(from, ends_[f] - from)), Field::Kind::csv});
+    }
+    return true;
+  }
+
+  // The next line that is not blank.
+  bool read_line(std::string_view& text) {
+    do {
+      if (!in_.next(text)) return false;
+    } while (trim(text).empty());
+    line_ = in_.line_number();
+    return true;
+  }
+
+  // Makes `text` a whole record: a quoted field may continue on the following lines.
+  void complete(std::string_view& text) {
+    const std::string_view line = text;
+    has_quotes_ = std::memchr(line.data(), '"', line.size()) != nullptr;
+    if (!has_quotes_ || std::count(line.begin(), line.end(), '"') % 2 == 0) return;
+    std::string_view more;
     joined_.assign(line);
     while (std::count(joined_.begin(), joined_.end(), '"') % 2 != 0) {
-      if (!in_.next(line)) throw InputError({in_.name(), line_, 0}, "unterminated quoted field");
+      if (!in_.next(more)) throw InputError({in_.name(), line_, 0}, "unterminated quoted field");
       joined_ += '\n';
-      joined_.append(line);
+      joined_.append(more);
       if (joined_.size() > kMaxLine) {
         throw InputError({in_.name(), line_, 0}, "quoted field longer than " +
                                                      std::to_string(kMaxLine) + " bytes");
       }
     }
     text = joined_;
-    return true;
   }
 
   std::string value_text(const RawField& f) const {
@@ -128,9 +195,10 @@ class CsvReader : public Reader {
   }
 
   double number(const RawField& f) const {
-    const std::string t = value_text(f);
-    const std::optional<double> v = parse_number(t);
-    if (!v) throw InputError({in_.name(), line_, f.column}, "not a number: " + shown(t));
+    const std::string_view t = trim(f.raw);
+    const std::optional<double> v =
+        t.starts_with('"') ? parse_number(value_text(f)) : parse_number(t);
+    if (!v) throw InputError({in_.name(), line_, f.column}, "not a number: " + shown(value_text(f)));
     return *v;
   }
 
@@ -170,9 +238,12 @@ class CsvReader : public Reader {
   const InputSpec& spec_;
   bool started_ = false;
   bool fatal_ = false;
+  bool has_quotes_ = false;  // of the record last read
   std::size_t line_ = 0;
   std::string joined_;
   std::vector<RawField> fields_;
+  std::vector<double> numbers_;     // fast path, named records: every field's number
+  std::vector<std::size_t> starts_, ends_;  // ... and where each field starts and ends
   std::vector<std::string> header_;
   const Layout* layout_ = nullptr;
   std::vector<int> slot_of_field_;          // -1: pass-through
@@ -185,6 +256,19 @@ class CsvWriter : public Writer {
 
   void write(const Record& in, std::span<const double> values) override {
     std::string& b = out_.buffer();
+    if (in.layout == nullptr && in.passthrough.empty() && values.size() <= 16) {
+      char line[16 * (kMaxNumber + 1)];  // the common record, built here, appended once
+      char* p = line;
+      for (std::size_t n = 0; n < values.size(); ++n) {
+        if (n != 0) *p++ = ',';
+        p = write_number(p, values[n], precision_);
+      }
+      *p++ = '\n';
+      b.append(line, p);
+      header_done_ = true;
+      out_.end_record();
+      return;
+    }
     if (!header_done_) {  // a header exactly when the input named its fields
       header_done_ = true;
       if (in.layout != nullptr) {
@@ -201,7 +285,11 @@ class CsvWriter : public Writer {
             detail::append_csv_field(b, detail::json_to_text(f.text));
           }
         },
-        [&](std::size_t n) { append_number(b, values[n], precision_); }, values.size());
+        [&](std::size_t n) {
+          char buf[kMaxNumber];
+          b.append(buf, write_number(buf, values[n], precision_));
+        },
+        values.size());
     out_.end_record();
   }
 

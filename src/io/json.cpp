@@ -240,6 +240,7 @@ class RecordParser {
       std::size_t first_used = members_.size();
       for (const std::string& name : l.in) {
         const Member* m = find(name, !l.nested);
+        if (m == nullptr) continue;  // (found above)
         first_used = std::min(first_used, static_cast<std::size_t>(m - members_.data()));
         for (std::size_t n = m->first; n < m->first + m->count; ++n) {
           rec.values.push_back(numbers_[n]);

@@ -1,6 +1,7 @@
 #include "io/number.hpp"
 
 #include <charconv>
+#include <cstring>
 #include <limits>
 #include <system_error>
 
@@ -9,15 +10,18 @@ namespace orient::io {
 std::optional<double> parse_number(std::string_view text) {
   bool negative = false;
   constexpr std::string_view kUnicodeMinus = "\xE2\x88\x92";
-  if (text.starts_with(kUnicodeMinus)) {
+  if (text.empty()) return std::nullopt;
+  if (text[0] == '+') {
+    text.remove_prefix(1);  // from_chars takes '-' but not '+'
+  } else if (text.starts_with(kUnicodeMinus)) {
     negative = true;
     text.remove_prefix(kUnicodeMinus.size());
-  } else if (!text.empty() && (text[0] == '+' || text[0] == '-')) {
-    negative = text[0] == '-';
-    text.remove_prefix(1);
   }
-  // from_chars takes no sign of its own here: "--1" and "+-1" stay invalid.
-  if (text.empty() || text[0] == '-' || text[0] == '+') return std::nullopt;
+  // One sign at most: "+-1" and "--1" stay invalid (from_chars takes a single '-').
+  if (text.empty() || text[0] == '+' || (text[0] == '-' && (negative || text.size() < 2 ||
+                                                            text[1] == '-' || text[1] == '+'))) {
+    return std::nullopt;
+  }
   double v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size()) {
@@ -32,22 +36,25 @@ std::optional<double> parse_number(std::string_view text) {
   return negative ? -v : v;
 }
 
-void append_number(std::string& out, double v, int precision) {
+char* write_number(char* p, double v, int precision) {
   if (v == 0) v = 0;  // -0 -> 0
-  char buf[64];
-  std::to_chars_result r = precision < 0
-                               ? std::to_chars(buf, buf + sizeof buf, v)
-                               : std::to_chars(buf, buf + sizeof buf, v,
-                                               std::chars_format::fixed, precision);
-  if (r.ec != std::errc()) {  // only a huge fixed-point value; fall back to shortest
-    r = std::to_chars(buf, buf + sizeof buf, v);
-  }
-  std::string_view text(buf, static_cast<std::size_t>(r.ptr - buf));
-  // A tiny negative rounded to "-0.000" is written "0.000".
+  char* const end = p + kMaxNumber;
+  if (precision < 0) return std::to_chars(p, end, v).ptr;
+  std::to_chars_result r = std::to_chars(p, end, v, std::chars_format::fixed, precision);
+  if (r.ec != std::errc()) return std::to_chars(p, end, v).ptr;  // a huge value: shortest
+  // A tiny negative rounded to "-0.000" is written "0.000" (shortest text never rounds a
+  // non-zero value to zero, and zero itself was made +0 above).
+  const std::string_view text(p, static_cast<std::size_t>(r.ptr - p));
   if (text.starts_with('-') && text.find_first_of("123456789") == std::string_view::npos) {
-    text.remove_prefix(1);
+    std::memmove(p, p + 1, text.size() - 1);
+    --r.ptr;
   }
-  out.append(text);
+  return r.ptr;
+}
+
+void append_number(std::string& out, double v, int precision) {
+  char buf[kMaxNumber];
+  out.append(buf, write_number(buf, v, precision));
 }
 
 }  // namespace orient::io

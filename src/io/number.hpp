@@ -16,4 +16,8 @@ std::optional<double> parse_number(std::string_view text);
 /// `precision` digits after the point when precision >= 0. Never writes "-0".
 void append_number(std::string& out, double v, int precision = -1);
 
+/// The same written at `p`, which has room for kMaxNumber bytes; returns the end.
+inline constexpr std::size_t kMaxNumber = 64;
+char* write_number(char* p, double v, int precision = -1);
+
 }  // namespace orient::io

@@ -48,10 +48,17 @@ class TextWriter : public Writer {
 
   void write(const Record&, std::span<const double> values) override {
     std::string& b = out_.buffer();
+    char line[16 * (kMaxNumber + 1)];  // the line is built here and appended once
+    char* p = line;
     for (std::size_t n = 0; n < values.size(); ++n) {
-      if (n != 0) b += ' ';
-      append_number(b, values[n], precision_);
+      if (p + kMaxNumber + 1 > line + sizeof line) {
+        b.append(line, p);
+        p = line;
+      }
+      if (n != 0) *p++ = ' ';
+      p = write_number(p, values[n], precision_);
     }
+    b.append(line, p);
     b += '\n';
     out_.end_record();
   }

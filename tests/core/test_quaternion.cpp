@@ -128,3 +128,15 @@ TEST_CASE("axis_rotation: the lecture's (cos theta/2, sin theta/2 u) about x, y 
   CHECK(y.y == Approx(0.3826834323650898).epsilon(1e-15));
   CHECK(same(axis_rotation(2, 180, AngleUnit::degrees), K));
 }
+
+TEST_CASE("renormalize: unit to rounding is left alone; a few ulps off is corrected") {
+  const double r = 0.70710678118654757;  // sqrt(1/2) correctly rounded: |q|^2 = 1 + 2.2e-16
+  CHECK(same(renormalize(Quat(r, r, 0, 0)), Quat(r, r, 0, 0)));
+  // (0.5 + 1 ulp) x 4: |q|^2 = 1 + 4.4e-16, corrected to exactly 0.5.
+  const double h = 0.50000000000000011;
+  CHECK(same(renormalize(Quat(h, h, h, -h)), Quat(0.5, 0.5, 0.5, -0.5)));
+  // 1e-9 off: one Newton step leaves an error of order 1e-18.
+  const Quat q = renormalize(Quat(0.6 * (1 + 1e-9), 0.8 * (1 + 1e-9), 0, 0));
+  CHECK(q.w == Approx(0.6).epsilon(1e-15));
+  CHECK(q.x == Approx(0.8).epsilon(1e-15));
+}

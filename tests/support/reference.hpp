@@ -5,12 +5,13 @@
 #include <cmath>
 #include <random>
 
+#include "core/constants.hpp"
 #include "core/euler.hpp"
 #include "core/types.hpp"
 
 namespace orient::test {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using ::orient::kPi;  // pi (the same constant: only one may be visible to the tests)
 /// Exact up to rounding: four units in the last place of a number near 1.
 inline constexpr double kFewUlps = 4 * 1.1102230246251565e-16;
 

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Measures orient against the floor (bench/floor.cpp) in one run, and prints the ratios:
+#   bash bench/run.sh [ROWS]        (default 1000000)
+# Each program runs 7 times on the same file; the best wall time counts. Peak RSS
+# (GNU time's %M) is measured for orient at 250k and 2M rows.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rows=${1:-1000000}
+build=build/bench
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DORIENT_BUILD_BENCH=ON \
+      -DORIENT_BUILD_TESTS=OFF >/dev/null
+cmake --build "$build" -j2 >/dev/null
+data=$(mktemp -d)
+trap 'rm -rf "$data"' EXIT
+for kind in csv jsonl jsonl-objects csv-header; do
+  "$build/orient_bench_gen" "$rows" "$kind" > "$data/$kind"
+done
+
+best() {  # best of 7 wall-clock seconds (bash's microsecond clock) of: $@ < input > /dev/null
+  local input=$1; shift
+  local b=999999
+  for _ in 1 2 3 4 5 6 7; do
+    local start=$EPOCHREALTIME
+    "$@" < "$input" > /dev/null
+    local t
+    t=$(awk -v s="$start" -v e="$EPOCHREALTIME" 'BEGIN { printf "%.4f", e - s }')
+    b=$(awk -v a="$t" -v b="$b" 'BEGIN { print (a < b) ? a : b }')
+  done
+  echo "$b"
+}
+rss() {  # peak resident set in KiB
+  local input=$1; shift
+  { /usr/bin/time -f "%M" "$@" < "$input" > /dev/null; } 2>&1 | tail -1
+}
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
+
+orient="$build/orient"
+floor=$(best "$data/csv" "$build/orient_bench_floor")
+csv=$(best "$data/csv" "$orient" euler2quat)
+csv_header=$(best "$data/csv-header" "$orient" euler2quat)
+jsonl=$(best "$data/jsonl" "$orient" euler2quat)
+jsonl_objects=$(best "$data/jsonl-objects" "$orient" euler2quat)
+dom=$(best "$data/jsonl" "$build/orient_bench_json_designs" dom)
+sax=$(best "$data/jsonl" "$build/orient_bench_json_designs" sax)
+
+"$build/orient_bench_gen" 250000 csv > "$data/small"
+"$build/orient_bench_gen" 2000000 csv > "$data/large"
+rss_small=$(rss "$data/small" "$orient" euler2quat)
+rss_large=$(rss "$data/large" "$orient" euler2quat)
+rss_jsonl=$(rss "$data/jsonl" "$orient" euler2quat --output-format json)
+
+echo "rows: $rows; $(nproc) cores; $(uname -m); $(g++ --version | head -1)"
+echo "floor (from_chars, quaternion, to_chars, no checks), CSV:   ${floor} s"
+echo "orient euler2quat, CSV:                 ${csv} s   ratio to floor $(ratio "$csv" "$floor")  (target <= 1.25)"
+echo "orient euler2quat, CSV with a header:   ${csv_header} s   ratio to floor $(ratio "$csv_header" "$floor")"
+echo "orient euler2quat, JSON Lines arrays:   ${jsonl} s   ratio to orient CSV $(ratio "$jsonl" "$csv")  (target <= 1.5)"
+echo "orient euler2quat, JSON Lines objects:  ${jsonl_objects} s   ratio to orient CSV $(ratio "$jsonl_objects" "$csv")"
+echo "design: nlohmann DOM per line, JSONL:   ${dom} s   ratio to orient CSV $(ratio "$dom" "$csv")"
+echo "design: nlohmann SAX per line, JSONL:   ${sax} s   ratio to orient CSV $(ratio "$sax" "$csv")"
+echo "peak RSS, CSV 250k rows: ${rss_small} KiB; 2M rows: ${rss_large} KiB; growth $((rss_large - rss_small)) KiB (targets < 16384, growth < 1024)"
+echo "peak RSS, JSONL -> JSON document, $rows rows: ${rss_jsonl} KiB"
