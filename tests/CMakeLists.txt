@@ -39,8 +39,18 @@ add_test(NAME "docs: man page renders cleanly and names every command"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_SOURCE_DIR}/man/orient.1 $<TARGET_FILE:orient>)
 
 # Every example in examples/ is run and compared with its expected output.
-foreach(example lecture pipeline)
+foreach(example lecture pipeline keyframes jsonl-pipeline)
   add_test(NAME "example: ${example}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_example.sh
             ${PROJECT_SOURCE_DIR}/examples/${example}.sh $<TARGET_FILE:orient>)
+endforeach()
+
+# Golden end-to-end cases, one directory each (see golden/run.sh for the layout).
+file(GLOB golden_cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*)
+foreach(case_dir ${golden_cases})
+  if(IS_DIRECTORY ${case_dir})
+    get_filename_component(case_name ${case_dir} NAME)
+    add_test(NAME "golden: ${case_name}"
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden/run.sh ${case_dir} $<TARGET_FILE:orient>)
+  endif()
 endforeach()

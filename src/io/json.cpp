@@ -298,7 +298,10 @@ class JsonDocumentReader : public Reader {
       state_ = State::first;
     }
     skip_ws();
-    if (state_ == State::first && peek() == ']') return close();
+    if (state_ == State::first && peek() == ']') {
+      get();
+      return close();
+    }
     if (state_ == State::between) {
       const int c = get();
       if (c == ']') return close();

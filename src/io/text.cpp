@@ -80,9 +80,20 @@ std::unique_ptr<Writer> make_text_writer(Output& out, int precision) {
 
 std::string shown(std::string_view field) {
   constexpr std::size_t kMaxShown = 40;
-  std::string s(field.substr(0, kMaxShown));
+  std::string s = "\"";
+  for (char c : field.substr(0, kMaxShown)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f || c == '"' || c == '\\') {  // binary stays off the terminal
+      constexpr char kHex[] = "0123456789abcdef";
+      s += "\\x";
+      s += kHex[u >> 4];
+      s += kHex[u & 15];
+    } else {
+      s += c;
+    }
+  }
   if (field.size() > kMaxShown) s += "...";
-  return "\"" + s + "\"";
+  return s + "\"";
 }
 
 std::string Position::text() const {
