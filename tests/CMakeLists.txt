@@ -54,3 +54,7 @@ foreach(case_dir ${golden_cases})
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden/run.sh ${case_dir} $<TARGET_FILE:orient>)
   endif()
 endforeach()
+
+# The README's console examples print what they show.
+add_test(NAME "docs: README examples print what they show"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.sh ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:orient>)

@@ -2,6 +2,10 @@
 // flags, and streams of text records.
 #include <catch2/catch.hpp>
 
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <map>
 #include <sstream>
 
@@ -189,4 +193,44 @@ TEST_CASE("cli: --input and --output files") {
   std::remove(name);
   std::remove(in.c_str());
   std::remove(out.c_str());
+}
+
+TEST_CASE("cli: --unbuffered writes each record before the next is read") {
+  // Line by line through pipes: the second input line is sent only after the first
+  // output line has arrived, so a buffering orient would never answer (the poll's
+  // timeout turns that hang into a failure; nothing here measures time).
+  int in[2], out[2];
+  REQUIRE(pipe(in) == 0);
+  REQUIRE(pipe(out) == 0);
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    dup2(in[0], 0);
+    dup2(out[1], 1);
+    close(in[1]);
+    close(out[0]);
+    execl(ORIENT_BINARY, ORIENT_BINARY, "euler2quat", "--unbuffered", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(in[0]);
+  close(out[1]);
+  auto read_line = [&]() {
+    std::string line;
+    char c = 0;
+    for (;;) {
+      pollfd p{out[0], POLLIN, 0};
+      if (poll(&p, 1, 20000) <= 0 || read(out[0], &c, 1) != 1) return line + "<no answer>";
+      if (c == '\n') return line;
+      line += c;
+    }
+  };
+  CHECK(write(in[1], "0 0 180\n", 8) == 8);
+  CHECK(read_line() == "0 0 0 1");
+  CHECK(write(in[1], "0 0 0\n", 6) == 6);
+  CHECK(read_line() == "1 0 0 0");
+  close(in[1]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  close(out[0]);
+  CHECK(WEXITSTATUS(status) == 0);
 }
