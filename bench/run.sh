@@ -48,6 +48,11 @@ sax=$(best "$data/jsonl" "$build/orient_bench_json_designs" sax)
 rss_small=$(rss "$data/small" "$orient" euler2quat)
 rss_large=$(rss "$data/large" "$orient" euler2quat)
 rss_jsonl=$(rss "$data/jsonl" "$orient" euler2quat --output-format json)
+# interp: keyframes (a time, then Euler angles) resampled twice per keyframe interval.
+awk -F, '{ print NR "," $0 }' "$data/small" > "$data/keys-small"
+awk -F, '{ print NR "," $0 }' "$data/large" > "$data/keys-large"
+rss_interp_small=$(rss "$data/keys-small" "$orient" interp --from euler --method squad --dt 0.5)
+rss_interp_large=$(rss "$data/keys-large" "$orient" interp --from euler --method squad --dt 0.5)
 
 echo "rows: $rows; $(nproc) cores; $(uname -m); $(g++ --version | head -1)"
 echo "floor (from_chars, quaternion, to_chars, no checks), CSV:   ${floor} s"
@@ -59,3 +64,4 @@ echo "design: nlohmann DOM per line, JSONL:   ${dom} s   ratio to orient CSV $(r
 echo "design: nlohmann SAX per line, JSONL:   ${sax} s   ratio to orient CSV $(ratio "$sax" "$csv")"
 echo "peak RSS, CSV 250k rows: ${rss_small} KiB; 2M rows: ${rss_large} KiB; growth $((rss_large - rss_small)) KiB (targets < 16384, growth < 1024)"
 echo "peak RSS, JSONL -> JSON document, $rows rows: ${rss_jsonl} KiB"
+echo "peak RSS, interp --method squad --dt 0.5, 250k keyframes: ${rss_interp_small} KiB; 2M: ${rss_interp_large} KiB"

@@ -32,6 +32,7 @@ add_executable(orient
   cli/driver.cpp
   cli/cmd_convert.cpp
   cli/cmd_compose.cpp
-  cli/cmd_rotate.cpp)
+  cli/cmd_rotate.cpp
+  cli/cmd_interp.cpp)
 target_compile_definitions(orient PRIVATE ORIENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orient PRIVATE orient_io CLI11::CLI11 orient_warnings)

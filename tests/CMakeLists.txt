@@ -27,6 +27,7 @@ add_executable(orient_cli_tests
   support/process.cpp
   cli/test_cli.cpp
   cli/test_errors.cpp
+  cli/test_interp.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")
@@ -39,7 +40,7 @@ add_test(NAME "docs: man page renders cleanly and names every command"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_SOURCE_DIR}/man/orient.1 $<TARGET_FILE:orient>)
 
 # Every example in examples/ is run and compared with its expected output.
-foreach(example lecture pipeline keyframes jsonl-pipeline)
+foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps)
   add_test(NAME "example: ${example}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_example.sh
             ${PROJECT_SOURCE_DIR}/examples/${example}.sh $<TARGET_FILE:orient>)

@@ -53,6 +53,7 @@ int run(int argc, char** argv) {
   setup_convert(app, status);
   setup_compose(app, status);
   setup_rotate(app, status);
+  setup_interp(app, status);
 
   auto command = [&app]() -> std::string {
     const auto subs = app.get_subcommands();

@@ -9,5 +9,6 @@ namespace orient::cli {
 void setup_convert(CLI::App& app, int& status);  // convert and every <a>2<b>
 void setup_compose(CLI::App& app, int& status);
 void setup_rotate(CLI::App& app, int& status);
+void setup_interp(CLI::App& app, int& status);
 
 }  // namespace orient::cli

@@ -60,19 +60,58 @@ void report(const Notes& notes, const io::Position& where, bool strict, Diagnost
   }
 }
 
-// Maps one record, turning core errors into input errors at the offending value's column.
-// (The position is built only when there is something to say: this is the hot path.)
-void map_record(const Mapping& mapping, const io::Record& rec, const std::string& source,
-                std::vector<double>& out, bool strict, Diagnostics& diag) {
-  if (!mapping.accepts(rec.values.size())) {
-    throw io::InputError({source, rec.line, 0}, "expected " + mapping.expects + ", found " +
+// Writes output records; the first output of an input record first reports what the core
+// noticed about it (so that --strict rejects a record before any of it is written).
+class RecordSink final : public Sink {
+ public:
+  RecordSink(io::Writer& writer, bool strict, Diagnostics& diag)
+      : writer_(writer), strict_(strict), diag_(diag) {}
+  virtual ~RecordSink() = default;
+  RecordSink(const RecordSink&) = delete;
+  RecordSink& operator=(const RecordSink&) = delete;
+
+  void start(const std::string* source, std::size_t line, const Notes* notes) {
+    source_ = source;
+    line_ = line;
+    notes_ = notes;
+  }
+  void emit(const io::Record& shape, std::span<const double> values) override {
+    report_pending();
+    writer_.write(shape, values);
+  }
+  void report_pending() {
+    if (notes_ == nullptr) return;
+    const Notes& n = *notes_;
+    notes_ = nullptr;
+    if (n.renormalised() || n.projected() || n.gimbal_lock) {
+      report(n, {*source_, line_, 0}, strict_, diag_);
+    }
+  }
+
+ private:
+  io::Writer& writer_;
+  bool strict_;
+  Diagnostics& diag_;
+  const std::string* source_ = nullptr;
+  std::size_t line_ = 0;
+  const Notes* notes_ = nullptr;
+};
+
+// Runs one record through the flow, turning core errors into input errors at the
+// offending value's column. (The position is built only when there is something to say:
+// this is the hot path.)
+void flow_record(const Flow& flow, const io::Record& rec, const std::string& source,
+                 RecordSink& sink) {
+  if (!flow.accepts(rec.values.size(), rec.line == 0)) {
+    throw io::InputError({source, rec.line, 0}, "expected " + flow.expects + ", found " +
                                                     std::to_string(rec.values.size()) + " values");
   }
   Notes notes;
-  out.clear();
+  sink.start(&source, rec.line, &notes);
   try {
-    mapping.map(rec.values, out, notes);
+    flow.record(rec, sink, notes);
   } catch (const InvalidValue& e) {
+    sink.start(nullptr, 0, nullptr);
     const int at = e.value_index();
     io::Position where{source, rec.line, 0};
     if (at >= 0 && static_cast<std::size_t>(at) < rec.columns.size()) {
@@ -80,9 +119,7 @@ void map_record(const Mapping& mapping, const io::Record& rec, const std::string
     }
     throw io::InputError(where, e.what());
   }
-  if (notes.renormalised() || notes.projected() || notes.gimbal_lock) {
-    report(notes, {source, rec.line, 0}, strict, diag);
-  }
+  sink.report_pending();
 }
 
 bool looks_like_option(const std::string& arg) {
@@ -114,24 +151,30 @@ class Fd {
 };
 
 int run_command_line(const CommonOptions& opts, const std::vector<std::string>& args,
-                     const Mapping& mapping, io::Output& output, Diagnostics& diag) {
+                     const Flow& flow, io::Output& output, Diagnostics& diag) {
   io::Record rec;
   std::size_t value_number = 0;
   for (const std::string& arg : args) {
     if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
     io::append_argument(rec, arg, value_number);
   }
-  if (!mapping.accepts(rec.values.size())) {
-    throw UsageError("expected " + mapping.expects + ", found " +
-                     std::to_string(rec.values.size()) + " values");
+  if (!flow.accepts(rec.values.size(), true)) {
+    throw UsageError("expected " + flow.expects + ", found " + std::to_string(rec.values.size()) +
+                     " values");
   }
-  std::vector<double> out;
-  map_record(mapping, rec, "command line", out, opts.strict, diag);
   const std::unique_ptr<io::Writer> writer =
       io::make_writer(opts.output_format.empty() ? io::Format::text
                                                  : *io::parse_format(opts.output_format),
                       output, opts.precision);
-  writer->write(rec, out);
+  RecordSink sink(*writer, opts.strict, diag);
+  const std::string source = "command line";
+  flow_record(flow, rec, source, sink);
+  sink.start(nullptr, 0, nullptr);
+  try {
+    if (flow.end) flow.end(sink);
+  } catch (const InvalidValue& e) {
+    throw io::InputError({source, 0, 0}, e.what());
+  }
   writer->finish();
   output.flush();
   return kSuccess;
@@ -166,15 +209,14 @@ std::vector<double> parse_values(const std::string& flag, const std::string& tex
   return rec.values;
 }
 
-int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
-                const Mapping& mapping) {
+int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow) {
   Diagnostics diag;
 
   Fd out_fd(STDOUT_FILENO);
   if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
   io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
 
-  if (!args.empty()) return run_command_line(opts, args, mapping, output, diag);
+  if (!args.empty()) return run_command_line(opts, args, flow, output, diag);
 
   Fd in_fd(STDIN_FILENO);
   std::string source = "stdin";
@@ -186,11 +228,11 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   io::LineInput input(bytes, source);
 
   io::InputSpec spec;
-  spec.layouts = mapping.layouts;
+  spec.layouts = flow.layouts;
   if (!opts.columns.empty()) {  // --columns: these fields, whatever the command's names
     io::Layout picked;
     picked.in = parse_list(opts.columns);
-    picked.out = mapping.layouts.empty() ? std::vector<std::string>{} : mapping.layouts[0].out;
+    picked.out = flow.layouts.empty() ? std::vector<std::string>{} : flow.layouts[0].out;
     spec.layouts = {picked};
   }
   const io::Format in_format =
@@ -199,28 +241,67 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
       opts.output_format.empty() ? in_format : *io::parse_format(opts.output_format);
   const std::unique_ptr<io::Reader> reader = io::make_reader(in_format, input, spec);
   const std::unique_ptr<io::Writer> writer = io::make_writer(out_format, output, opts.precision);
+  RecordSink sink(*writer, opts.strict, diag);
 
   io::Record rec;
-  std::vector<double> out;
   int status = kSuccess;
+  std::size_t last_line = 0;
+  bool ended = false;
+  auto end = [&] {  // the end of the input: a flow may still have output (interp)
+    if (ended || !flow.end) return;
+    ended = true;
+    sink.start(nullptr, 0, nullptr);
+    try {
+      flow.end(sink);
+    } catch (const InvalidValue& e) {
+      throw io::InputError({source, last_line, 0}, e.what());
+    }
+  };
+  auto fail = [&](const io::InputError& e) {
+    if (!opts.keep_going) {
+      try {
+        end();  // what the records before the bad one determine is written...
+      } catch (const io::InputError&) {  // (the first error is the one reported)
+      }
+      writer->finish();  // ... well formed
+      output.flush();
+      throw e;
+    }
+    std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
+    status = kInvalidInput;
+  };
   for (;;) {
     try {
       if (!reader->next(rec)) break;
-      map_record(mapping, rec, source, out, opts.strict, diag);
-      writer->write(rec, out);
+      last_line = rec.line;
+      flow_record(flow, rec, source, sink);
     } catch (const io::InputError& e) {
-      if (!opts.keep_going) {
-        writer->finish();  // every record before the bad one is written, well formed
-        output.flush();
-        throw;
-      }
-      std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
-      status = kInvalidInput;
+      fail(e);
     }
+  }
+  try {
+    end();
+  } catch (const io::InputError& e) {
+    fail(e);
   }
   writer->finish();
   output.flush();
   return status;
+}
+
+int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
+                const Mapping& mapping) {
+  std::vector<double> out;
+  Flow flow;
+  flow.accepts = [&](std::size_t n, bool) { return mapping.accepts(n); };
+  flow.expects = mapping.expects;
+  flow.layouts = mapping.layouts;
+  flow.record = [&](const io::Record& in, Sink& sink, Notes& notes) {
+    out.clear();
+    mapping.map(in.values, out, notes);
+    sink.emit(in, out);
+  };
+  return run_flow(opts, args, flow);
 }
 
 }  // namespace orient::cli

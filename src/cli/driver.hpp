@@ -25,6 +25,33 @@ struct Mapping {
   std::vector<io::Layout> layouts;
 };
 
+/// Where a flow writes its output records.
+class Sink {
+ public:
+  /// Writes one output record: values in the shape of `shape` (layout, pass-through).
+  virtual void emit(const io::Record& shape, std::span<const double> values) = 0;
+
+ protected:
+  ~Sink() = default;
+};
+
+/// A command whose records are not one in, one out (interp): each input record may emit
+/// any number of output records, and the end of the input may emit more.
+struct Flow {
+  /// The value counts taken per record, from the command line (true) or a stream.
+  std::function<bool(std::size_t count, bool command_line)> accepts;
+  std::string expects;
+  std::vector<io::Layout> layouts;
+  /// Called per input record (line 0: the command line); throws InvalidValue for a bad
+  /// value, io::InputError for a bad record.
+  std::function<void(const io::Record& in, Sink& out, Notes& notes)> record;
+  /// Called once after the last record.
+  std::function<void(Sink& out)> end;
+};
+
+/// Runs `flow` over the command-line values or the input stream, like run_mapping.
+int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow);
+
 /// Runs `mapping` over `args` (the values given on the command line, one record printed as
 /// text) or, when there are none, over the records of --input or standard input.
 /// Returns the exit status; throws UsageError, io::InputError, io::IoError.

@@ -16,6 +16,33 @@ Quat slerp(const Quat& a, const Quat& b, double t) {
   return product(a, Quat(std::cos(t * half), v.x, v.y, v.z));
 }
 
+Vec3 log_unit(const Quat& q) {
+  const Vec3 v(q.x, q.y, q.z);
+  const double s = glm::length(v);
+  if (s == 0) return Vec3(0.0);
+  return (std::atan2(s, q.w) / s) * v;
+}
+
+Quat exp_pure(const Vec3& v) {
+  const double a = glm::length(v);
+  if (a == 0) return {1, 0, 0, 0};
+  const Vec3 u = (std::sin(a) / a) * v;
+  return {std::cos(a), u.x, u.y, u.z};
+}
+
+Quat squad_tangent(const Quat& prev, const Quat& q, const Quat& next, double dt_prev,
+                   double dt_next) {
+  const Quat inv = conjugate(q);
+  const Vec3 a = log_unit(canonical(product(inv, next)));
+  const Vec3 b = log_unit(canonical(product(inv, prev)));
+  const Vec3 c = -(dt_next * b + dt_prev * a) / (2 * (dt_prev + dt_next));
+  return product(q, exp_pure(c));
+}
+
+Quat squad(const Quat& q0, const Quat& q1, const Quat& s0, const Quat& s1, double u) {
+  return slerp(slerp(q0, q1, u), slerp(s0, s1, u), 2 * u * (1 - u));
+}
+
 Quat nlerp(const Quat& a, const Quat& b, double t) {
   const double sign = glm::dot(a, b) < 0 ? -1.0 : 1.0;
   const Quat m((1 - t) * a.w + t * sign * b.w, (1 - t) * a.x + t * sign * b.x,

@@ -43,3 +43,72 @@ TEST_CASE("nlerp: normalised, shortest arc, endpoints, and the same midpoint as 
   CHECK(test::quat_gap(nlerp(a, b, 1), b) < 1e-15);
   CHECK(norm(nlerp(a, b, 0.3)) == Approx(1));
 }
+
+namespace {
+// Angular velocity (body frame, radians per unit time) of a curve q(t) by a one-sided
+// finite difference: 2 log(q(t)^-1 q(t + h)) / h.
+template <class Curve>
+Vec3 velocity(Curve q, double t, double h) {
+  const Quat d = canonical(product(conjugate(q(t)), q(t + h)));
+  const Vec3 v(d.x, d.y, d.z);
+  const double s = glm::length(v);
+  return s == 0 ? Vec3(0.0) : (2 * std::atan2(s, d.w) / s / h) * v;
+}
+}  // namespace
+
+TEST_CASE("log_unit and exp_pure: inverse of each other, (theta/2) u, exact near identity") {
+  const Quat q = test::from_axis(Vec3(0, 0, 1), 1.2);
+  const Vec3 l = log_unit(q);
+  CHECK(l.z == Approx(0.6));
+  CHECK(test::quat_gap(exp_pure(l), q) < test::kFewUlps);
+  CHECK(log_unit(test::from_axis(Vec3(1, 0, 0), 2e-12)).x == Approx(1e-12).epsilon(1e-12));
+}
+
+TEST_CASE("squad: passes through its keyframes, exactly at u = 0 and u = 1") {
+  std::mt19937_64 rng(31);
+  const Quat a = test::random_quat(rng), b0 = test::random_quat(rng);
+  const Quat b = glm::dot(a, b0) < 0 ? -b0 : b0;
+  const Quat sa = squad_tangent(test::random_quat(rng), a, b, 1, 1);
+  const Quat sb = squad_tangent(a, b, b, 1, 1);
+  CHECK(test::quat_gap(squad(a, b, sa, sb, 0), a) < test::kFewUlps);
+  CHECK(test::quat_gap(squad(a, b, sa, sb, 1), b) < test::kFewUlps);
+}
+
+TEST_CASE("squad_tangent: even spacing is Shoemake's q exp(-(log(q^-1 next) + log(q^-1 prev))/4)") {
+  const Quat prev = test::from_axis(Vec3(1, 0, 0), 0.3), q = test::from_axis(Vec3(0, 1, 0), 0.5);
+  const Quat next = test::from_axis(Vec3(0, 0, 1), 0.9);
+  const Vec3 a = log_unit(canonical(product(conjugate(q), next)));
+  const Vec3 b = log_unit(canonical(product(conjugate(q), prev)));
+  const Quat shoemake = product(q, exp_pure(-(a + b) / 4.0));
+  CHECK(test::quat_gap(squad_tangent(prev, q, next, 2, 2), shoemake) < test::kFewUlps);
+}
+
+TEST_CASE("squad: angular velocity continuous in time at unevenly spaced keyframes") {
+  // Keyframes at t = 0, 1, 4 (uneven), rotations about different axes.
+  const double t0 = 0, t1 = 1, t2 = 4, t3 = 5;
+  const Quat q0 = test::from_axis(Vec3(1, 0, 0), 0.0), q1 = test::from_axis(Vec3(0, 1, 1), 0.8);
+  const Quat q2 = test::from_axis(Vec3(1, 1, 0), 1.7), q3 = test::from_axis(Vec3(0, 0, 1), 2.0);
+  auto curve = [&](bool adapted) {
+    auto tangent = [&](const Quat& p, const Quat& q, const Quat& n, double dp, double dn) {
+      return adapted ? squad_tangent(p, q, n, dp, dn) : squad_tangent(p, q, n, 1, 1);
+    };
+    const Quat s0 = q0, s1 = tangent(q0, q1, q2, t1 - t0, t2 - t1);
+    const Quat s2 = tangent(q1, q2, q3, t2 - t1, t3 - t2), s3 = q3;
+    return [=](double t) {
+      if (t < t1) return squad(q0, q1, s0, s1, (t - t0) / (t1 - t0));
+      if (t < t2) return squad(q1, q2, s1, s2, (t - t1) / (t2 - t1));
+      return squad(q2, q3, s2, s3, (t - t2) / (t3 - t2));
+    };
+  };
+  const double h = 1e-6;
+  for (double knot : {t1, t2}) {
+    INFO("keyframe at t = " << knot);
+    const auto smooth = curve(true);
+    const Vec3 left = velocity(smooth, knot - h, h), right = velocity(smooth, knot, h);
+    CHECK(glm::length(left - right) < 1e-4 * glm::length(right));
+    // Shoemake's even-spacing tangents on these uneven keyframes jump in velocity.
+    const auto plain = curve(false);
+    const Vec3 l2 = velocity(plain, knot - h, h), r2 = velocity(plain, knot, h);
+    CHECK(glm::length(l2 - r2) > 0.05 * glm::length(r2));
+  }
+}

@@ -1,0 +1,337 @@
+// interp: keyframe interpolation and resampling. `orient interp A B --at T,...` between
+// two rotations, or a stream of keyframes (a time, then a rotation) resampled --at given
+// times, every --dt, or in --steps per segment, by slerp, nlerp, the lecture's Euler
+// method, or a squad spline. Holds a window of four keyframes, never the stream.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/errors.hpp"
+#include "core/interpolate.hpp"
+#include "core/quaternion.hpp"
+#include "io/number.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+enum class Method { slerp, nlerp, euler, squad };
+
+struct InterpOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  Rep to = Rep::quat;  // default: the --from
+  std::string at;
+  double dt = 0;
+  int steps = 0;
+  Method method = Method::slerp;
+  bool extrapolate = false;
+};
+
+struct Key {
+  double t;
+  Quat given;    // as decoded, for output at the keyframe itself
+  Quat aligned;  // sign chosen for the shorter arc from the previous keyframe
+  Vec3 angles;   // Euler angles (radians, --order), for --method euler
+};
+
+std::string num(double v) {
+  std::string s;
+  io::append_number(s, v);
+  return s;
+}
+
+// The times to sample: a sorted --at list, or t0, t0 + dt, ... (t0: the first keyframe).
+class Times {
+ public:
+  Times(std::vector<double> at, double dt) : at_(std::move(at)), dt_(dt) {
+    std::sort(at_.begin(), at_.end());
+  }
+  void start(double t0) { t0_ = t0; }
+  bool empty() const { return dt_ == 0 && next_ >= at_.size(); }
+  double peek() const {
+    return dt_ != 0 ? t0_ + static_cast<double>(next_) * dt_ : at_[next_];
+  }
+  void pop() { ++next_; }
+
+ private:
+  std::vector<double> at_;
+  double dt_;
+  double t0_ = 0;
+  std::size_t next_ = 0;
+};
+
+class Interpolator {
+ public:
+  Interpolator(const InterpOptions& o, const Convention& conv, Times times)
+      : o_(o), conv_(conv), times_(std::move(times)) {}
+
+  void add(double t, const Quat& q, const Vec3* given_angles, const io::Record& shape,
+           Sink& out) {
+    if (!std::isfinite(t)) throw InvalidValue("not a finite time: " + num(t), 0);
+    if (!window_.empty() && !(t > window_.back().t)) {
+      throw InvalidValue("times must strictly increase: " + num(t) + " after " +
+                         num(window_.back().t), 0);
+    }
+    Key k{t, q, q, given_angles != nullptr ? *given_angles : quat_to_euler(conv_.order, q).angles};
+    if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
+    if (window_.empty()) times_.start(t);
+    shape_ = &shape;
+    layout_ = shape.layout;
+    window_.push_back(k);
+    const std::size_t n = window_.size();
+    if (n >= 3) segment(n - 3, /*last=*/false, out);  // its far tangent needs the next key
+    if (n == 4) window_.pop_front();
+  }
+
+  void finish(Sink& out) {
+    const std::size_t n = window_.size();
+    if (n == 0) return;
+    if (n == 1) {
+      single(out);
+      return;
+    }
+    segment(n - 2, /*last=*/true, out);
+  }
+
+ private:
+  // Samples of the segment from window_[i] to window_[i + 1].
+  void segment(std::size_t i, bool last, Sink& out) {
+    const Key& a = window_[i];
+    const Key& b = window_[i + 1];
+    const bool first = !started_;
+    started_ = true;
+    const Key* prev = i > 0 ? &window_[i - 1] : nullptr;
+    const Key* next = i + 2 < window_.size() ? &window_[i + 2] : nullptr;
+    const Quat sa = o_.method == Method::squad && prev != nullptr
+                        ? squad_tangent(prev->aligned, a.aligned, b.aligned, a.t - prev->t, b.t - a.t)
+                        : a.aligned;
+    const Quat sb = o_.method == Method::squad && next != nullptr
+                        ? squad_tangent(a.aligned, b.aligned, next->aligned, b.t - a.t, next->t - b.t)
+                        : b.aligned;
+    if (o_.steps > 0) {
+      for (int m = 0; m < o_.steps; ++m) {
+        if (m == 0) {
+          write(a.t, a.given, out);
+        } else {
+          const double t = a.t + (b.t - a.t) * m / o_.steps;
+          write(t, at(a, b, sa, sb, t), out, lerped(a, b, t));
+        }
+      }
+      if (last) write(b.t, b.given, out);
+      return;
+    }
+    // A --dt that lands within rounding of the last keyframe samples it exactly.
+    const double slack = last ? std::abs(o_.dt) * 1e-9 : 0;
+    while (!times_.empty()) {
+      double t = times_.peek();
+      if (t < a.t && !(first && o_.extrapolate)) outside(t);
+      if (!last && t >= b.t) return;
+      if (last && t > b.t + slack) {
+        if (o_.dt != 0) return;  // the frame times end with the keyframes
+        if (!o_.extrapolate) outside(t);
+      }
+      if (last && t > b.t && t <= b.t + slack) t = b.t;
+      times_.pop();
+      if (t == a.t) {
+        write(t, a.given, out);
+      } else if (t == b.t) {
+        write(t, b.given, out);
+      } else {
+        write(t, at(a, b, sa, sb, t), out, lerped(a, b, t));
+      }
+    }
+  }
+
+  // --method euler written as Euler angles: the interpolated angles themselves (the
+  // lecture's numbers, (45, 45, 0) halfway), not their round trip through a rotation.
+  std::optional<Vec3> lerped(const Key& a, const Key& b, double t) const {
+    if (o_.method != Method::euler || o_.to != Rep::euler) return std::nullopt;
+    return a.angles + ((t - a.t) / (b.t - a.t)) * (b.angles - a.angles);
+  }
+
+  // One keyframe only: every sample is that rotation, at its time or extrapolated.
+  void single(Sink& out) {
+    const Key& k = window_.front();
+    if (o_.steps > 0) {
+      write(k.t, k.given, out);
+      return;
+    }
+    while (!times_.empty()) {
+      const double t = times_.peek();
+      if (t != k.t && !o_.extrapolate) outside(t);
+      times_.pop();
+      write(t, k.given, out);
+      if (o_.dt != 0) return;
+    }
+  }
+
+  Quat at(const Key& a, const Key& b, const Quat& sa, const Quat& sb, double t) const {
+    const double u = (t - a.t) / (b.t - a.t);
+    switch (o_.method) {
+      case Method::slerp: return slerp(a.aligned, b.aligned, u);
+      case Method::nlerp: return nlerp(a.aligned, b.aligned, u);
+      case Method::euler:
+        return euler_to_quat(conv_.order, a.angles + u * (b.angles - a.angles), AngleUnit::radians);
+      case Method::squad: return squad(a.aligned, b.aligned, sa, sb, u);
+    }
+    return a.aligned;
+  }
+
+  [[noreturn]] void outside(double t) const {
+    throw InvalidValue("time " + num(t) + " is outside the keyframes, " + num(first_t()) +
+                       " to " + num(window_.back().t) + " (--extrapolate continues the curve)");
+  }
+  double first_t() const { return first_t_set_ ? first_t_ : window_.front().t; }
+
+  void write(double t, const Quat& q, Sink& out, std::optional<Vec3> angles = std::nullopt) {
+    if (!first_t_set_) {
+      first_t_ = window_.front().t;
+      first_t_set_ = true;
+    }
+    values_.clear();
+    values_.push_back(t);
+    if (angles) {
+      const double k = conv_.unit == AngleUnit::degrees ? 180 / kPi : 1;
+      values_.insert(values_.end(), {angles->x * k, angles->y * k, angles->z * k});
+    } else {
+      Notes notes;
+      encode(o_.to, q, conv_, values_, notes);
+    }
+    io::Record& shape = sample_;
+    shape.layout = layout_;
+    out.emit(shape, values_);
+  }
+
+  const InterpOptions& o_;
+  const Convention& conv_;
+  Times times_;
+  std::deque<Key> window_;  // at most four keyframes
+  bool started_ = false;
+  bool first_t_set_ = false;
+  double first_t_ = 0;
+  const io::Record* shape_ = nullptr;
+  const io::Layout* layout_ = nullptr;
+  io::Record sample_;  // output records: the time and the rotation, no pass-through
+  std::vector<double> values_;
+};
+
+int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  const int sampling = (o.at.empty() ? 0 : 1) + (o.dt != 0 ? 1 : 0) + (o.steps != 0 ? 1 : 0);
+  if (sampling != 1) throw UsageError("give one of --at, --dt and --steps");
+  if (o.dt < 0) throw UsageError("--dt " + num(o.dt) + ": must be positive");
+  if (o.steps < 0) throw UsageError("--steps " + std::to_string(o.steps) + ": must be positive");
+  std::vector<double> at = o.at.empty() ? std::vector<double>{} : parse_values("--at", o.at);
+  for (double t : at) {
+    if (!std::isfinite(t)) throw UsageError("--at: not a finite time: " + num(t));
+  }
+  Interpolator interp(o, conv, Times(std::move(at), o.dt));
+
+  auto rotation = [&](std::size_t n) {
+    for (std::size_t c : value_counts(o.from)) {
+      if (n == c) return true;
+    }
+    return false;
+  };
+  Flow flow;
+  flow.accepts = [&](std::size_t n, bool command_line) {
+    return command_line ? n % 2 == 0 && rotation(n / 2) : n >= 1 && rotation(n - 1);
+  };
+  flow.expects = "a time and " + describe_values(o.from, conv) +
+                 " per keyframe (on the command line: two rotations)";
+  auto decode_at = [&](std::span<const double> v, std::size_t offset, Notes& notes, Vec3& angles) {
+    try {
+      const Quat q = decode(o.from, v, conv, notes);
+      if (o.from == Rep::euler) {
+        const double k = conv.unit == AngleUnit::degrees ? kPi / 180 : 1;
+        angles = Vec3(v[0], v[1], v[2]) * k;
+      }
+      return q;
+    } catch (const InvalidValue& e) {
+      throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(offset)
+                                                       : static_cast<int>(offset) + e.value_index());
+    }
+  };
+  flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
+    const std::span<const double> v = in.values;
+    Vec3 angles(0.0);
+    const Vec3* given = o.from == Rep::euler ? &angles : nullptr;
+    if (in.line == 0) {  // A B on the command line: keyframes at 0 and 1
+      const std::size_t n = v.size() / 2;
+      const Quat a = decode_at(v.first(n), 0, notes, angles);
+      interp.add(0, a, given, in, out);
+      const Quat b = decode_at(v.subspan(n), n, notes, angles);
+      interp.add(1, b, given, in, out);
+      return;
+    }
+    const Quat q = decode_at(v.subspan(1), 1, notes, angles);
+    interp.add(v[0], q, given, in, out);
+  };
+  flow.end = [&](Sink& out) { interp.finish(out); };
+
+  // Named records: a time field "t" or "time" (kept by name), then the rotation's fields.
+  const std::size_t out_count = o.to == Rep::mat && conv.homogeneous ? 16 : value_counts(o.to)[0];
+  for (const char* time : {"t", "time"}) {
+    for (std::size_t count : value_counts(o.from)) {
+      io::Layout l;
+      l.in = {time};
+      l.out = {time};
+      for (const std::string& f : field_names(o.from, conv, count)) l.in.push_back(f);
+      for (const std::string& f : field_names(o.to, conv, out_count)) l.out.push_back(f);
+      flow.layouts.push_back(std::move(l));
+    }
+  }
+  return run_flow(o.common, args, flow);
+}
+
+}  // namespace
+
+void setup_interp(CLI::App& app, int& status) {
+  auto opts = std::make_shared<InterpOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "interp", "Interpolate keyframes: slerp, nlerp, the lecture's Euler method, squad");
+  cmd->allow_extras();
+  add_rep_option(*cmd, "--from", opts->from, "Representation of the keyframes (default quat)");
+  CLI::Option* to =
+      add_rep_option(*cmd, "--to", opts->to, "Representation written (default: the --from)");
+  const std::string sampling = "Sampling (give one)";
+  cmd->add_option("--at", opts->at, "Sample at these times (T,T,...; between A and B: 0 to 1)")
+      ->group(sampling);
+  cmd->add_option("--dt", opts->dt, "Sample every DT from the first keyframe to the last")
+      ->group(sampling);
+  cmd->add_option("--steps", opts->steps,
+                  "N equal steps per segment: (K-1)N+1 samples, each keyframe once")
+      ->group(sampling);
+  const std::map<std::string, Method> methods = {{"slerp", Method::slerp},
+                                                 {"nlerp", Method::nlerp},
+                                                 {"euler", Method::euler},
+                                                 {"squad", Method::squad}};
+  cmd->add_option("--method", opts->method,
+                  "slerp (default: constant angular velocity, shorter arc), nlerp, euler (each "
+                  "angle linearly, in --order), squad (a spline, smooth in time)")
+      ->transform(CLI::CheckedTransformer(methods));
+  cmd->add_flag("--extrapolate", opts->extrapolate,
+                "Allow times outside the keyframes: the first or last segment's curve continues");
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: two rotations A and B on the command line, or, on standard input, one\n"
+      "keyframe per record: a time, then a rotation (named fields: t or time, then the\n"
+      "rotation's names). Times must strictly increase. Output: the time, then the rotation.\n\n"
+      "Example (the lecture's keyframes (0,0,0) and (90,90,0), halfway by slerp):\n"
+      "  $ orient interp --from euler --to quat 0 0 0  90 90 0 --at 0.5\n"
+      "  0.5 0.8660254037844387 0.28867513459481287 0.28867513459481287 "
+      "-0.28867513459481287\n");
+  cmd->callback([cmd, opts, to, &status] {
+    if (to->count() == 0) opts->to = opts->from;
+    status = run_interp(*opts, cmd->remaining());
+  });
+}
+
+}  // namespace orient::cli
