@@ -5,7 +5,8 @@ add_library(orient_core STATIC
   core/matrix.cpp
   core/axis_angle.cpp
   core/interpolate.cpp
-  core/representation.cpp)
+  core/representation.cpp
+  core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)
 target_include_directories(orient_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orient_core PUBLIC glm::glm PRIVATE orient_warnings)
@@ -33,6 +34,7 @@ add_executable(orient
   cli/cmd_convert.cpp
   cli/cmd_compose.cpp
   cli/cmd_rotate.cpp
-  cli/cmd_interp.cpp)
+  cli/cmd_interp.cpp
+  cli/cmd_check.cpp)
 target_compile_definitions(orient PRIVATE ORIENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orient PRIVATE orient_io CLI11::CLI11 orient_warnings)

@@ -14,6 +14,7 @@ add_executable(orient_core_tests
   core/test_interpolate.cpp
   core/test_representation.cpp
   core/test_properties.cpp
+  core/test_diagnose.cpp
   io/test_number.cpp
   io/test_formats.cpp
   io/test_argument.cpp
@@ -28,6 +29,7 @@ add_executable(orient_cli_tests
   cli/test_cli.cpp
   cli/test_errors.cpp
   cli/test_interp.cpp
+  cli/test_check.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

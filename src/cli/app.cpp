@@ -54,6 +54,8 @@ int run(int argc, char** argv) {
   setup_compose(app, status);
   setup_rotate(app, status);
   setup_interp(app, status);
+  setup_check(app, status);
+  setup_identify(app, status);
 
   auto command = [&app]() -> std::string {
     const auto subs = app.get_subcommands();

@@ -10,5 +10,7 @@ void setup_convert(CLI::App& app, int& status);  // convert and every <a>2<b>
 void setup_compose(CLI::App& app, int& status);
 void setup_rotate(CLI::App& app, int& status);
 void setup_interp(CLI::App& app, int& status);
+void setup_check(CLI::App& app, int& status);     // check and identify
+void setup_identify(CLI::App& app, int& status);
 
 }  // namespace orient::cli

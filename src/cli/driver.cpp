@@ -122,10 +122,14 @@ void flow_record(const Flow& flow, const io::Record& rec, const std::string& sou
   sink.report_pending();
 }
 
+}  // namespace
+
 bool looks_like_option(const std::string& arg) {
   return arg.size() >= 2 && arg[0] == '-' && !io::parse_number(arg) &&
          (std::isalpha(static_cast<unsigned char>(arg[1])) != 0 || arg[1] == '-');
 }
+
+namespace {
 
 // Standard input or output, or a file opened here and closed at the end of the run.
 class Fd {

@@ -58,6 +58,9 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
 int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
                 const Mapping& mapping);
 
+/// An argument that is an option, not a value: "-x", "--bogus" (but not "-0.5", "-inf").
+bool looks_like_option(const std::string& arg);
+
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
 

@@ -9,17 +9,19 @@ namespace orient::io {
 
 std::optional<double> parse_number(std::string_view text) {
   bool negative = false;
+  bool signed_ = false;
   constexpr std::string_view kUnicodeMinus = "\xE2\x88\x92";
   if (text.empty()) return std::nullopt;
   if (text[0] == '+') {
     text.remove_prefix(1);  // from_chars takes '-' but not '+'
+    signed_ = true;
   } else if (text.starts_with(kUnicodeMinus)) {
-    negative = true;
+    negative = signed_ = true;
     text.remove_prefix(kUnicodeMinus.size());
   }
-  // One sign at most: "+-1" and "--1" stay invalid (from_chars takes a single '-').
-  if (text.empty() || text[0] == '+' || (text[0] == '-' && (negative || text.size() < 2 ||
-                                                            text[1] == '-' || text[1] == '+'))) {
+  // One sign at most: "+-1", "--1" and "-+1" stay invalid (from_chars takes one '-').
+  if (text.empty() || text[0] == '+' ||
+      (text[0] == '-' && (signed_ || text.size() < 2 || text[1] == '-' || text[1] == '+'))) {
     return std::nullopt;
   }
   double v = 0;

@@ -20,7 +20,7 @@ namespace {
 
 const std::vector<std::string> kCommands = {"convert",   "euler2quat", "euler2mat", "quat2mat",
                                             "quat2euler", "mat2quat",  "mat2euler", "axis2quat",
-                                            "quat2axis", "compose",    "rotate",    "interp"};
+                                            "quat2axis", "compose",    "rotate",    "interp",    "check",     "identify"};
 
 // 90 degrees about z in every representation, derived by hand (default conventions).
 const std::map<std::string, std::vector<double>> kRz90 = {
@@ -61,12 +61,17 @@ TEST_CASE("cli: every command's --help shows an example whose output is exactly 
     const std::size_t at = help.out.find("  $ orient ");
     REQUIRE(at != std::string::npos);
     const std::size_t eol = help.out.find('\n', at);
-    const std::size_t end = help.out.find('\n', eol + 1);
     const std::string command = help.out.substr(at + 11, eol - at - 11);
-    const std::string shown = help.out.substr(eol + 1, end - eol - 1);
+    // The output shown: the indented lines after the command.
+    std::string shown;
+    for (std::size_t from = eol + 1; from < help.out.size() && help.out.compare(from, 2, "  ") == 0;) {
+      const std::size_t end = help.out.find('\n', from);
+      shown += help.out.substr(from + 2, end - from - 2) + "\n";
+      from = end + 1;
+    }
     const auto run = run_orient(words(command));
-    CHECK(run.status == 0);
-    CHECK("  " + run.out == shown + "\n");
+    CHECK(run.status == (c == "check" ? 1 : 0));  // check's example is a wrong answer
+    CHECK(run.out == shown);
   }
 }
 

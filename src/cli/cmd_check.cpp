@@ -1,0 +1,309 @@
+// check and identify: is an answer the expected rotation, and if not, which convention
+// mix-up explains it; which flags make an answer out of an input.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/diagnose.hpp"
+#include "core/errors.hpp"
+#include "io/number.hpp"
+#include "io/fields.hpp"
+#include "io/text.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct CheckOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  Rep given = Rep::quat;  // default: the --from
+  double tolerance = -1;  // degrees; < 0: the command's default
+};
+
+std::string fixed(double v, int digits) {
+  std::string s;
+  io::append_number(s, v, digits);
+  return s;
+}
+
+bool counts_of(Rep rep, std::size_t n) {
+  for (std::size_t c : value_counts(rep)) {
+    if (c == n) return true;
+  }
+  return false;
+}
+
+// Where the first rotation's values end in n values holding two rotations.
+std::size_t split_point(Rep a, Rep b, std::size_t n) {
+  for (std::size_t c : value_counts(a)) {
+    if (c < n && counts_of(b, n - c)) return c;
+  }
+  return 0;
+}
+
+// The values of the command line, and the most digits after a point of each side's.
+struct Args {
+  io::Record rec;
+  int decimals[2] = {0, 0};
+};
+
+Args parse_args(const std::vector<std::string>& args, Rep a, Rep b) {
+  Args out;
+  std::size_t value_number = 0;
+  std::vector<int> decimals;
+  for (const std::string& arg : args) {
+    if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
+    const std::size_t before = out.rec.values.size();
+    io::append_argument(out.rec, arg, value_number);
+    // Digits after the point of each value this argument held.
+    std::size_t at = 0;
+    for (std::size_t k = before; k < out.rec.values.size(); ++k) {
+      const std::size_t end = std::min(arg.find(',', at), arg.size());
+      const std::string piece = arg.substr(at, end - at);
+      const std::size_t point = piece.find('.');
+      const std::size_t exp = piece.find_first_of("eE");
+      int d = 0;
+      if (point != std::string::npos) {
+        d = static_cast<int>((exp == std::string::npos ? piece.size() : exp) - point - 1);
+      }
+      decimals.push_back(d);
+      at = end + 1;
+    }
+  }
+  const std::size_t n = out.rec.values.size();
+  const std::size_t split = split_point(a, b, n);
+  if (split == 0) {
+    throw UsageError("expected " + describe_values(a, Convention{}) + " then " +
+                     describe_values(b, Convention{}) + ", found " + std::to_string(n) + " values");
+  }
+  for (std::size_t k = 0; k < decimals.size(); ++k) {
+    int& side = out.decimals[k < split ? 0 : 1];
+    side = std::max(side, decimals[k]);
+  }
+  return out;
+}
+
+Quat decode_or_throw(Rep rep, std::span<const double> v, const Convention& conv, std::size_t offset) {
+  Notes notes;
+  try {
+    return decode(rep, v, conv, notes);
+  } catch (const InvalidValue& e) {
+    throw io::InputError({"command line", 0, offset + static_cast<std::size_t>(std::max(0, e.value_index())) + 1},
+                         e.what());
+  }
+}
+
+// The verdict on one pair: how far apart, and the first reading that explains a mismatch.
+struct Verdict {
+  double degrees;
+  bool same;
+  std::string mistake;  // empty when none explains it
+  double mistake_degrees = 0;
+};
+
+// The mistake may be in reading the answer's numbers, or the question's: both are tried.
+Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
+              std::span<const double> given, const Convention& conv, double tolerance) {
+  const std::vector<Reading> answer = readings(given_rep, given, conv);
+  const std::vector<Reading> question = readings(expected_rep, expected, conv);
+  const Quat want = question.at(0).q;
+  Verdict v{answer.empty() ? 180 : degrees_apart(want, answer[0].q), false, "", 0};
+  v.same = v.degrees <= tolerance;
+  if (v.same || answer.empty()) return v;
+  auto note = [&](const std::string& mistake, double d) {
+    if (v.mistake.empty()) {
+      v.mistake = mistake;
+      v.mistake_degrees = d;
+    } else {
+      v.mistake += "; or " + mistake;
+    }
+  };
+  for (std::size_t k = 1; k < answer.size(); ++k) {  // every mistake that explains it
+    const double d = degrees_apart(want, answer[k].q);
+    if (d <= tolerance) note(answer[k].mistake, d);
+  }
+  for (std::size_t k = 1; k + 1 < question.size(); ++k) {  // (the inverse is already tried)
+    const double d = degrees_apart(question[k].q, answer[0].q);
+    if (d <= tolerance) note("in the question's values, " + question[k].mistake, d);
+  }
+  return v;
+}
+
+int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  const double tol = o.tolerance >= 0 ? o.tolerance : kCheckToleranceDegrees;
+  if (!args.empty()) {
+    const Args a = parse_args(args, o.from, o.given);
+    const std::span<const double> v = a.rec.values;
+    const std::size_t split = split_point(o.from, o.given, v.size());
+    decode_or_throw(o.from, v.first(split), conv, 0);  // values that are no rotation
+    decode_or_throw(o.given, v.subspan(split), conv, split);
+    const Verdict verdict = judge(o.from, v.first(split), o.given, v.subspan(split), conv, tol);
+    std::string out;
+    if (verdict.same) {
+      out = "same rotation: " + fixed(verdict.degrees, 4) + " degrees apart (tolerance " +
+            fixed(tol, 4) + ")\n";
+    } else {
+      out = "different rotations: " + fixed(verdict.degrees, 4) + " degrees apart (tolerance " +
+            fixed(tol, 4) + ")\n";
+      if (!verdict.mistake.empty()) {
+        out += "likely mistake: " + verdict.mistake + " (read so, " +
+               fixed(verdict.mistake_degrees, 4) + " degrees apart)\n";
+      } else {
+        const double rounding = rounding_degrees(o.given, a.decimals[1], conv) +
+                                rounding_degrees(o.from, a.decimals[0], conv);
+        if (verdict.degrees <= rounding) {
+          out += "consistent with the rounding of the values given (up to " + fixed(rounding, 4) +
+                 " degrees): try --tolerance " + fixed(rounding, 2) + "\n";
+        } else {
+          out += "no single convention mistake explains it\n";
+        }
+      }
+    }
+    std::fputs(out.c_str(), stdout);
+    return verdict.same ? kSuccess : kMismatch;
+  }
+
+  // A stream: each record holds the expected rotation, then the given one.
+  bool all_same = true;
+  Flow flow;
+  flow.accepts = [&](std::size_t n, bool) { return split_point(o.from, o.given, n) != 0; };
+  flow.expects = describe_values(o.from, conv) + " then " + describe_values(o.given, conv);
+  io::Record result;
+  std::vector<double> values;
+  flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
+    const std::span<const double> v = in.values;
+    const std::size_t split = split_point(o.from, o.given, v.size());
+    decode(o.from, v.first(split), conv, notes);
+    try {
+      Notes given_notes;
+      decode(o.given, v.subspan(split), conv, given_notes);
+    } catch (const InvalidValue& e) {
+      throw InvalidValue(e.what(), static_cast<int>(split) + std::max(0, e.value_index()));
+    }
+    const Verdict verdict = judge(o.from, v.first(split), o.given, v.subspan(split), conv, tol);
+    all_same = all_same && verdict.same;
+    values = {verdict.degrees, verdict.same ? 1.0 : 0.0};
+    result = in;
+    if (in.layout != nullptr) {
+      std::string text;
+      io::detail::append_json_string(text, verdict.mistake);
+      result.passthrough.push_back({"mistake", text, io::Field::Kind::json});
+    }
+    out.emit(result, values);
+  };
+  // Named records: expected_w ... then given_w ...; the result is degrees, same, mistake.
+  for (std::size_t ce : value_counts(o.from)) {
+    for (std::size_t cg : value_counts(o.given)) {
+      io::Layout l;
+      for (const std::string& f : field_names(o.from, conv, ce)) l.in.push_back("expected_" + f);
+      for (const std::string& f : field_names(o.given, conv, cg)) l.in.push_back("given_" + f);
+      l.out = {"degrees", "same"};
+      flow.layouts.push_back(std::move(l));
+    }
+  }
+  const int status = run_flow(o.common, args, flow);
+  return status != kSuccess ? status : (all_same ? kSuccess : kMismatch);
+}
+
+int run_identify(const CheckOptions& o, const std::vector<std::string>& args) {
+  if (args.empty()) throw UsageError("identify takes the input's values, then the answer's");
+  const Args a = parse_args(args, o.from, o.given);
+  const std::span<const double> v = a.rec.values;
+  const std::size_t split = split_point(o.from, o.given, v.size());
+  const Convention plain;
+  const double rounding = rounding_degrees(o.from, a.decimals[0], plain) +
+                          rounding_degrees(o.given, a.decimals[1], plain);
+  const double tol = o.tolerance >= 0 ? o.tolerance : std::max(kCheckToleranceDegrees, rounding);
+  const std::vector<Interpretation> found =
+      identify(o.from, v.first(split), o.given, v.subspan(split), tol);
+  auto line = [](const Interpretation& i) {
+    std::string s = i.flags.empty() ? "(the default conventions)" : i.flags;
+    if (i.inverse) s += ", and the answer is the inverse (conjugate)";
+    return s + ": " + fixed(i.degrees, 4) + " degrees apart\n";
+  };
+  std::string out;
+  if (found.empty()) {
+    const std::vector<Interpretation> all = identify(o.from, v.first(split), o.given, v.subspan(split), 180);
+    out = "no interpretation reproduces the answer within " + fixed(tol, 4) + " degrees\n";
+    if (!all.empty()) out += "closest: " + line(all.front());
+    std::fputs(out.c_str(), stdout);
+    return kMismatch;
+  }
+  out = "interpretations that reproduce the answer within " + fixed(tol, 4) + " degrees" +
+        (o.tolerance < 0 && rounding > kCheckToleranceDegrees ? " (the rounding of the values given)" : "") +
+        ", best first:\n";
+  for (const Interpretation& i : found) out += line(i);
+  std::fputs(out.c_str(), stdout);
+  return kSuccess;
+}
+
+CLI::Option* add_given(CLI::App& cmd, CheckOptions& o) {
+  add_rep_option(cmd, "--from", o.from, "Representation of the first rotation (default quat)");
+  CLI::Option* given = add_rep_option(cmd, "--given", o.given,
+                                      "Representation of the answer (default: the --from)");
+  cmd.add_option("--tolerance", o.tolerance, "Degrees within which two rotations are the same");
+  return given;
+}
+
+}  // namespace
+
+void setup_check(CLI::App& app, int& status) {
+  auto opts = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Is an answer the expected rotation? If not, which convention mix-up explains it");
+  cmd->allow_extras();
+  CLI::Option* given = add_given(*cmd, *opts);
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: the expected rotation (as --from), then the answer (as --given). Status 0 when\n"
+      "they are the same rotation within --tolerance degrees (default 0.15: answers rounded\n"
+      "to 3 decimals pass), 1 when not, with the likely mistake: a transposed matrix, the\n"
+      "inverse, scalar-last read as scalar-first, degrees read as radians, another Euler\n"
+      "sequence, intrinsic and extrinsic swapped, angles in reverse order. In a stream, each\n"
+      "record holds both and gets a result record: degrees apart, same (1 or 0), and for\n"
+      "named records the mistake (fields expected_w ... then given_w ...).\n\n"
+      "Example (the answer is the transposed matrix):\n"
+      "  $ orient check --from euler --given mat 0 0 90  0 1 0 -1 0 0 0 0 1\n"
+      "  different rotations: 180.0000 degrees apart (tolerance 0.1500)\n"
+      "  likely mistake: the matrix transposed: row-vector (P' = P M) versus column-vector "
+      "(p' = M p) convention, or column-major (OpenGL) memory order; or the inverse "
+      "(conjugate) of the rotation (read so, 0.0000 degrees apart)\n");
+  cmd->callback([cmd, opts, given, &status] {
+    if (given->count() == 0) opts->given = opts->from;
+    status = run_check(*opts, cmd->remaining());
+  });
+}
+
+void setup_identify(CLI::App& app, int& status) {
+  auto opts = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "identify", "Which conventions turn an input into an answer? Every interpretation tried");
+  cmd->allow_extras();
+  CLI::Option* given = add_given(*cmd, *opts);
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: the input (as --from), then the answer (as --given). Every interpretation of\n"
+      "both is tried (24 Euler conventions, degrees and radians, both quaternion orders,\n"
+      "transposed and column-major matrices, the answer as the inverse), and each that\n"
+      "reproduces the answer is listed, best first, as the flags that do it. The default\n"
+      "tolerance is the rounding of the values given (at least 0.15 degrees). Status 0 when\n"
+      "one matches, 1 when none.\n\n"
+      "Example (the lecture's airplane: the printed quaternion from the printed matrix):\n"
+      "  $ orient identify --from mat --given quat 0.55 0.82 0.06 -0.43 0.22 0.87 0.71 "
+      "-0.51 0.48  -0.46 -0.21 -0.41 0.75\n"
+      "  interpretations that reproduce the answer within 1.7536 degrees (the rounding of "
+      "the values given), best first:\n"
+      "  --scalar-last: 1.0439 degrees apart\n");
+  cmd->callback([cmd, opts, given, &status] {
+    if (given->count() == 0) opts->given = opts->from;
+    status = run_identify(*opts, cmd->remaining());
+  });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,205 @@
+#include "core/diagnose.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "core/quaternion.hpp"
+
+namespace orient {
+
+namespace {
+
+bool try_decode(Rep rep, std::span<const double> v, const Convention& c, Quat& q) {
+  Notes notes;
+  try {
+    q = decode(rep, v, c, notes);
+    return true;
+  } catch (const InvalidValue&) {
+    return false;
+  }
+}
+
+// The flags, as typed, that give convention `c` for the representations in play.
+std::string flags_of(const Convention& c, bool euler, bool angles, bool quat, bool mat) {
+  std::string f;
+  auto add = [&f](const std::string& s) { f += (f.empty() ? "" : " ") + s; };
+  if (euler && c.order.name() != "xyz") add("--order " + c.order.name());
+  if (angles && c.unit == AngleUnit::radians) add("--radians");
+  if (quat && c.scalar_last) add("--scalar-last");
+  if (mat && c.row_vectors) add("--row-vectors");
+  if (mat && c.column_major) add("--column-major");
+  return f;
+}
+
+}  // namespace
+
+double degrees_apart(const Quat& a, const Quat& b) {
+  return angle_between(a, b) * 180 / kPi;
+}
+
+std::vector<Reading> readings(Rep rep, std::span<const double> v, const Convention& conv) {
+  std::vector<Reading> out;
+  auto add = [&](const std::string& mistake, std::span<const double> values, const Convention& c) {
+    Quat q;
+    if (try_decode(rep, values, c, q)) out.push_back({mistake, q});
+  };
+  add("", v, conv);
+  if (out.empty()) return out;
+  const Quat as_given = out[0].q;
+  Convention c = conv;
+  switch (rep) {
+    case Rep::quat:
+      c.scalar_last = !conv.scalar_last;
+      add(conv.scalar_last ? "scalar-first (w x y z) read as scalar-last (x y z w)"
+                           : "scalar-last (x y z w) read as scalar-first (w x y z)",
+          v, c);
+      break;
+    case Rep::mat:
+      c.row_vectors = !conv.row_vectors;
+      add("the matrix transposed: row-vector (P' = P M) versus column-vector (p' = M p) "
+          "convention, or column-major (OpenGL) memory order",
+          v, c);
+      break;
+    case Rep::euler: {
+      c.unit = conv.unit == AngleUnit::degrees ? AngleUnit::radians : AngleUnit::degrees;
+      add(conv.unit == AngleUnit::degrees ? "radians read as degrees" : "degrees read as radians",
+          v, c);
+      c = conv;
+      c.order.intrinsic = !conv.order.intrinsic;
+      add("intrinsic and extrinsic swapped: --order " + c.order.name(), v, c);
+      const std::vector<double> reversed = {v[2], v[1], v[0]};
+      add("the angles in reverse order", reversed, conv);
+      for (const EulerOrder& o : all_euler_orders()) {
+        if (o == conv.order || (o.axes == conv.order.axes)) continue;
+        c = conv;
+        c.order = o;
+        add("another Euler sequence: --order " + o.name(), v, c);
+      }
+      break;
+    }
+    case Rep::axis:
+      c.unit = conv.unit == AngleUnit::degrees ? AngleUnit::radians : AngleUnit::degrees;
+      add(conv.unit == AngleUnit::degrees ? "the angle in radians read as degrees"
+                                          : "the angle in degrees read as radians",
+          v, c);
+      break;
+    case Rep::rotvec: break;
+  }
+  // Last, as the most general: for a matrix it is the transpose again.
+  out.push_back({"the inverse (conjugate) of the rotation", conjugate(as_given)});
+  return out;
+}
+
+double rounding_degrees(Rep rep, int decimals, const Convention& conv) {
+  if (decimals <= 0) return 0;
+  const double half = 0.5 * std::pow(10.0, -decimals);  // the largest rounding of a value
+  const double unit = conv.unit == AngleUnit::degrees ? kPi / 180 : 1;
+  double radians = 0;
+  switch (rep) {
+    // Four components off by `half`: |dq| <= 2 half, and the angle is at most 2 |dq|.
+    case Rep::quat: radians = 4 * half; break;
+    // Nine entries: |dM|_F <= 3 half; projection keeps the skew part, and a rotation by a
+    // small angle a is sqrt(2) a from the identity in the Frobenius norm.
+    case Rep::mat: radians = 3 * half / std::sqrt(2.0); break;
+    // Three angles, each off by `half` of its unit.
+    case Rep::euler: radians = 3 * half * unit; break;
+    // The angle off by `half`, the direction of a unit axis by up to sqrt(3) half.
+    case Rep::axis: radians = half * unit + kPi * std::sqrt(3.0) * half; break;
+    case Rep::rotvec: radians = std::sqrt(3.0) * half; break;
+  }
+  return radians * 180 / kPi;
+}
+
+std::vector<Interpretation> identify(Rep input_rep, std::span<const double> input,
+                                     Rep answer_rep, std::span<const double> answer,
+                                     double tolerance) {
+  const bool euler = input_rep == Rep::euler || answer_rep == Rep::euler;
+  const bool angles = euler || input_rep == Rep::axis || answer_rep == Rep::axis;
+  const bool quat = input_rep == Rep::quat || answer_rep == Rep::quat;
+  const bool mat = input_rep == Rep::mat || answer_rep == Rep::mat;
+  std::vector<Interpretation> found;
+  auto consider = [&](const Convention& c) {
+    Quat a, b;
+    if (!try_decode(input_rep, input, c, a) || !try_decode(answer_rep, answer, c, b)) return;
+    const std::string flags = flags_of(c, euler, angles, quat, mat);
+    for (bool inverse : {false, true}) {
+      const double d = degrees_apart(inverse ? conjugate(a) : a, b);
+      if (d > tolerance) continue;
+      const bool seen = std::any_of(found.begin(), found.end(), [&](const Interpretation& i) {
+        return i.flags == flags && i.inverse == inverse;
+      });
+      if (!seen) found.push_back({flags, inverse, d});
+    }
+  };
+  const std::vector<EulerOrder> orders =
+      euler ? std::vector<EulerOrder>(all_euler_orders().begin(), all_euler_orders().end())
+            : std::vector<EulerOrder>{EulerOrder{}};
+  for (const EulerOrder& o : orders) {
+    for (AngleUnit u : {AngleUnit::degrees, AngleUnit::radians}) {
+      if (!angles && u == AngleUnit::radians) continue;
+      for (bool sl : {false, true}) {
+        if (!quat && sl) continue;
+        for (int m = 0; m < (mat ? 3 : 1); ++m) {  // as written, --row-vectors, --column-major
+          Convention c;
+          c.order = o;
+          c.unit = u;
+          c.scalar_last = sl;
+          c.row_vectors = m == 1;
+          c.column_major = m == 2;
+          consider(c);
+        }
+      }
+    }
+  }
+  // For a matrix, --column-major reads as --row-vectors does, and transposing while
+  // inverting the other side is the plain reading again: keep one spelling of each.
+  auto strip = [](std::string f, const std::string& flag) {
+    const std::size_t at = f.find(flag);
+    if (at == std::string::npos) return f;
+    f.erase(at, flag.size());
+    while (f.find("  ") != std::string::npos) f.erase(f.find("  "), 1);
+    while (!f.empty() && f.front() == ' ') f.erase(0, 1);
+    while (!f.empty() && f.back() == ' ') f.pop_back();
+    return f;
+  };
+  auto listed = [&](const std::string& flags, bool inverse) {
+    return std::any_of(found.begin(), found.end(), [&](const Interpretation& i) {
+      return i.flags == flags && i.inverse == inverse;
+    });
+  };
+  const bool one_matrix = (input_rep == Rep::mat) != (answer_rep == Rep::mat);
+  std::vector<Interpretation> kept;
+  for (const Interpretation& i : found) {
+    const bool column_major = i.flags.find("--column-major") != std::string::npos;
+    const bool transposed = column_major || i.flags.find("--row-vectors") != std::string::npos;
+    if (column_major &&
+        listed(strip(i.flags, "--column-major") + " --row-vectors", i.inverse)) {
+      continue;
+    }
+    if (transposed && i.inverse && one_matrix &&
+        listed(strip(strip(i.flags, "--column-major"), "--row-vectors"), false)) {
+      continue;
+    }
+    kept.push_back(i);
+  }
+  found = std::move(kept);
+  for (Interpretation& i : found) {
+    const std::size_t rv = i.flags.find("--row-vectors");
+    if (rv != std::string::npos) {
+      i.flags.insert(rv + std::string("--row-vectors").size(), " (or --column-major)");
+    }
+  }
+  auto words = [](const Interpretation& i) {
+    return std::count(i.flags.begin(), i.flags.end(), '-') / 2 + (i.inverse ? 1 : 0);
+  };
+  std::stable_sort(found.begin(), found.end(), [&](const Interpretation& x, const Interpretation& y) {
+    // Closest first; within rounding noise of each other, the fewest flags first.
+    if (std::abs(x.degrees - y.degrees) > 1e-9) return x.degrees < y.degrees;
+    return words(x) < words(y);
+  });
+  return found;
+}
+
+}  // namespace orient

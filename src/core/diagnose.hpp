@@ -1,0 +1,56 @@
+// Why an answer differs: the convention mix-ups of rotation homework, as readings of the
+// same numbers under other conventions.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/representation.hpp"
+
+namespace orient {
+
+/// The default tolerance of `check`, degrees: an answer rounded to 3 decimals is within it
+/// in every representation (a quaternion so rounded is at most 0.115 degrees off, a matrix
+/// 0.06, Euler angles in radians 0.09, in degrees 0.002).
+inline constexpr double kCheckToleranceDegrees = 0.15;
+
+/// One way of reading the given numbers: the mistake that reads them so (empty for the
+/// numbers as given), and the rotation they then are.
+struct Reading {
+  std::string mistake;
+  Quat q;
+};
+
+/// The numbers as given, then each single mistake of the list in SPEC's homework tools:
+/// the inverse (conjugate); for quaternions scalar-last read as scalar-first or back; for
+/// matrices the transpose (row- versus column-vector convention, or column-major memory);
+/// for angles degrees read as radians or back; for Euler angles intrinsic and extrinsic
+/// swapped, the angles in reverse order, and every other sequence. Readings that are not
+/// rotations (a zero quaternion, say) are left out.
+std::vector<Reading> readings(Rep rep, std::span<const double> values, const Convention& conv);
+
+/// How many degrees apart two rotations are (q == -q).
+double degrees_apart(const Quat& a, const Quat& b);
+
+/// A bound, in degrees, on how far rounding to `decimals` places moves a rotation given in
+/// `rep` (0 decimals: integers, taken as exact). Used to say "consistent with rounding".
+double rounding_degrees(Rep rep, int decimals, const Convention& conv);
+
+/// An interpretation of both sides of `identify`: command-line flags, and whether the
+/// answer is the inverse of the input.
+struct Interpretation {
+  std::string flags;  // "--scalar-last --order ZYX", or "" for the defaults
+  bool inverse = false;
+  double degrees = 0;  // how far the two sides then are apart
+};
+
+/// Every interpretation of the flags that matter for `input_rep` and `answer_rep` (all 24
+/// Euler orders, degrees and radians, both quaternion orders, transposed and column-major
+/// matrices), with and without the inverse, under which the input's rotation is the
+/// answer's within `tolerance_degrees`; best first (closest, then fewest flags).
+std::vector<Interpretation> identify(Rep input_rep, std::span<const double> input,
+                                     Rep answer_rep, std::span<const double> answer,
+                                     double tolerance_degrees);
+
+}  // namespace orient

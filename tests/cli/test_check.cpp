@@ -1,0 +1,107 @@
+// check and identify through the binary: verdicts, diagnoses, tolerance edges, streams.
+#include <catch2/catch.hpp>
+
+#include "support/process.hpp"
+
+using orient::test::run_orient;
+using orient::test::words;
+
+namespace {
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+// R(10, 20, 30) (xyz, degrees) as a quaternion, w x y z (scipy, to 16 digits).
+const std::string kQ = "0.9515485246437885 0.03813457647485015 0.18930785741199999 0.2392983377447303";
+}  // namespace
+
+TEST_CASE("check: a right answer passes with status 0 and no diagnosis") {
+  const auto r = run_orient(words("check --from euler --given quat 10 20 30 " + kQ));
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("same rotation: 0.0000 degrees apart", 0) == 0);
+  CHECK(!has(r.out, "likely mistake"));
+  // Rounded to 3 decimals, it still passes by default.
+  CHECK(run_orient(words("check --from euler --given quat 10 20 30  0.952 0.038 0.189 0.239")).status == 0);
+}
+
+TEST_CASE("check: each diagnosis is triggered by its wrong answer") {
+  struct Case {
+    std::string args, mistake;
+  };
+  const Case cases[] = {
+      {"--from euler --given quat 10 20 30  0.9515485246437885 -0.03813457647485015 "
+       "-0.18930785741199999 -0.2392983377447303",
+       "inverse"},
+      {"--from euler --given quat 10 20 30  0.03813457647485015 0.18930785741199999 "
+       "0.2392983377447303 0.9515485246437885",
+       "scalar-last (x y z w) read as scalar-first"},
+      {"--from euler 10 20 30  0.17453292519943295 0.3490658503988659 0.5235987755982988",
+       "radians read as degrees"},
+      {"--from euler 10 20 30  30 20 10", "the angles in reverse order"},
+      {"--from euler --given mat 0 0 90  0 1 0 -1 0 0 0 0 1", "transposed"},
+      {"--from euler 0 90 45  45 90 0", "--order"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_orient(words("check " + c.args));
+    INFO(c.args << "\n" << r.out << r.err);
+    CHECK(r.status == 1);
+    CHECK(has(r.out, "different rotations"));
+    CHECK(has(r.out, "likely mistake: "));
+    CHECK(has(r.out, c.mistake));
+  }
+}
+
+TEST_CASE("check: intrinsic and extrinsic swapped, and another sequence, are named") {
+  // (10, 20, 30) meant as intrinsic XYZ, answered as the extrinsic xyz quaternion.
+  const auto r = run_orient(words("check --from euler --given quat --order XYZ 10 20 30 " + kQ));
+  CHECK(r.status == 1);
+  CHECK(has(r.out, "in the question's values, intrinsic and extrinsic swapped: --order xyz"));
+}
+
+TEST_CASE("check: tolerance edges, in degrees") {
+  CHECK(run_orient(words("check --from axis 0 0 1 10  0 0 1 10.14")).status == 0);
+  CHECK(run_orient(words("check --from axis 0 0 1 10  0 0 1 10.16")).status == 1);
+  CHECK(run_orient(words("check --from axis --tolerance 1 0 0 1 10  0 0 1 10.9")).status == 0);
+  CHECK(run_orient(words("check --from axis --tolerance 1 0 0 1 10  0 0 1 11.1")).status == 1);
+}
+
+TEST_CASE("check: an answer off by its own rounding says so") {
+  // Rounded to one decimal: 7 degrees off, within the 11.5 that such rounding allows.
+  const auto r = run_orient(words("check --from euler --given quat --order XYZ 45 45 45  0.7 0.5 0.2 0.5"));
+  CHECK(r.status == 1);
+  CHECK(has(r.out, "consistent with the rounding of the values given"));
+}
+
+TEST_CASE("check: a stream of pairs gets a result record each; status 1 if any differs") {
+  const auto r = run_orient({"check", "--from", "euler", "--given", "quat"},
+                            "expected_alpha,expected_beta,expected_gamma,given_w,given_x,given_y,given_z,id\n"
+                            "0,0,90,0.7071067811865476,0,0,0.7071067811865476,a\n"
+                            "0,0,90,0.7071067811865476,0,0,-0.7071067811865476,b\n");
+  CHECK(r.status == 1);
+  CHECK(r.out ==
+        "degrees,same,id,mistake\n0,1,a,\n180,0,b,the inverse (conjugate) of the rotation\n");
+  const auto p = run_orient({"check"}, "1 0 0 0 1 0 0 0\n");
+  CHECK(p.status == 0);
+  CHECK(p.out == "0 1\n");
+}
+
+TEST_CASE("identify: the lecture's airplane, and every Euler order that fits") {
+  const auto r = run_orient(words(
+      "identify --from mat --given quat 0.55 0.82 0.06 -0.43 0.22 0.87 0.71 -0.51 0.48  -0.46, -0.21, -0.41, 0.75"));
+  CHECK(r.status == 0);
+  CHECK(has(r.out, "within 1.7536 degrees (the rounding of the values given)"));
+  CHECK(has(r.out, "\n--scalar-last: 1.0439 degrees apart\n"));
+  const auto e = run_orient(words("identify --from mat --given euler 0.5 -0.5 0.7071067811865476 "
+                                  "0.8535533905932737 0.14644660940672627 -0.5 0.1464466094067262 "
+                                  "0.8535533905932737 0.5  45 45 45"));
+  CHECK(has(e.out, "--order XYZ: 0.0000"));
+  const auto none = run_orient(words("identify 1 0 0 0  0 0.6 0.8 0"));
+  CHECK(none.status == 1);
+  CHECK(has(none.out, "no interpretation reproduces the answer"));
+  CHECK(has(none.out, "closest: "));
+}
+
+TEST_CASE("check and identify: usage and invalid values") {
+  CHECK(run_orient(words("check 1 0 0 0")).status == 2);
+  CHECK(run_orient(words("identify")).status == 2);
+  CHECK(run_orient(words("check 0 0 0 0  1 0 0 0")).status == 3);
+}
