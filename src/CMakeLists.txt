@@ -35,6 +35,7 @@ add_executable(orient
   cli/cmd_compose.cpp
   cli/cmd_rotate.cpp
   cli/cmd_interp.cpp
-  cli/cmd_check.cpp)
+  cli/cmd_check.cpp
+  cli/cmd_explain.cpp)
 target_compile_definitions(orient PRIVATE ORIENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orient PRIVATE orient_io CLI11::CLI11 orient_warnings)

@@ -56,6 +56,7 @@ int run(int argc, char** argv) {
   setup_interp(app, status);
   setup_check(app, status);
   setup_identify(app, status);
+  setup_explain(app, status);
 
   auto command = [&app]() -> std::string {
     const auto subs = app.get_subcommands();

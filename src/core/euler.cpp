@@ -22,27 +22,9 @@ double wrap_angle(double a) {  // [-2pi, 2pi] -> (-pi, pi]
 // singular only t1 + t3 (or t3 - t1) is defined: `zero_first` chooses which of t1, t3 is
 // set to 0.
 EulerAngles extrinsic_angles(std::array<int, 3> axes, const Quat& q, bool zero_first) {
-  const int i = axes[0];
-  const int j = axes[1];
-  const bool proper = axes[0] == axes[2];
-  const int k = proper ? 3 - i - j : axes[2];
-  // Sign of the permutation (i, j, k) of (0, 1, 2).
-  const double eps = static_cast<double>((i - j) * (j - k) * (k - i) / 2);
-  const double e[3] = {q.x, q.y, q.z};
-
-  // Tait-Bryan sequences become proper ones by a rotation of the quaternion's frame.
-  double a, b, c, d;
-  if (proper) {
-    a = q.w;
-    b = e[i];
-    c = e[j];
-    d = e[k] * eps;
-  } else {
-    a = q.w - e[j];
-    b = e[i] + e[k] * eps;
-    c = e[j] + q.w;
-    d = e[k] * eps - e[i];
-  }
+  const EulerTerms t = euler_terms(axes, q);
+  const double a = t.a, b = t.b, c = t.c, d = t.d, eps = t.eps;
+  const bool proper = !t.tait_bryan;
 
   double middle = 2 * std::atan2(std::hypot(c, d), std::hypot(a, b));  // [0, pi]
   const double half_sum = std::atan2(b, a);
@@ -69,6 +51,20 @@ EulerAngles extrinsic_angles(std::array<int, 3> axes, const Quat& q, bool zero_f
 }
 
 }  // namespace
+
+EulerTerms euler_terms(std::array<int, 3> axes, const Quat& q) {
+  const auto i = static_cast<std::size_t>(axes[0]);
+  const auto j = static_cast<std::size_t>(axes[1]);
+  const bool proper = axes[0] == axes[2];
+  const std::size_t k = proper ? 3 - i - j : static_cast<std::size_t>(axes[2]);
+  // Sign of the permutation (i, j, k) of (0, 1, 2).
+  const int ii = static_cast<int>(i), jj = static_cast<int>(j), kk = static_cast<int>(k);
+  const double eps = static_cast<double>((ii - jj) * (jj - kk) * (kk - ii) / 2);
+  const double e[3] = {q.x, q.y, q.z};
+  // Tait-Bryan sequences become proper ones by a rotation of the quaternion's frame.
+  if (proper) return {q.w, e[i], e[j], e[k] * eps, eps, false};
+  return {q.w - e[j], e[i] + e[k] * eps, e[j] + q.w, e[k] * eps - e[i], eps, true};
+}
 
 std::string EulerOrder::name() const {
   std::string s;

@@ -40,6 +40,17 @@ struct EulerAngles {
   bool gimbal_lock;  // the middle angle is singular; the third angle was set to 0
 };
 
+/// The terms of the direct method for the extrinsic sequence `axes` (for explain): the
+/// quaternion rotated into a proper-Euler frame as (a, b, c, d), the permutation's sign,
+/// and whether the sequence was Tait-Bryan. The middle angle is
+/// 2 atan2(hypot(c, d), hypot(a, b)) (minus 90 degrees for Tait-Bryan), the first and
+/// third atan2(b, a) -+ atan2(d, c) (the third times eps for Tait-Bryan).
+struct EulerTerms {
+  double a, b, c, d, eps;
+  bool tait_bryan;
+};
+EulerTerms euler_terms(std::array<int, 3> axes, const Quat& q);
+
 /// Angles of a unit quaternion, by the direct method of Bernardes and Viollet (2022), which
 /// works for all 12 sequences with atan2 only (no asin/acos, precise everywhere).
 /// Ranges: first and third in (-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi]

@@ -1,0 +1,15 @@
+#!/bin/sh
+# Checking the lecture's numbers as a student would: is an answer right, and if not, why?
+orient=${ORIENT:-orient}
+run() { echo "\$ orient $*"; $orient "$@"; echo "[status $?]"; }
+
+# R(45, 45, 45) as a quaternion, rounded to 3 decimals: right.
+run check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191
+# The same answer for the airplane's glRotatef order (intrinsic XYZ): a convention mix-up.
+run check --from euler --given quat --order XYZ 45 45 45  0.845 0.191 0.462 0.191
+# The slide's matrix written as the row-vector form, checked as column vectors.
+run check --from euler --given mat 45 45 45  0.5 0.5 -0.7071 -0.1464 0.8536 0.5 0.8536 -0.1464 0.5
+# Which flags make the printed quaternion out of the printed matrix?
+run identify --from mat --given quat 0.55 0.82 0.06 -0.43 0.22 0.87 0.71 -0.51 0.48  -0.46, -0.21, -0.41, 0.75
+# Why matrix to quaternion by the trace fails at 180 degrees.
+run explain mat2quat 1 0 0  0 -1 0  0 0 -1
