@@ -44,3 +44,11 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS orient RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES man/orient.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+# `cmake --build --preset dev --target format` formats the sources (if clang-format is there).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE orient_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.[ch]pp
+       ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  add_custom_target(format COMMAND ${CLANG_FORMAT} -i ${orient_sources} COMMENT "clang-format")
+endif()

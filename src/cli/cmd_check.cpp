@@ -31,17 +31,10 @@ std::string fixed(double v, int digits) {
   return s;
 }
 
-bool counts_of(Rep rep, std::size_t n) {
-  for (std::size_t c : value_counts(rep)) {
-    if (c == n) return true;
-  }
-  return false;
-}
-
 // Where the first rotation's values end in n values holding two rotations.
 std::size_t split_point(Rep a, Rep b, std::size_t n) {
   for (std::size_t c : value_counts(a)) {
-    if (c < n && counts_of(b, n - c)) return c;
+    if (c < n && takes_count(b, n - c)) return c;
   }
   return 0;
 }

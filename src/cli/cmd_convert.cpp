@@ -20,12 +20,7 @@ struct ConvertOptions {
 int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   Mapping m;
-  m.accepts = [from = o.from](std::size_t n) {
-    for (std::size_t c : value_counts(from)) {
-      if (c == n) return true;
-    }
-    return false;
-  };
+  m.accepts = [from = o.from](std::size_t n) { return takes_count(from, n); };
   m.expects = describe_values(o.from, conv);
   m.map = [&o, &conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
     encode(o.to, decode(o.from, in, conv, notes), conv, out, notes);

@@ -326,15 +326,9 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
     io::append_argument(rec, arg, value_number);
   }
   const std::vector<double>& v = rec.values;
-  auto count_ok = [](Rep rep, std::size_t n) {
-    for (std::size_t c : value_counts(rep)) {
-      if (c == n) return true;
-    }
-    return false;
-  };
   const bool ok = what.rotate    ? v.size() == 7
                   : what.compose ? v.size() >= 8 && v.size() % 4 == 0
-                                 : count_ok(what.from, v.size());
+                                 : takes_count(what.from, v.size());
   if (!ok) {
     throw UsageError("explain " + o.command + ": expected " +
                      (what.rotate    ? std::string("a quaternion then a point (7 values)")

@@ -234,15 +234,10 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   }
   Interpolator interp(o, conv, Times(std::move(at), o.dt));
 
-  auto rotation = [&](std::size_t n) {
-    for (std::size_t c : value_counts(o.from)) {
-      if (n == c) return true;
-    }
-    return false;
-  };
   Flow flow;
   flow.accepts = [&](std::size_t n, bool command_line) {
-    return command_line ? n % 2 == 0 && rotation(n / 2) : n >= 1 && rotation(n - 1);
+    return command_line ? n % 2 == 0 && takes_count(o.from, n / 2)
+                        : n >= 1 && takes_count(o.from, n - 1);
   };
   flow.expects = "a time and " + describe_values(o.from, conv) +
                  " per keyframe (on the command line: two rotations)";

@@ -31,11 +31,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
   }
   Mapping m;
   m.accepts = [&](std::size_t n) {
-    if (by) return n == 3;
-    for (std::size_t c : value_counts(o.from)) {
-      if (n == c + 3) return true;
-    }
-    return false;
+    return by ? n == 3 : n > 3 && takes_count(o.from, n - 3);
   };
   m.expects = by ? std::string("3 point coordinates (x y z)")
                  : describe_values(o.from, conv) + " then 3 point coordinates";

@@ -101,6 +101,13 @@ std::span<const std::size_t> value_counts(Rep rep) {
   return three;
 }
 
+bool takes_count(Rep rep, std::size_t n) {
+  for (std::size_t c : value_counts(rep)) {
+    if (c == n) return true;
+  }
+  return false;
+}
+
 std::string describe_values(Rep rep, const Convention& conv) {
   const char* unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
   switch (rep) {
@@ -139,9 +146,7 @@ std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_
 }
 
 Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
-  bool count_ok = false;
-  for (std::size_t n : value_counts(rep)) count_ok = count_ok || n == v.size();
-  if (!count_ok) {
+  if (!takes_count(rep, v.size())) {
     throw InvalidValue("expected " + describe_values(rep, conv) + " for " +
                        std::string(rep_name(rep)) + ", found " + std::to_string(v.size()));
   }

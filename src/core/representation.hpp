@@ -46,6 +46,9 @@ struct Notes {
 /// The numbers of values a representation takes: {3}, {4}, or {9, 16} for matrices.
 std::span<const std::size_t> value_counts(Rep rep);
 
+/// Whether `rep` takes `n` values (one of value_counts(rep)).
+bool takes_count(Rep rep, std::size_t n);
+
 /// "w x y z", "3 angles (xyz)", ...: what the values are, for messages and help.
 std::string describe_values(Rep rep, const Convention& conv);
 

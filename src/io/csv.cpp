@@ -113,18 +113,25 @@ class CsvReader : public Reader {
       rec.values.push_back(numbers_[f]);
       rec.columns.push_back(starts_[f]);
     }
+    pass_through(rec, [&](std::size_t f) {
+      const std::size_t from = starts_[f] - 1;
+      return text.substr(from, ends_[f] - from);
+    });
+    return true;
+  }
+
+  // The fields that are not values, in order, and where the values go among them.
+  template <class RawText>
+  void pass_through(Record& rec, RawText raw) const {
     bool placed = false;
-    for (std::size_t f = 0; f < numbers_.size(); ++f) {
+    for (std::size_t f = 0; f < header_.size(); ++f) {
       if (slot_of_field_[f] >= 0) {
         if (!placed) rec.values_at = rec.passthrough.size();
         placed = true;
         continue;
       }
-      const std::size_t from = starts_[f] - 1;
-      rec.passthrough.push_back(
-          {header_[f], std::string(text.substr(from, ends_[f] - from)), Field::Kind::csv});
+      rec.passthrough.push_back({header_[f], std::string(raw(f)), Field::Kind::csv});
     }
-    return true;
   }
 
   // The next line that is not blank.
@@ -222,15 +229,7 @@ class CsvReader : public Reader {
       rec.values.push_back(number(f));
       rec.columns.push_back(f.column);
     }
-    bool placed = false;
-    for (std::size_t f = 0; f < fields_.size(); ++f) {
-      if (slot_of_field_[f] >= 0) {
-        if (!placed) rec.values_at = rec.passthrough.size();
-        placed = true;
-        continue;
-      }
-      rec.passthrough.push_back({header_[f], std::string(fields_[f].raw), Field::Kind::csv});
-    }
+    pass_through(rec, [&](std::size_t f) { return fields_[f].raw; });
     return true;
   }
 
