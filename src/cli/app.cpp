@@ -17,7 +17,7 @@ namespace orient::cli {
 namespace {
 
 constexpr const char* kDescription =
-    "orient: convert, compose and apply 3D rotations.\n"
+    "orient: convert, compose, apply, interpolate and check 3D rotations.\n"
     "Euler angles (12 sequences, intrinsic and extrinsic), unit quaternions, rotation\n"
     "matrices, axis-angle and rotation vectors; values on the command line or records\n"
     "on standard input.";
@@ -29,7 +29,9 @@ constexpr const char* kFooter =
     "Examples:\n"
     "  orient euler2quat 45 45 45\n"
     "  orient quat2mat --4x4 0.9238795325112867 0.3826834323650898 0 0\n"
-    "  orient compose 0 1 0 0  0 0 1 0\n\n"
+    "  orient compose 0 1 0 0  0 0 1 0\n"
+    "  orient interp --from euler 0 0 0  90 90 0 --at 0.5\n"
+    "  orient check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191\n\n"
     "Run 'orient COMMAND --help' for the values and options of a command.\n"
     "Exit status: 0 success, 1 check mismatch, 2 usage, 3 invalid input, 4 I/O failure.";
 

@@ -81,8 +81,10 @@ class Interpolator {
     }
     Key k{t, q, q, given_angles != nullptr ? *given_angles : quat_to_euler(conv_.order, q).angles};
     if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
-    if (window_.empty()) times_.start(t);
-    shape_ = &shape;
+    if (window_.empty()) {
+      times_.start(t);
+      first_t_ = t;
+    }
     layout_ = shape.layout;
     window_.push_back(k);
     const std::size_t n = window_.size();
@@ -185,16 +187,11 @@ class Interpolator {
   }
 
   [[noreturn]] void outside(double t) const {
-    throw InvalidValue("time " + num(t) + " is outside the keyframes, " + num(first_t()) +
+    throw InvalidValue("time " + num(t) + " is outside the keyframes, " + num(first_t_) +
                        " to " + num(window_.back().t) + " (--extrapolate continues the curve)");
   }
-  double first_t() const { return first_t_set_ ? first_t_ : window_.front().t; }
 
   void write(double t, const Quat& q, Sink& out, std::optional<Vec3> angles = std::nullopt) {
-    if (!first_t_set_) {
-      first_t_ = window_.front().t;
-      first_t_set_ = true;
-    }
     values_.clear();
     values_.push_back(t);
     if (angles) {
@@ -204,9 +201,8 @@ class Interpolator {
       Notes notes;
       encode(o_.to, q, conv_, values_, notes);
     }
-    io::Record& shape = sample_;
-    shape.layout = layout_;
-    out.emit(shape, values_);
+    sample_.layout = layout_;
+    out.emit(sample_, values_);
   }
 
   const InterpOptions& o_;
@@ -214,9 +210,7 @@ class Interpolator {
   Times times_;
   std::deque<Key> window_;  // at most four keyframes
   bool started_ = false;
-  bool first_t_set_ = false;
-  double first_t_ = 0;
-  const io::Record* shape_ = nullptr;
+  double first_t_ = 0;  // of the first keyframe, for messages
   const io::Layout* layout_ = nullptr;
   io::Record sample_;  // output records: the time and the rotation, no pass-through
   std::vector<double> values_;
