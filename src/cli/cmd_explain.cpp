@@ -137,17 +137,7 @@ class Explainer {
     Notes notes;
     const Quat q = decode(Rep::mat, v, c_, notes);
     Mat3 m = quat_to_mat(q);  // the rotation used (after any projection)
-    const Mat3 given = [&] {
-      Mat3 g;
-      const int size = v.size() == 16 ? 4 : 3;
-      for (int r = 0; r < 3; ++r) {
-        for (int col = 0; col < 3; ++col) {
-          const bool by_columns = c_.column_major != c_.row_vectors;
-          element(g, r, col) = v[static_cast<std::size_t>(by_columns ? col * size + r : r * size + col)];
-        }
-      }
-      return g;
-    }();
+    const Mat3 given = matrix_from_values(v, c_);
     line("matrix M (acting on column vectors, p' = M p)" +
          std::string(c_.row_vectors ? ", the transpose of the row-vector matrix given" : "") + ":");
     for (int r = 0; r < 3; ++r) {

@@ -36,29 +36,6 @@ std::size_t matrix_index(int row, int col, int n, const Convention& conv) {
   return static_cast<std::size_t>(by_columns ? col * n + row : row * n + col);
 }
 
-Mat3 read_matrix(std::span<const double> v, const Convention& conv) {
-  const int n = v.size() == 16 ? 4 : 3;
-  Mat3 m;
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
-      const std::size_t at = matrix_index(r, c, n, conv);
-      if (r < 3 && c < 3) {
-        element(m, r, c) = v[at];
-        continue;
-      }
-      // Precondition of a 4x4: a pure rotation, last row and column 0 0 0 1.
-      const double expected = (r == 3 && c == 3) ? 1.0 : 0.0;
-      if (std::abs(v[at] - expected) > kRoundingTolerance) {
-        throw InvalidValue("4x4 matrix is not a pure rotation: m" + std::to_string(r + 1) +
-                               std::to_string(c + 1) + " is " + number_text(v[at]) +
-                               ", expected " + number_text(expected),
-                           static_cast<int>(at));
-      }
-    }
-  }
-  return m;
-}
-
 Quat matrix_to_unit_quat(const Mat3& raw, Notes& notes) {
   const double det = glm::determinant(raw);
   if (det < 0) {
@@ -99,6 +76,29 @@ std::span<const std::size_t> value_counts(Rep rep) {
     case Rep::rotvec: break;
   }
   return three;
+}
+
+Mat3 matrix_from_values(std::span<const double> v, const Convention& conv) {
+  const int n = v.size() == 16 ? 4 : 3;
+  Mat3 m;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const std::size_t at = matrix_index(r, c, n, conv);
+      if (r < 3 && c < 3) {
+        element(m, r, c) = v[at];
+        continue;
+      }
+      // Precondition of a 4x4: a pure rotation, last row and column 0 0 0 1.
+      const double expected = (r == 3 && c == 3) ? 1.0 : 0.0;
+      if (std::abs(v[at] - expected) > kRoundingTolerance) {
+        throw InvalidValue("4x4 matrix is not a pure rotation: m" + std::to_string(r + 1) +
+                               std::to_string(c + 1) + " is " + number_text(v[at]) +
+                               ", expected " + number_text(expected),
+                           static_cast<int>(at));
+      }
+    }
+  }
+  return m;
 }
 
 bool takes_count(Rep rep, std::size_t n) {
@@ -162,7 +162,7 @@ Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& n
       notes.quat_norm = norm(q);
       return normalize(q);
     }
-    case Rep::mat: return matrix_to_unit_quat(read_matrix(v, conv), notes);
+    case Rep::mat: return matrix_to_unit_quat(matrix_from_values(v, conv), notes);
     case Rep::axis: return axis_angle_to_quat(Vec3(v[0], v[1], v[2]), v[3], conv.unit);
     case Rep::rotvec: return rotvec_to_quat(Vec3(v[0], v[1], v[2]));
   }

@@ -58,6 +58,11 @@ std::string describe_values(Rep rep, const Convention& conv);
 /// gamma (the angles in sequence order); axis ax ay az angle; rotvec rx ry rz.
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count);
 
+/// The 3x3 rotation part of 9 or 16 matrix values as listed under `conv` (row-major or
+/// --column-major, --row-vectors transposed), as the lecture's p' = M p matrix, before
+/// any check of orthogonality. Throws InvalidValue for a 4x4 that is not a pure rotation.
+Mat3 matrix_from_values(std::span<const double> values, const Convention& conv);
+
 /// The unit quaternion of `values` read as `rep`. Throws InvalidValue (with the index of
 /// the offending value where there is one) for a wrong count, a NaN or infinity, a zero
 /// quaternion, a zero axis with a non-zero angle, a reflection, a singular matrix, a matrix
