@@ -309,12 +309,7 @@ Explained parse_command(const ExplainOptions& o) {
 int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Explained what = parse_command(o);
-  io::Record rec;
-  std::size_t value_number = 0;
-  for (const std::string& arg : args) {
-    if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
-    io::append_argument(rec, arg, value_number);
-  }
+  const io::Record rec = command_line_record(args);
   const std::vector<double>& v = rec.values;
   const bool ok = what.rotate    ? v.size() == 7
                   : what.compose ? v.size() >= 8 && v.size() % 4 == 0

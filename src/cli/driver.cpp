@@ -156,12 +156,7 @@ class Fd {
 
 int run_command_line(const CommonOptions& opts, const std::vector<std::string>& args,
                      const Flow& flow, io::Output& output, Diagnostics& diag) {
-  io::Record rec;
-  std::size_t value_number = 0;
-  for (const std::string& arg : args) {
-    if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
-    io::append_argument(rec, arg, value_number);
-  }
+  const io::Record rec = command_line_record(args);
   if (!flow.accepts(rec.values.size(), true)) {
     throw UsageError("expected " + flow.expects + ", found " + std::to_string(rec.values.size()) +
                      " values");
@@ -196,6 +191,16 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
   const std::size_t group = to == Rep::mat ? (conv.homogeneous ? 4 : 3) : 0;
   layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), group});
   return layouts;
+}
+
+io::Record command_line_record(const std::vector<std::string>& args) {
+  io::Record rec;
+  std::size_t value_number = 0;
+  for (const std::string& arg : args) {
+    if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
+    io::append_argument(rec, arg, value_number);
+  }
+  return rec;
 }
 
 std::vector<double> parse_values(const std::string& flag, const std::string& text) {

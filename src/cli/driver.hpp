@@ -61,6 +61,10 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
 /// An argument that is an option, not a value: "-x", "--bogus" (but not "-0.5", "-inf").
 bool looks_like_option(const std::string& arg);
 
+/// The values given on the command line as one record (columns: value numbers). Throws
+/// UsageError for an option among them, io::InputError for a non-number.
+io::Record command_line_record(const std::vector<std::string>& args);
+
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
 
