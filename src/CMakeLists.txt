@@ -25,10 +25,12 @@ add_library(orient::io ALIAS orient_io)
 target_include_directories(orient_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orient_io PUBLIC orient_core PRIVATE nlohmann_json::nlohmann_json orient_warnings)
 
-# CLI: option parsing, one file per command, exit codes.
-add_executable(orient
-  main.cpp
+# CLI: option parsing, one file per command, exit codes. A library so that tests can reach
+# what the binary does not show (the mapping of unexpected exceptions).
+add_library(orient_cli STATIC
   cli/app.cpp
+  cli/errors.cpp
+  cli/files.cpp
   cli/options.cpp
   cli/driver.cpp
   cli/cmd_convert.cpp
@@ -37,5 +39,9 @@ add_executable(orient
   cli/cmd_interp.cpp
   cli/cmd_check.cpp
   cli/cmd_explain.cpp)
-target_compile_definitions(orient PRIVATE ORIENT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orient PRIVATE orient_io CLI11::CLI11 orient_warnings)
+target_include_directories(orient_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(orient_cli PRIVATE ORIENT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(orient_cli PUBLIC orient_io CLI11::CLI11 PRIVATE orient_warnings)
+
+add_executable(orient main.cpp)
+target_link_libraries(orient PRIVATE orient_cli orient_warnings)

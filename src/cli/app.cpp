@@ -33,7 +33,8 @@ constexpr const char* kFooter =
     "  orient interp --from euler 0 0 0  90 90 0 --at 0.5\n"
     "  orient check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191\n\n"
     "Run 'orient COMMAND --help' for the values and options of a command.\n"
-    "Exit status: 0 success, 1 check mismatch, 2 usage, 3 invalid input, 4 I/O failure.";
+    "Exit status: 0 success, 1 check mismatch, 2 usage, 3 invalid input, 4 I/O failure,\n"
+    "5 internal error.";
 
 int usage_error(const std::string& what, const std::string& command) {
   std::fprintf(stderr, "orient: %s\nTry 'orient %s--help'.\n", what.c_str(),
@@ -85,10 +86,15 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
     return kInvalidInput;
   } catch (const io::BrokenPipe&) {
-    return kIoFailure;
+    return kSuccess;  // the reader stopped reading (head -1): not a failure
   } catch (const io::IoError& e) {
     std::fprintf(stderr, "orient: %s\n", e.what());
     return kIoFailure;
+  } catch (...) {
+    std::string message;
+    const int failure = unexpected_failure(std::current_exception(), message);
+    std::fprintf(stderr, "orient: %s\n", message.c_str());
+    return failure;
   }
 }
 

@@ -4,11 +4,13 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cmath>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 
 #include "cli/errors.hpp"
+#include "cli/files.hpp"
 #include "core/errors.hpp"
 #include "io/format.hpp"
 #include "io/number.hpp"
@@ -37,10 +39,11 @@ class Diagnostics {
   int count_ = 0;
 };
 
-std::string fixed6(double v) {
-  std::string s;
-  io::append_number(s, v, 6);
-  return s;
+// A measure in a warning: six significant digits (a norm of 1e+200 or 1e-200 included).
+std::string measure(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 // Turns what the core noticed into warnings, or under --strict into errors.
@@ -49,10 +52,10 @@ void report(const Notes& notes, const io::Position& where, bool strict, Diagnost
     if (strict) throw io::InputError(where, what + " (--strict)");
     diag.warn(where, what);
   };
-  if (notes.renormalised()) issue("quaternion normalised: its norm was " + fixed6(notes.quat_norm));
+  if (notes.renormalised()) issue("quaternion normalised: its norm was " + measure(notes.quat_norm));
   if (notes.projected()) {
     issue("matrix replaced by the nearest rotation: max |M^T M - I| was " +
-          fixed6(notes.orthogonality_error));
+          measure(notes.orthogonality_error));
   }
   if (notes.gimbal_lock) {
     diag.warn(where, "gimbal lock: only the sum or difference of the first and third angles "
@@ -60,40 +63,58 @@ void report(const Notes& notes, const io::Position& where, bool strict, Diagnost
   }
 }
 
+// The position of a record as a whole: its first value (SPEC.md: every message names
+// SOURCE:LINE:COLUMN); on the command line, just "command line".
+io::Position record_position(const std::string& source, const io::Record& rec) {
+  return {source, rec.line, rec.line == 0 || rec.columns.empty() ? 0 : rec.columns.front()};
+}
+
 // Writes output records; the first output of an input record first reports what the core
 // noticed about it (so that --strict rejects a record before any of it is written).
 class RecordSink final : public Sink {
  public:
-  RecordSink(io::Writer& writer, bool strict, Diagnostics& diag)
-      : writer_(writer), strict_(strict), diag_(diag) {}
+  RecordSink(io::Writer& writer, const std::string& source, bool strict, Diagnostics& diag)
+      : writer_(writer), source_(source), strict_(strict), diag_(diag) {}
   virtual ~RecordSink() = default;
   RecordSink(const RecordSink&) = delete;
   RecordSink& operator=(const RecordSink&) = delete;
 
-  void start(const std::string* source, std::size_t line, const Notes* notes) {
-    source_ = source;
-    line_ = line;
+  /// The input record whose outputs follow, and what the core noticed about it.
+  void start(const io::Record* rec, const Notes* notes) {
+    rec_ = rec;
     notes_ = notes;
   }
   void emit(const io::Record& shape, std::span<const double> values) override {
     report_pending();
-    writer_.write(shape, values);
+    // The mathematics never makes a NaN from valid input; should it ever, the record is
+    // refused rather than written (SPEC.md: never a silent NaN).
+    for (double v : values) {
+      if (!std::isfinite(v)) {
+        throw io::InputError(record_position(source_, shape),
+                             "the result is not a finite number (a bug: please report this record)");
+      }
+    }
+    try {
+      writer_.write(shape, values);
+    } catch (const io::RecordRejected& e) {
+      throw io::InputError(record_position(source_, shape), e.what());
+    }
   }
   void report_pending() {
     if (notes_ == nullptr) return;
     const Notes& n = *notes_;
     notes_ = nullptr;
     if (n.renormalised() || n.projected() || n.gimbal_lock) {
-      report(n, {*source_, line_, 0}, strict_, diag_);
+      report(n, record_position(source_, *rec_), strict_, diag_);
     }
   }
 
  private:
   io::Writer& writer_;
+  const std::string& source_;
   bool strict_;
   Diagnostics& diag_;
-  const std::string* source_ = nullptr;
-  std::size_t line_ = 0;
+  const io::Record* rec_ = nullptr;
   const Notes* notes_ = nullptr;
 };
 
@@ -103,17 +124,18 @@ class RecordSink final : public Sink {
 void flow_record(const Flow& flow, const io::Record& rec, const std::string& source,
                  RecordSink& sink) {
   if (!flow.accepts(rec.values.size(), rec.line == 0)) {
-    throw io::InputError({source, rec.line, 0}, "expected " + flow.expects + ", found " +
-                                                    std::to_string(rec.values.size()) + " values");
+    throw io::InputError(record_position(source, rec),
+                         "expected " + flow.expects + ", found " +
+                             std::to_string(rec.values.size()) + " values");
   }
   Notes notes;
-  sink.start(&source, rec.line, &notes);
+  sink.start(&rec, &notes);
   try {
     flow.record(rec, sink, notes);
   } catch (const InvalidValue& e) {
-    sink.start(nullptr, 0, nullptr);
+    sink.start(nullptr, nullptr);
     const int at = e.value_index();
-    io::Position where{source, rec.line, 0};
+    io::Position where = record_position(source, rec);
     if (at >= 0 && static_cast<std::size_t>(at) < rec.columns.size()) {
       where.column = rec.columns[static_cast<std::size_t>(at)];
     }
@@ -131,48 +153,28 @@ bool looks_like_option(const std::string& arg) {
 
 namespace {
 
-// Standard input or output, or a file opened here and closed at the end of the run.
-class Fd {
- public:
-  explicit Fd(int standard) : fd_(standard) {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (owned_) ::close(fd_);
-  }
-  void open(const std::string& path, int flags, const char* purpose) {
-    fd_ = ::open(path.c_str(), flags | O_CLOEXEC, 0666);
-    if (fd_ < 0) {
-      throw io::IoError("cannot open " + path + " for " + purpose + ": " + std::strerror(errno));
-    }
-    owned_ = true;
-  }
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-  bool owned_ = false;
-};
-
 int run_command_line(const CommonOptions& opts, const std::vector<std::string>& args,
-                     const Flow& flow, io::Output& output, Diagnostics& diag) {
+                     const Flow& flow, Diagnostics& diag) {
   const io::Record rec = command_line_record(args);
   if (!flow.accepts(rec.values.size(), true)) {
     throw UsageError("expected " + flow.expects + ", found " + std::to_string(rec.values.size()) +
                      " values");
   }
+  Fd out_fd(STDOUT_FILENO);
+  if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
+  io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
   const std::unique_ptr<io::Writer> writer =
       io::make_writer(opts.output_format.empty() ? io::Format::text
                                                  : *io::parse_format(opts.output_format),
                       output, opts.precision);
-  RecordSink sink(*writer, opts.strict, diag);
   const std::string source = "command line";
+  RecordSink sink(*writer, source, opts.strict, diag);
   flow_record(flow, rec, source, sink);
-  sink.start(nullptr, 0, nullptr);
+  sink.start(nullptr, nullptr);
   try {
     if (flow.end) flow.end(sink);
   } catch (const InvalidValue& e) {
-    throw io::InputError({source, 0, 0}, e.what());
+    throw io::InputError(record_position(source, rec), e.what());
   }
   writer->finish();
   output.flush();
@@ -220,12 +222,7 @@ std::vector<double> parse_values(const std::string& flag, const std::string& tex
 
 int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow) {
   Diagnostics diag;
-
-  Fd out_fd(STDOUT_FILENO);
-  if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
-  io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
-
-  if (!args.empty()) return run_command_line(opts, args, flow, output, diag);
+  if (!args.empty()) return run_command_line(opts, args, flow, diag);
 
   Fd in_fd(STDIN_FILENO);
   std::string source = "stdin";
@@ -233,6 +230,11 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
     in_fd.open(opts.input, O_RDONLY, "reading");
     source = opts.input;
   }
+  refuse_output_is_input(in_fd.get(), source, opts.output);  // before anything is truncated
+  Fd out_fd(STDOUT_FILENO);
+  if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
+  io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
+
   io::FdSource bytes(in_fd.get(), source);
   io::LineInput input(bytes, source);
 
@@ -250,20 +252,20 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
       opts.output_format.empty() ? in_format : *io::parse_format(opts.output_format);
   const std::unique_ptr<io::Reader> reader = io::make_reader(in_format, input, spec);
   const std::unique_ptr<io::Writer> writer = io::make_writer(out_format, output, opts.precision);
-  RecordSink sink(*writer, opts.strict, diag);
+  RecordSink sink(*writer, source, opts.strict, diag);
 
   io::Record rec;
   int status = kSuccess;
-  std::size_t last_line = 0;
+  io::Position last{source, 0, 0};  // of the last record read, for errors at the end
   bool ended = false;
   auto end = [&] {  // the end of the input: a flow may still have output (interp)
     if (ended || !flow.end) return;
     ended = true;
-    sink.start(nullptr, 0, nullptr);
+    sink.start(nullptr, nullptr);
     try {
       flow.end(sink);
     } catch (const InvalidValue& e) {
-      throw io::InputError({source, last_line, 0}, e.what());
+      throw io::InputError(last, e.what());
     }
   };
   auto fail = [&](const io::InputError& e) {
@@ -272,8 +274,16 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
         end();  // what the records before the bad one determine is written...
       } catch (const io::InputError&) {  // (the first error is the one reported)
       }
-      writer->finish();  // ... well formed
-      output.flush();
+      try {
+        writer->finish();  // ... well formed
+        output.flush();
+      } catch (const io::BrokenPipe&) {  // nobody reads the output: the input error stands
+      } catch (const io::IoError&) {
+        // A full disk as well: both are reported, the input error first, and the status
+        // is that of the I/O failure (the output is incomplete).
+        std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
+        throw;
+      }
       throw e;
     }
     std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
@@ -282,7 +292,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   for (;;) {
     try {
       if (!reader->next(rec)) break;
-      last_line = rec.line;
+      last = record_position(source, rec);
       flow_record(flow, rec, source, sink);
     } catch (const io::InputError& e) {
       fail(e);

@@ -1,6 +1,7 @@
 // Usage errors (exit status 2). Input errors (3) and I/O errors (4) live in io/errors.hpp.
 #pragma once
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,11 @@ enum ExitStatus : int {
   kUsage = 2,
   kInvalidInput = 3,
   kIoFailure = 4,
+  kInternal = 5,  // an exception nothing else maps: a bug (or memory exhausted)
 };
+
+/// The message and status of an exception that none of orient's error types describes
+/// (out of memory, a library's own exception, a bug): never an abort without a word.
+int unexpected_failure(std::exception_ptr error, std::string& message);
 
 }  // namespace orient::cli

@@ -8,13 +8,13 @@
 namespace orient {
 
 Quat axis_angle_to_quat(const Vec3& axis, double angle, AngleUnit unit) {
-  const double n = glm::length(axis);
+  const double n = length(axis);
   if (n == 0) {
     if (angle == 0) return {1, 0, 0, 0};
     throw InvalidValue("zero rotation axis with a non-zero angle", 0);
   }
   const SinCos h = sincos(angle / 2, unit);
-  const Vec3 v = (h.sin / n) * axis;
+  const Vec3 v = h.sin * (axis / n);  // axis / n first: 1 / n may overflow for a tiny axis
   return {h.cos, v.x, v.y, v.z};
 }
 
@@ -27,7 +27,7 @@ AxisAngle quat_to_axis_angle(const Quat& q) {
 }
 
 Quat rotvec_to_quat(const Vec3& r) {
-  return axis_angle_to_quat(r, glm::length(r), AngleUnit::radians);
+  return axis_angle_to_quat(r, length(r), AngleUnit::radians);
 }
 
 Vec3 quat_to_rotvec(const Quat& q) {

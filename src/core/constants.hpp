@@ -13,8 +13,14 @@ inline constexpr double kPi = std::numbers::pi;
 /// decimals stay within it.
 inline constexpr double kRoundingTolerance = 1e-3;
 
-/// A quaternion with a norm below this has no direction worth trusting: "zero quaternion".
-inline constexpr double kMinQuatNorm = 1e-12;
+/// Sums of squares within this range were computed without overflow (a square past
+/// DBL_MAX) or a loss to underflow that matters (a square below DBL_MIN loses at most
+/// 5e-324, negligible against a sum of 1e-290); outside it a length is computed scaled by
+/// the largest component. Only the all-zero quaternion is a zero quaternion.
+inline constexpr struct {
+  double min = 1e-290;
+  double max = 1.7976931348623157e308;  // DBL_MAX: a finite sum did not overflow
+} kSafeSquares;
 
 /// A matrix with max |M^T M - I| above this is not a rotation at all ("far from
 /// orthogonal"). Loose enough for two-decimal homework printouts (the lecture's airplane

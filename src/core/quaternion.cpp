@@ -1,5 +1,6 @@
 #include "core/quaternion.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -17,10 +18,25 @@ Vec3 vec(const Quat& q) {
   return {q.x, q.y, q.z};
 }
 
+// Only the all-zero quaternion has no direction: 1e-200 (1, 0, 0, 0) is the identity.
 void require_nonzero(double n) {
-  if (!(n >= kMinQuatNorm)) {
-    throw InvalidValue("zero quaternion: norm " + std::to_string(n) + " has no direction");
-  }
+  if (!(n > 0)) throw InvalidValue("zero quaternion: it has no direction");
+}
+
+// sqrt(sum of a[k]^2) without overflow or underflow in the squares (components past
+// 1.3e154 square to infinity; below 1.5e-154 to nothing): the plain sum when it is within
+// kSafeSquares, else the sum of squares of a / max |a|, scaled back.
+template <std::size_t N>
+double safe_length(const std::array<double, N>& a) {
+  double n2 = 0;
+  for (double c : a) n2 += c * c;
+  if (n2 >= kSafeSquares.min && n2 <= kSafeSquares.max) return std::sqrt(n2);
+  double big = 0;
+  for (double c : a) big = std::fmax(big, std::abs(c));
+  if (big == 0 || !std::isfinite(big)) return big;
+  double scaled = 0;
+  for (double c : a) scaled += (c / big) * (c / big);
+  return big * std::sqrt(scaled);
 }
 
 }  // namespace
@@ -37,15 +53,19 @@ Quat conjugate(const Quat& q) {
 }
 
 double norm(const Quat& q) {
-  return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return safe_length(std::array{q.w, q.x, q.y, q.z});
+}
+
+double length(const Vec3& v) {
+  return safe_length(std::array{v.x, v.y, v.z});
 }
 
 Quat inverse(const Quat& q) {
+  // qbar / |q| / |q|: |q|^2 itself would overflow or underflow where |q| does not.
   const double n = norm(q);
   require_nonzero(n);
   const Quat c = conjugate(q);
-  const double n2 = n * n;
-  return {c.w / n2, c.x / n2, c.y / n2, c.z / n2};
+  return {c.w / n / n, c.x / n / n, c.y / n / n, c.z / n / n};
 }
 
 Quat normalize(const Quat& q) {

@@ -11,13 +11,18 @@ Quat product(const Quat& a, const Quat& b);
 /// (s, -u).
 Quat conjugate(const Quat& q);
 
-/// |q| = sqrt(q qbar).
+/// |q| = sqrt(q qbar), exact for components of any finite size (no overflow past 1e154,
+/// no underflow below 1e-154).
 double norm(const Quat& q);
 
-/// qbar / |q|^2. Precondition: |q| >= kMinQuatNorm, otherwise throws InvalidValue.
+/// |v|, exact for components of any finite size, like norm().
+double length(const Vec3& v);
+
+/// qbar / |q|^2. Precondition: q is not zero, otherwise throws InvalidValue.
 Quat inverse(const Quat& q);
 
-/// q / |q|. Precondition: |q| >= kMinQuatNorm, otherwise throws InvalidValue.
+/// q / |q|. Precondition: q is not zero (every finite non-zero q has a direction, however
+/// large or small its components), otherwise throws InvalidValue.
 Quat normalize(const Quat& q);
 
 /// q / |q| for q within rounding of unit length (a product of unit quaternions), by one
@@ -35,7 +40,7 @@ Quat canonical(const Quat& q);
 Quat axis_rotation(int axis, double angle, AngleUnit unit);
 
 /// R_q(v) = vector part of q (0, v) q^-1 = ((s^2 - u.u) v + 2u (u.v) + 2s (u x v)) / |q|^2.
-/// Precondition: |q| >= kMinQuatNorm.
+/// Precondition: q is a unit quaternion to rounding (|q|^2 neither overflows nor underflows).
 Vec3 rotate(const Quat& q, const Vec3& v);
 
 /// The angle in radians, in [0, pi], of the rotation taking a to b (q and -q alike).

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <deque>
 
 #include "io/fields.hpp"
 #include "io/number.hpp"
@@ -52,6 +53,73 @@ void split(std::string_view text, bool has_quotes, std::vector<RawField>& out) {
   }
 }
 
+// Checks the quoting of a record as it grows line by line (RFC 4180): a field is either
+// unquoted, without any quote in it, or wholly quoted, with "" for a quote, and only spaces
+// may stand between its closing quote and the next comma. Each byte is looked at once,
+// however many lines a quoted field spans.
+class QuoteCheck {
+ public:
+  enum class Result { complete, open, malformed };
+
+  /// Feeds `text` (a line, or "\n" and the next line of a quoted field). On malformed,
+  /// at() is the 0-based offset in `text` of the offending byte and what() says why.
+  Result feed(std::string_view text) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const char c = text[i];
+      switch (state_) {
+        case State::field_start:
+          if (c == '"') {
+            state_ = State::quoted;
+            opened_ = i;
+          } else if (c != ' ' && c != '\t' && c != ',') {
+            state_ = State::unquoted;
+          }
+          break;
+        case State::unquoted:
+          if (c == ',') state_ = State::field_start;
+          if (c == '"') return malformed(i, "a quote inside an unquoted field");
+          break;
+        case State::quoted:
+          if (c == '"') state_ = State::closing;
+          break;
+        case State::closing:  // a quote in a quoted field: "" or the end of the field
+          if (c == '"') {
+            state_ = State::quoted;
+          } else if (c == ',') {
+            state_ = State::field_start;
+          } else if (c == ' ' || c == '\t') {
+            state_ = State::after;
+          } else {
+            return malformed(i, "text after the closing quote of a field");
+          }
+          break;
+        case State::after:
+          if (c == ',') state_ = State::field_start;
+          if (c != ',' && c != ' ' && c != '\t') {
+            return malformed(i, "text after the closing quote of a field");
+          }
+          break;
+      }
+    }
+    return state_ == State::quoted ? Result::open : Result::complete;
+  }
+  void reset() { state_ = State::field_start; }
+  std::size_t at() const { return at_; }
+  std::size_t opened() const { return opened_; }  // offset of the quote left open
+  const char* what() const { return what_; }
+
+ private:
+  enum class State { field_start, unquoted, quoted, closing, after };
+  Result malformed(std::size_t at, const char* what) {
+    at_ = at;
+    what_ = what;
+    return Result::malformed;
+  }
+  State state_ = State::field_start;
+  std::size_t at_ = 0, opened_ = 0;
+  const char* what_ = "";
+};
+
 class CsvReader : public Reader {
  public:
   CsvReader(LineInput& in, const InputSpec& spec) : in_(in), spec_(spec) {}
@@ -65,7 +133,7 @@ class CsvReader : public Reader {
       complete(text);
       split(text, has_quotes_, fields_);
       if (is_header()) {
-        read_header(rec.line = in_.line_number());
+        read_header(rec.line = line_);
         if (!read_line(text)) return false;
       }
     }
@@ -134,32 +202,70 @@ class CsvReader : public Reader {
     }
   }
 
-  // The next line that is not blank.
-  bool read_line(std::string_view& text) {
-    do {
+  // The next line, from the lines given back after a malformed record first (see
+  // complete()), then from the input.
+  bool next_line(std::string_view& text, std::size_t& line) {
+    if (replay_.empty()) {
       if (!in_.next(text)) return false;
-    } while (trim(text).empty());
-    line_ = in_.line_number();
+      line = in_.line_number();
+      return true;
+    }
+    replayed_ = std::move(replay_.front().text);
+    line = replay_.front().line;
+    replay_.pop_front();
+    text = replayed_;
     return true;
   }
 
-  // Makes `text` a whole record: a quoted field may continue on the following lines.
+  // The next line that is not blank.
+  bool read_line(std::string_view& text) {
+    do {
+      if (!next_line(text, line_)) return false;
+    } while (trim(text).empty());
+    return true;
+  }
+
+  // Makes `text` a whole record, checking its quotes: a quoted field may continue on the
+  // following lines, but only when it is closed and the record is well formed. Otherwise
+  // the record is malformed at its line, and the lines after it are given back to be read
+  // again as records of their own (so that one stray quote costs one record, never the
+  // rest of the file). Those lines are held at most kMaxLine bytes.
   void complete(std::string_view& text) {
-    const std::string_view line = text;
-    has_quotes_ = std::memchr(line.data(), '"', line.size()) != nullptr;
-    if (!has_quotes_ || std::count(line.begin(), line.end(), '"') % 2 == 0) return;
+    has_quotes_ = std::memchr(text.data(), '"', text.size()) != nullptr;
+    if (!has_quotes_) return;
+    check_.reset();
+    QuoteCheck::Result r = check_.feed(text);
+    if (r == QuoteCheck::Result::malformed) {
+      throw InputError({in_.name(), line_, check_.at() + 1}, std::string(check_.what()));
+    }
+    if (r == QuoteCheck::Result::complete) return;
+    const std::size_t opened = check_.opened() + 1;
+    joined_.assign(text);
+    spanned_.clear();
+    const char* why = "a quoted field is not closed before the end of the input";
     std::string_view more;
-    joined_.assign(line);
-    while (std::count(joined_.begin(), joined_.end(), '"') % 2 != 0) {
-      if (!in_.next(more)) throw InputError({in_.name(), line_, 0}, "unterminated quoted field");
+    std::size_t more_line = 0;
+    while (r == QuoteCheck::Result::open) {
+      if (!next_line(more, more_line)) break;
+      spanned_.push_back({std::string(more), more_line});
+      if (joined_.size() + 1 + more.size() > kMaxLine) {
+        why = "a quoted field runs past 1 MiB without being closed";
+        r = QuoteCheck::Result::malformed;
+        break;
+      }
       joined_ += '\n';
       joined_.append(more);
-      if (joined_.size() > kMaxLine) {
-        throw InputError({in_.name(), line_, 0}, "quoted field longer than " +
-                                                     std::to_string(kMaxLine) + " bytes");
-      }
+      r = check_.feed(std::string_view(joined_).substr(joined_.size() - more.size() - 1));
+      if (r == QuoteCheck::Result::malformed) why = "a quoted field that spans lines is followed by text after its closing quote";
     }
-    text = joined_;
+    if (r == QuoteCheck::Result::complete) {
+      text = joined_;
+      return;
+    }
+    for (auto it = spanned_.rbegin(); it != spanned_.rend(); ++it) replay_.push_front(std::move(*it));
+    spanned_.clear();
+    throw InputError({in_.name(), line_, opened},
+                     std::string("malformed record: ") + why + " (the quote opened here)");
   }
 
   std::string value_text(const RawField& f) const {
@@ -167,11 +273,24 @@ class CsvReader : public Reader {
     return t.starts_with('"') ? std::string(trim(detail::csv_unquote(t))) : std::string(t);
   }
 
+  // A first row is a header when it names the rotation's fields, or when none of its
+  // fields is a number. A row of numbers with a typo in one of them is a data row, so
+  // that only it is reported (and skipped under --keep-going), not every row after it.
   bool is_header() const {
+    bool any_number = false, all_numbers = true;
     for (const RawField& f : fields_) {
-      if (!parse_number(value_text(f))) return true;
+      const bool n = parse_number(value_text(f)).has_value();
+      any_number = any_number || n;
+      all_numbers = all_numbers && n;
     }
-    return false;
+    if (all_numbers) return false;
+    if (!any_number) return true;
+    return detail::find_flat_layout(spec_, [&](const std::string& name) {
+             for (const RawField& f : fields_) {
+               if (value_text(f) == name) return true;
+             }
+             return false;
+           }) != nullptr;
   }
 
   void read_header(std::size_t line) {
@@ -188,7 +307,7 @@ class CsvReader : public Reader {
       fatal_ = true;
       std::string have;
       for (const std::string& h : header_) have += (have.empty() ? "" : ",") + h;
-      throw InputError({in_.name(), line, 0}, "the header names no rotation fields: expected " +
+      throw InputError({in_.name(), line, 1}, "the header names no rotation fields: expected " +
                                                   detail::expected_names(spec_) +
                                                   " (or --columns); found " + have);
     }
@@ -219,7 +338,7 @@ class CsvReader : public Reader {
 
   bool named(Record& rec) {
     if (fields_.size() != header_.size()) {
-      throw InputError({in_.name(), line_, 0},
+      throw InputError({in_.name(), line_, 1},
                        "expected " + std::to_string(header_.size()) +
                            " fields as the header names, found " + std::to_string(fields_.size()));
     }
@@ -233,13 +352,22 @@ class CsvReader : public Reader {
     return true;
   }
 
+  struct HeldLine {
+    std::string text;
+    std::size_t line;
+  };
+
   LineInput& in_;
   const InputSpec& spec_;
   bool started_ = false;
   bool fatal_ = false;
   bool has_quotes_ = false;  // of the record last read
   std::size_t line_ = 0;
-  std::string joined_;
+  QuoteCheck check_;
+  std::string joined_;                  // a record whose quoted field spans lines
+  std::vector<HeldLine> spanned_;       // ... and its lines after the first
+  std::deque<HeldLine> replay_;         // lines given back after a malformed record
+  std::string replayed_;                // the text of the replayed line last read
   std::vector<RawField> fields_;
   std::vector<double> numbers_;     // fast path, named records: every field's number
   std::vector<std::size_t> starts_, ends_;  // ... and where each field starts and ends
@@ -249,6 +377,10 @@ class CsvReader : public Reader {
   std::vector<std::size_t> field_of_slot_;  // the field of each value, in the layout's order
 };
 
+// Every row has the fields of the first, in the same order (RFC 4180): under a header,
+// its names; without one, its count. A record of another shape (JSON objects with other
+// members, a positional record after named ones) is rejected, not written under the wrong
+// names.
 class CsvWriter : public Writer {
  public:
   CsvWriter(Output& out, int precision) : out_(out), precision_(precision) {}
@@ -256,6 +388,7 @@ class CsvWriter : public Writer {
   void write(const Record& in, std::span<const double> values) override {
     std::string& b = out_.buffer();
     if (in.layout == nullptr && in.passthrough.empty() && values.size() <= 16) {
+      check_positional(values.size());
       char line[16 * (kMaxNumber + 1)];  // the common record, built here, appended once
       char* p = line;
       for (std::size_t n = 0; n < values.size(); ++n) {
@@ -264,20 +397,28 @@ class CsvWriter : public Writer {
       }
       *p++ = '\n';
       b.append(line, p);
-      header_done_ = true;
       out_.end_record();
       return;
     }
-    if (!header_done_) {  // a header exactly when the input named its fields
-      header_done_ = true;
-      if (in.layout != nullptr) {
-        row(in, [&](const Field& f) { detail::append_csv_field(b, f.name); },
-            [&](std::size_t n) { detail::append_csv_field(b, in.layout->out[n]); },
-            in.layout->out.size());
+    if (in.layout == nullptr) {
+      check_positional(in.passthrough.size() + values.size());
+    } else if (shape_ == Shape::none) {  // a header exactly when the input named its fields
+      shape_ = Shape::named;
+      row(in, [&](const Field& f) { header_.push_back(f.name); },
+          [&](std::size_t n) { header_.push_back(in.layout->out[n]); }, in.layout->out.size());
+      for (std::size_t n = 0; n < header_.size(); ++n) {
+        if (n != 0) b += ',';
+        detail::append_csv_field(b, header_[n]);
       }
+      b += '\n';
+    } else {
+      check_named(in, values.size());
     }
+    bool first = true;
     row(in,
         [&](const Field& f) {
+          if (!first) b += ',';
+          first = false;
           if (f.kind == Field::Kind::csv) {
             b.append(f.text);
           } else {
@@ -285,40 +426,77 @@ class CsvWriter : public Writer {
           }
         },
         [&](std::size_t n) {
+          if (!first) b += ',';
+          first = false;
           char buf[kMaxNumber];
           b.append(buf, write_number(buf, values[n], precision_));
         },
         values.size());
+    b += '\n';
     out_.end_record();
   }
 
  private:
-  // One line: pass-through fields in place, the values where the rotation was.
+  enum class Shape { none, named, positional };
+
+  // Calls field() for each pass-through field and value(n) for each value, in the order
+  // of the row: pass-through fields in place, the values where the rotation was.
   template <class F, class V>
-  void row(const Record& in, F field, V value, std::size_t count) {
-    std::string& b = out_.buffer();
-    bool first = true;
-    auto sep = [&] {
-      if (!first) b += ',';
-      first = false;
-    };
+  static void row(const Record& in, F field, V value, std::size_t count) {
     for (std::size_t i = 0; i <= in.passthrough.size(); ++i) {
       if (i == in.values_at) {
-        for (std::size_t n = 0; n < count; ++n) {
-          sep();
-          value(n);
-        }
+        for (std::size_t n = 0; n < count; ++n) value(n);
       }
       if (i == in.passthrough.size()) break;
-      sep();
       field(in.passthrough[i]);
     }
-    b += '\n';
+  }
+
+  void check_positional(std::size_t count) {
+    if (shape_ == Shape::none) {
+      shape_ = Shape::positional;
+      count_ = count;
+    } else if (shape_ == Shape::named) {
+      throw RecordRejected("a record without field names cannot follow the CSV header " +
+                           header_text() + " (convert the records separately, or to jsonl)");
+    } else if (count != count_) {
+      throw RecordRejected("a record of " + std::to_string(count) + " fields cannot follow CSV rows of " +
+                           std::to_string(count_));
+    }
+  }
+
+  void check_named(const Record& in, std::size_t count) {
+    if (shape_ == Shape::positional) {
+      throw RecordRejected("a record with field names cannot follow CSV rows without a header "
+                           "(convert the records separately, or to jsonl)");
+    }
+    std::size_t at = 0;
+    bool same = true;
+    row(in, [&](const Field& f) { same = same && at < header_.size() && header_[at++] == f.name; },
+        [&](std::size_t n) {
+          same = same && at < header_.size() && header_[at++] == in.layout->out[n];
+        },
+        std::min(count, in.layout->out.size()));
+    if (same && at == header_.size()) return;
+    std::string have;
+    row(in, [&](const Field& f) { have += (have.empty() ? "" : ",") + f.name; },
+        [&](std::size_t n) { have += (have.empty() ? "" : ",") + in.layout->out[n]; },
+        std::min(count, in.layout->out.size()));
+    throw RecordRejected("the record's fields " + have + " differ from the CSV header " +
+                         header_text() + " (every CSV row has the header's fields, in order)");
+  }
+
+  std::string header_text() const {
+    std::string s;
+    for (const std::string& h : header_) s += (s.empty() ? "" : ",") + h;
+    return s;
   }
 
   Output& out_;
   int precision_;
-  bool header_done_ = false;
+  Shape shape_ = Shape::none;
+  std::vector<std::string> header_;  // the names written, under Shape::named
+  std::size_t count_ = 0;            // the fields of every row, under Shape::positional
 };
 
 }  // namespace

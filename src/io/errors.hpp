@@ -29,6 +29,14 @@ class InputError : public std::runtime_error {
   Position where_;
 };
 
+/// A record a writer cannot write as it stands: its fields do not fit the CSV header
+/// already written, or its text is not valid UTF-8 for JSON. The caller reports it as
+/// invalid input at the record's position; nothing of the record has been written.
+class RecordRejected : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A file that cannot be opened, read or written (exit status 4).
 class IoError : public std::runtime_error {
  public:

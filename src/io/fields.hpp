@@ -37,6 +37,13 @@ void append_json_string(std::string& out, std::string_view text);
 /// Whether `text` is a JSON number as it stands (so it can be written unquoted).
 bool is_json_number(std::string_view text);
 
+/// The length (1 to 4) of the valid UTF-8 sequence starting at s[i], or 0 if none does:
+/// no overlong forms, no surrogates, nothing past U+10FFFF (RFC 3629).
+std::size_t utf8_sequence(std::string_view s, std::size_t i);
+
+/// Whether all of `s` is valid UTF-8.
+bool is_valid_utf8(std::string_view s);
+
 /// The text of a raw JSON value as a CSV field: strings unescaped, others as written.
 std::string json_to_text(std::string_view raw);
 

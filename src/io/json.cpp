@@ -5,6 +5,8 @@
 // its SAX interface about four times, slower than the CSV path (bench/README.md). The
 // scanner validates what it reads; nlohmann-json unescapes keys and strings that hold
 // escapes and escapes the strings written.
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "io/fields.hpp"
@@ -56,28 +58,61 @@ class Scanner {
     if (i_ != s_.size()) unexpected("the end of the record");
   }
 
+  // A string, checked as nlohmann-json and every other JSON reader will read it: valid
+  // escapes, \u surrogates in pairs, and valid UTF-8 (RFC 8259), so that whatever is
+  // copied to the output is valid too.
   std::string_view string() {
     const std::size_t from = i_;
     if (!eat('"')) unexpected("a string");
     for (;;) {
       if (i_ >= s_.size()) fail("unterminated string");
-      const unsigned char c = static_cast<unsigned char>(s_[i_++]);
-      if (c == '"') return since(from);
+      const unsigned char c = static_cast<unsigned char>(s_[i_]);
+      if (c == '"') {
+        ++i_;
+        return since(from);
+      }
       if (c < 0x20) fail("control character in a string");
-      if (c == '\\') {
-        if (i_ >= s_.size()) fail("unterminated string");
-        const char e = s_[i_++];
-        if (e == 'u') {
-          for (int n = 0; n < 4; ++n, ++i_) {
-            if (i_ >= s_.size() || !std::isxdigit(static_cast<unsigned char>(s_[i_]))) {
-              fail("bad \\u escape in a string");
-            }
-          }
-        } else if (std::string_view("\"\\/bfnrt").find(e) == std::string_view::npos) {
-          fail("bad escape in a string");
+      if (c >= 0x80) {
+        const std::size_t n = detail::utf8_sequence(s_, i_);
+        if (n == 0) fail("invalid UTF-8 in a string: " + shown(s_.substr(i_, 4)));
+        i_ += n;
+        continue;
+      }
+      ++i_;
+      if (c != '\\') continue;
+      if (i_ >= s_.size()) fail("unterminated string");
+      const char e = s_[i_++];
+      if (e == 'u') {
+        const std::size_t at = i_ - 2;
+        const unsigned unit = hex4();
+        if (unit >= 0xDC00 && unit <= 0xDFFF) {
+          i_ = at;
+          fail("a lone low surrogate escape in a string: " + shown(s_.substr(at, 6)));
         }
+        if (unit >= 0xD800 && unit <= 0xDBFF) {
+          const bool paired = s_.substr(i_).starts_with("\\u") && (i_ += 2, true);
+          const unsigned low = paired ? hex4() : 0;
+          if (low < 0xDC00 || low > 0xDFFF) {
+            i_ = at;
+            fail("a high surrogate escape not followed by a low one in a string: " +
+                 shown(s_.substr(at, 12)));
+          }
+        }
+      } else if (std::string_view("\"\\/bfnrt").find(e) == std::string_view::npos) {
+        fail("bad escape in a string");
       }
     }
+  }
+
+  // The four hex digits of a \u escape.
+  unsigned hex4() {
+    unsigned v = 0;
+    for (int n = 0; n < 4; ++n, ++i_) {
+      const int c = peek();
+      if (c < 0 || !std::isxdigit(c)) fail("bad \\u escape in a string");
+      v = v * 16 + static_cast<unsigned>(c <= '9' ? c - '0' : (c | 0x20) - 'a' + 10);
+    }
+    return v;
   }
 
   double number() {
@@ -109,16 +144,26 @@ class Scanner {
         columns.push_back(column());
         out.push_back(number());
       } else {
+        stopped(i_, "a number");
         break;
       }
       ws();
       if (eat(']')) return true;
-      if (!eat(',')) break;
+      if (!eat(',')) {
+        stopped(i_, "',' or ']'");
+        break;
+      }
     }
     i_ = from;
     out.resize(size);
     columns.resize(size);
     return false;
+  }
+
+  // Where numbers() last found something else, as an error there.
+  [[noreturn]] void fail_at_stop() {
+    i_ = stop_;
+    unexpected(stop_expected_);
   }
 
   void skip_value(int depth = 0) {
@@ -162,6 +207,12 @@ class Scanner {
   const std::string& source_;
   std::size_t line_, column0_;
   std::size_t i_ = 0;
+  std::size_t stop_ = 0;  // where numbers() found what it did not expect
+  const char* stop_expected_ = "a number";
+  void stopped(std::size_t at, const char* expected) {
+    stop_ = at;
+    stop_expected_ = expected;
+  }
 };
 
 std::string key_text(std::string_view raw) {
@@ -181,7 +232,7 @@ class RecordParser {
     Scanner sc(text, source, line, column0);
     sc.ws();
     if (sc.peek() == '[') {
-      if (!sc.numbers(rec.values, rec.columns)) sc.fail("expected an array of numbers");
+      if (!sc.numbers(rec.values, rec.columns)) sc.fail_at_stop();
       sc.end();
       return;
     }
@@ -213,7 +264,7 @@ class RecordParser {
         }
         m.count = numbers_.size() - m.first;
         m.raw = sc.since(from);
-        members_.push_back(std::move(m));
+        add(std::move(m));
         sc.ws();
         if (sc.eat('}')) break;
         if (!sc.eat(',')) sc.unexpected("',' or '}'");
@@ -224,6 +275,18 @@ class RecordParser {
   }
 
  private:
+  // A key given twice keeps its first place and its last value, as jq and Miller read it.
+  void add(Member&& m) {
+    for (Member& earlier : members_) {
+      if (earlier.key.size() == m.key.size() && earlier.key == m.key) {
+        m.key = std::move(earlier.key);
+        earlier = std::move(m);
+        return;
+      }
+    }
+    members_.push_back(std::move(m));
+  }
+
   const Member* find(const std::string& key, bool scalar) const {
     for (const Member& m : members_) {
       if (m.key == key) return (scalar ? m.scalar : m.numeric) ? &m : nullptr;
@@ -385,6 +448,7 @@ class JsonWriter : public Writer {
       : out_(out), precision_(precision), document_(document) {}
 
   void write(const Record& in, std::span<const double> values) override {
+    check_text(in);
     std::string& b = out_.buffer();
     if (document_) b += count_++ == 0 ? "[\n" : ",\n";
     if (in.layout == nullptr) {
@@ -402,6 +466,30 @@ class JsonWriter : public Writer {
   }
 
  private:
+  // JSON text is UTF-8 (RFC 8259): a CSV field or header name that is not (Latin-1 from an
+  // old spreadsheet) is refused before anything of the record is written. Names and values
+  // from JSON input were checked by its reader.
+  static void check_text(const Record& in) {
+    for (const Field& f : in.passthrough) {
+      if (f.kind == Field::Kind::json) continue;
+      if (!detail::is_valid_utf8(f.name)) {
+        throw RecordRejected("the field name " + shown(f.name) + " is not valid UTF-8, as JSON requires");
+      }
+      if (!detail::is_valid_utf8(f.text)) {
+        throw RecordRejected("field " + shown(f.name) + " is not valid UTF-8, as JSON requires: " +
+                             shown(f.text));
+      }
+    }
+  }
+
+  // A number JSON readers read as the number it says: 1e400 is JSON's grammar but no
+  // reader's double, so it is written as a string.
+  static bool is_finite_json_number(const std::string& text) {
+    if (!detail::is_json_number(text)) return false;
+    const std::optional<double> v = parse_number(text);
+    return v && std::isfinite(*v);
+  }
+
   void array(std::span<const double> values, std::size_t group) {
     std::string& b = out_.buffer();
     b += '[';
@@ -441,10 +529,10 @@ class JsonWriter : public Writer {
       const Field& f = in.passthrough[i];
       key(f.name);
       if (f.kind == Field::Kind::json) {
-        b.append(f.text);
+        b.append(f.text);  // checked by the JSON reader
       } else {
         const std::string text = detail::csv_unquote(f.text);
-        if (detail::is_json_number(text)) {
+        if (is_finite_json_number(text)) {
           b.append(text);
         } else {
           detail::append_json_string(b, text);

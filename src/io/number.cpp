@@ -1,8 +1,9 @@
 #include "io/number.hpp"
 
 #include <charconv>
+#include <cstdlib>
 #include <cstring>
-#include <limits>
+#include <string>
 #include <system_error>
 
 namespace orient::io {
@@ -27,13 +28,15 @@ std::optional<double> parse_number(std::string_view text) {
   double v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size()) {
-    // Out of range (1e999): from_chars reports it; a rotation value that large is not
-    // finite for our purposes, so say infinity and let the finiteness check name it.
-    if (ec == std::errc::result_out_of_range && end == text.data() + text.size()) {
-      v = std::numeric_limits<double>::infinity();
-    } else {
+    if (ec != std::errc::result_out_of_range || end != text.data() + text.size()) {
       return std::nullopt;
     }
+    // A valid decimal beyond double's range: from_chars says only "out of range". strtod
+    // (C locale: orient never calls setlocale) rounds it as every reader of the number
+    // would: 1e-400 to 0, a subnormal to itself, 1e400 to infinity, which the finiteness
+    // check then names with its sign.
+    const std::string copy(text);
+    v = std::strtod(copy.c_str(), nullptr);
   }
   return negative ? -v : v;
 }

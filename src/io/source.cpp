@@ -42,7 +42,22 @@ bool LineInput::fill() {
     return false;
   }
   end_ += got;
+  if (!started_) skip_byte_order_mark();
   return true;
+}
+
+void LineInput::skip_byte_order_mark() {
+  // Excel and Notepad start UTF-8 files with EF BB BF; it is not part of the first field.
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  started_ = true;
+  while (end_ - begin_ < kBom.size() && !eof_) {  // a source may return one byte at a time
+    const std::size_t got = src_.read(buf_.data() + end_, buf_.size() - end_);
+    if (got == 0) eof_ = true;
+    end_ += got;
+  }
+  if (std::string_view(buf_.data() + begin_, end_ - begin_).starts_with(kBom)) {
+    begin_ += kBom.size();
+  }
 }
 
 bool LineInput::next(std::string_view& line) {

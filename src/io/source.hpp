@@ -32,7 +32,8 @@ class FdSource : public ByteSource {
 /// binary garbage without newlines costs bounded memory.
 inline constexpr std::size_t kMaxLine = 1 << 20;
 
-/// Lines of a byte source, "\n" or "\r\n" terminated (the last may lack it).
+/// Lines of a byte source, "\n" or "\r\n" terminated (the last may lack it). A UTF-8
+/// byte-order mark at the very start is skipped.
 class LineInput {
  public:
   LineInput(ByteSource& src, std::string name);
@@ -58,12 +59,14 @@ class LineInput {
 
  private:
   bool fill();  // reads more bytes; false at the end
+  void skip_byte_order_mark();  // once, at the start of the input
 
   ByteSource& src_;
   std::string name_;
   std::vector<char> buf_;
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
+  bool started_ = false;  // the byte-order mark has been looked for
   std::size_t line_ = 0;
   std::size_t next_line_ = 1;
 };

@@ -83,7 +83,10 @@ std::string shown(std::string_view field) {
   std::string s = "\"";
   for (char c : field.substr(0, kMaxShown)) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f || c == '"' || c == '\\') {  // binary stays off the terminal
+    if (c == '"' || c == '\\') {
+      s += '\\';
+      s += c;
+    } else if (u < 0x20 || u >= 0x7f) {  // binary stays off the terminal
       constexpr char kHex[] = "0123456789abcdef";
       s += "\\x";
       s += kHex[u >> 4];

@@ -97,9 +97,9 @@ TEST_CASE("errors: in a stream, every earlier record is written, then SOURCE:LIN
 TEST_CASE("errors: in a stream, a wrong value count and a bad value name their line") {
   const auto r = run_orient({"quat2mat"}, "1 0 0 0\n1 0 0\n");
   CHECK(r.status == 3);
-  CHECK(has(r.err, "stdin:2: expected 4 values (w x y z), found 3 values"));
+  CHECK(has(r.err, "stdin:2:1: expected 4 values (w x y z), found 3 values"));
   const auto z = run_orient({"quat2mat"}, "1 0 0 0\n0  0 0 0\n");
-  CHECK(has(z.err, "stdin:2: zero quaternion"));
+  CHECK(has(z.err, "stdin:2:1: zero quaternion"));
   const auto n = run_orient({"quat2mat"}, "1 0 nan 0\n");
   CHECK(has(n.err, "stdin:1:5: not a finite number"));
 }
@@ -109,13 +109,13 @@ TEST_CASE("errors: --keep-going reports each invalid record, skips it, and still
   CHECK(r.status == 3);
   CHECK(r.out == "1 0 0 0\n0 0 0 1\n1 0 0 0\n");
   CHECK(has(r.err, "stdin:2:1: not a number"));
-  CHECK(has(r.err, "stdin:4: expected 3 angles"));
+  CHECK(has(r.err, "stdin:4:1: expected 3 angles"));
 }
 
 TEST_CASE("errors: a non-unit quaternion is normalised with a warning; --strict rejects it") {
   const auto r = run_orient(words("quat2mat 0 0 0 2"));
   CHECK(r.status == 0);
-  CHECK(has(r.err, "warning: command line: quaternion normalised: its norm was 2.000000"));
+  CHECK(has(r.err, "warning: command line: quaternion normalised: its norm was 2"));
   CHECK(r.out == "-1 0 0 0 -1 0 0 0 1\n");
   const auto s = run_orient(words("quat2mat --strict 0 0 0 2"));
   CHECK(s.status == 3);
@@ -131,7 +131,7 @@ TEST_CASE("errors: warnings name the first few records, then a count, never a fl
   for (int n = 0; n < 50; ++n) input += "0 0 0 2\n";
   const auto r = run_orient({"quat2euler"}, input);
   CHECK(r.status == 0);
-  CHECK(has(r.err, "stdin:5: quaternion normalised"));
+  CHECK(has(r.err, "stdin:5:1: quaternion normalised"));
   CHECK(!has(r.err, "stdin:6:"));
   CHECK(has(r.err, "45 more warnings not shown"));
 }

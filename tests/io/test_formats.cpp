@@ -55,7 +55,7 @@ TEST_CASE("csv: a quoted field may hold a line break; CRLF line ends are accepte
 TEST_CASE("csv: a header without the rotation's names is an error that names both") {
   const auto c = convert("a,b,c,d\n1,0,0,0\n", quat_spec());
   CHECK(c.out.empty());
-  CHECK(c.errors.find("in:1: the header names no rotation fields: expected w,x,y,z or quat") == 0);
+  CHECK(c.errors.find("in:1:1: the header names no rotation fields: expected w,x,y,z or quat") == 0);
   CHECK(c.errors.find("found a,b,c,d") != std::string::npos);
 }
 
@@ -63,7 +63,7 @@ TEST_CASE("csv: a row with the wrong number of fields or a non-number names its 
   const auto c = convert("w,x,y,z\n1,0,0\n1,0,zero,0\n0,0,0,1\n", quat_spec());
   CHECK(c.out == "w,x,y,z\n0,0,0,1\n");
   CHECK(c.errors ==
-        "in:2: expected 4 fields as the header names, found 3\nin:3:5: not a number: \"zero\"\n");
+        "in:2:1: expected 4 fields as the header names, found 3\nin:3:5: not a number: \"zero\"\n");
 }
 
 TEST_CASE("csv: --columns picks fields by name, in order") {
@@ -106,7 +106,7 @@ TEST_CASE("jsonl: malformed records name their line and column, and the rest go 
         "in:1:25: unexpected end of the record: expected ',' or '}'\n"
         "in:2:11: expected the end of the record, found \"x\"\n"
         "in:3:1: the object names no rotation fields: expected w,x,y,z or quat (or --columns)\n"
-        "in:4:1: expected an array of numbers\n"
+        "in:4:6: expected a number, found \"nan,0]\"\n"
         "in:5:1: the object names no rotation fields: expected w,x,y,z or quat (or --columns)\n");
 }
 
