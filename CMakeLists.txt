@@ -12,6 +12,7 @@ option(ORIENT_WERROR "Treat compiler warnings as errors" OFF)
 option(ORIENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ORIENT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ORIENT_BUILD_BENCH "Build the benchmark programs in bench/" OFF)
+option(ORIENT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; see tests/fuzz/run.sh)" OFF)
 
 # Every target links this one INTERFACE target: one place for warnings and sanitizers.
 add_library(orient_warnings INTERFACE)
@@ -25,6 +26,12 @@ if(ORIENT_SANITIZE)
   target_link_options(orient_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(ORIENT_FUZZ)  # every target instrumented for coverage; the targets link libFuzzer itself
+  target_compile_options(orient_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(orient_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -33,6 +40,10 @@ add_subdirectory(src)
 
 if(ORIENT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(ORIENT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(ORIENT_BUILD_TESTS)

@@ -30,10 +30,11 @@ add_executable(orient_cli_tests
   cli/test_errors.cpp
   cli/test_interp.cpp
   cli/test_check.cpp
+  cli/test_hardening.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")
-target_link_libraries(orient_cli_tests PRIVATE orient_test_main orient_io orient_warnings)
+target_link_libraries(orient_cli_tests PRIVATE orient_test_main orient_cli orient_warnings)
 add_dependencies(orient_cli_tests orient)
 catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: ")
 
@@ -61,3 +62,14 @@ endforeach()
 # The README's console examples print what they show.
 add_test(NAME "docs: README examples print what they show"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.sh ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:orient>)
+
+# The fuzz targets as plain programs, replaying the seed corpus and every crash ever found
+# (tests/fuzz/README.md); libFuzzer campaigns are run by tests/fuzz/run.sh.
+foreach(format csv jsonl json text detect)
+  add_executable(orient_fuzz_replay_${format} fuzz/fuzz_records.cpp fuzz/replay.cpp)
+  target_compile_definitions(orient_fuzz_replay_${format} PRIVATE ORIENT_FUZZ_FORMAT="${format}")
+  target_link_libraries(orient_fuzz_replay_${format} PRIVATE orient_io nlohmann_json::nlohmann_json orient_warnings)
+  add_test(NAME "fuzz: ${format} reader replays the seed corpus and past crashes"
+    COMMAND orient_fuzz_replay_${format} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/crashes)
+endforeach()

@@ -17,6 +17,7 @@ Output::~Output() {
 }
 
 void Output::flush() {
+  if (fd_ == kMemory) return;
   std::size_t at = 0;
   while (at < buf_.size()) {
     const ssize_t n = ::write(fd_, buf_.data() + at, buf_.size() - at);

@@ -9,7 +9,9 @@ namespace orient::io {
 
 class Output {
  public:
+  /// Writes to `fd`; kMemory keeps everything in buffer() instead (tests, fuzzing).
   Output(int fd, bool per_record) : fd_(fd), per_record_(per_record) {}
+  static constexpr int kMemory = -1;
   ~Output();
   Output(const Output&) = delete;
   Output& operator=(const Output&) = delete;

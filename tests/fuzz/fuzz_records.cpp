@@ -1,0 +1,230 @@
+// A fuzz target over the whole record path: arbitrary bytes through format detection (or
+// the format ORIENT_FUZZ_FORMAT names), the reader, decode and encode of every
+// representation, and the writer of every format. It asserts what orient promises of
+// any input (SPEC.md, "Bad input"): no crash, every output number finite, every output
+// well formed (JSON parses, CSV rows have the first row's field count, text is numbers),
+// a rejected record leaves nothing behind, and the bytes arriving one at a time give the
+// same output and errors as arriving whole.
+//
+// Built with libFuzzer by tests/fuzz/run.sh (clang), and with replay.cpp as a plain
+// program that CTest runs over the seed corpus and every crash ever found.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.hpp"
+#include "core/quaternion.hpp"
+#include "core/representation.hpp"
+#include "io/format.hpp"
+#include "io/number.hpp"
+
+#ifndef ORIENT_FUZZ_FORMAT
+#error "define ORIENT_FUZZ_FORMAT: csv, jsonl, json, text or detect"
+#endif
+
+namespace {
+
+using namespace orient;
+
+[[noreturn]] void broken(const char* what, const std::string& detail) {
+  std::fprintf(stderr, "fuzz: %s\n%s\n", what, detail.substr(0, 2000).c_str());
+  std::abort();
+}
+
+class MemorySource : public io::ByteSource {
+ public:
+  MemorySource(std::string_view data, std::size_t chunk) : data_(data), chunk_(chunk) {}
+  std::size_t read(char* buf, std::size_t n) override {
+    const std::size_t k = std::min({n, chunk_, data_.size() - at_});
+    data_.copy(buf, k, at_);
+    at_ += k;
+    return k;
+  }
+
+ private:
+  std::string_view data_;
+  std::size_t chunk_;
+  std::size_t at_ = 0;
+};
+
+struct Shape {
+  Rep rep;
+  std::size_t count;
+};
+
+// The layouts of a command that reads and writes one rotation of the same kind.
+io::InputSpec make_spec(std::vector<Rep>& rep_of_layout) {
+  io::InputSpec spec;
+  const Convention conv;
+  for (Rep rep : {Rep::quat, Rep::mat, Rep::euler, Rep::axis, Rep::rotvec}) {
+    const std::vector<std::string> names = field_names(rep, conv, value_counts(rep)[0]);
+    spec.layouts.push_back({names, names, false, "", 0});
+    rep_of_layout.push_back(rep);
+    spec.layouts.push_back({{std::string(rep_name(rep))}, names, true, std::string(rep_name(rep)),
+                            rep == Rep::mat ? 3U : 0U});
+    rep_of_layout.push_back(rep);
+  }
+  return spec;
+}
+
+Rep positional_rep(std::size_t count) {
+  return count == 3 ? Rep::euler : count == 4 ? Rep::quat : Rep::mat;
+}
+
+struct Run {
+  std::string out[4];  // csv, jsonl, json, text
+  std::string errors;
+};
+
+Run convert(std::string_view data, std::size_t chunk) {
+  std::vector<Rep> rep_of_layout;
+  const io::InputSpec spec = make_spec(rep_of_layout);
+  MemorySource src(data, chunk);
+  io::LineInput in(src, "fuzz");
+  const std::string format = ORIENT_FUZZ_FORMAT;
+  const io::Format f = format == "detect" ? io::detect_format(in) : *io::parse_format(format);
+  const std::unique_ptr<io::Reader> reader = io::make_reader(f, in, spec);
+
+  Run run;
+  io::Output outputs[4] = {{io::Output::kMemory, false}, {io::Output::kMemory, false},
+                           {io::Output::kMemory, false}, {io::Output::kMemory, false}};
+  std::unique_ptr<io::Writer> writers[4];
+  for (int k = 0; k < 4; ++k) writers[k] = io::make_writer(static_cast<io::Format>(k), outputs[k], -1);
+
+  const Convention conv;
+  io::Record rec;
+  std::vector<double> values, other;
+  for (std::size_t guard = 0;; ++guard) {
+    if (guard > data.size() + 8) broken("the reader does not advance", std::string(data));
+    try {
+      if (!reader->next(rec)) break;
+    } catch (const io::InputError& e) {
+      run.errors += e.where().text() + ": " + e.what() + "\n";
+      continue;
+    }
+    const Rep rep = rec.layout != nullptr
+                        ? rep_of_layout[static_cast<std::size_t>(rec.layout - spec.layouts.data())]
+                        : positional_rep(rec.values.size());
+    Notes notes;
+    Quat q;
+    try {
+      q = decode(rep, rec.values, conv, notes);
+    } catch (const InvalidValue& e) {
+      run.errors += std::string(e.what()) + "\n";
+      continue;
+    }
+    if (!(std::abs(norm(q) - 1) < 1e-12)) broken("decode gave a quaternion that is not unit", std::string(data));
+    for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
+      other.clear();
+      encode(r, q, conv, other, notes);
+      for (double v : other) {
+        if (!std::isfinite(v)) broken("encode wrote a number that is not finite", std::string(data));
+      }
+    }
+    values.clear();
+    encode(rep, q, conv, values, notes);
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t before = outputs[k].buffer().size();
+      try {
+        writers[k]->write(rec, values);
+      } catch (const io::RecordRejected& e) {
+        if (outputs[k].buffer().size() != before) broken("a rejected record was partly written", std::string(data));
+        run.errors += std::string(e.what()) + "\n";
+      }
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    writers[k]->finish();
+    run.out[k] = outputs[k].buffer();
+  }
+  return run;
+}
+
+void check_numbers(const nlohmann::json& j, const std::string& text) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) broken("JSON output holds a number no reader can hold", text);
+  if (j.is_structured()) {
+    for (const auto& e : j) check_numbers(e, text);
+  }
+}
+
+void check_json(const std::string& text, bool document) {
+  try {
+    if (document) {
+      const nlohmann::json j = nlohmann::json::parse(text);
+      if (!j.is_array()) broken("the JSON document is not an array", text);
+      check_numbers(j, text);
+      return;
+    }
+    std::size_t at = 0;
+    while (at < text.size()) {
+      const std::size_t nl = text.find('\n', at);
+      if (nl == std::string::npos) broken("a JSON Lines record without its newline", text);
+      check_numbers(nlohmann::json::parse(text.substr(at, nl - at)), text);
+      at = nl + 1;
+    }
+  } catch (const nlohmann::json::exception& e) {
+    broken(e.what(), text);
+  }
+}
+
+// RFC 4180, counted independently of orient's reader: every row has the first's fields.
+void check_csv(const std::string& text) {
+  std::size_t fields = 1, expected = 0;
+  bool quoted = false, first_row = true;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      ++fields;
+    } else if (c == '\n') {
+      if (!first_row && fields != expected) broken("a CSV row with another field count", text);
+      expected = fields;
+      first_row = false;
+      fields = 1;
+    }
+  }
+  if (quoted) broken("a CSV quote left open", text);
+  if (!text.empty() && text.back() != '\n') broken("a CSV row without its newline", text);
+}
+
+void check_text(const std::string& text) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = text.find_first_of(" \n", at);
+    if (end == std::string::npos) broken("a text line without its newline", text);
+    if (end > at) {
+      const std::optional<double> v = io::parse_number(std::string_view(text).substr(at, end - at));
+      if (!v || !std::isfinite(*v)) broken("text output that is not a finite number", text);
+    }
+    at = end + 1;
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  const Run whole = convert(bytes, 1 << 16);
+  check_csv(whole.out[0]);
+  check_json(whole.out[1], false);
+  check_json(whole.out[2], true);
+  check_text(whole.out[3]);
+  const Run bytewise = convert(bytes, 1);
+  for (int k = 0; k < 4; ++k) {
+    if (bytewise.out[k] != whole.out[k]) broken("one byte at a time gives another output", whole.out[k]);
+  }
+  if (bytewise.errors != whole.errors) broken("one byte at a time gives other errors", whole.errors);
+  return 0;
+}
