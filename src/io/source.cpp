@@ -42,7 +42,10 @@ bool LineInput::fill() {
     return false;
   }
   end_ += got;
-  if (!started_) skip_byte_order_mark();
+  if (!started_) {
+    skip_byte_order_mark();
+    if (begin_ == end_) return fill();  // nothing but the mark yet: callers expect a byte
+  }
   return true;
 }
 

@@ -225,6 +225,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int k = 0; k < 4; ++k) {
     if (bytewise.out[k] != whole.out[k]) broken("one byte at a time gives another output", whole.out[k]);
   }
-  if (bytewise.errors != whole.errors) broken("one byte at a time gives other errors", whole.errors);
+  if (bytewise.errors != whole.errors) {
+    broken("one byte at a time gives other errors", whole.errors + "---\n" + bytewise.errors);
+  }
   return 0;
 }
