@@ -121,12 +121,35 @@ class RecordSink final : public Sink {
 // Runs one record through the flow, turning core errors into input errors at the
 // offending value's column. (The position is built only when there is something to say:
 // this is the hot path.)
+// "expected 4 values (w x y z), found 8 values", and for a positional record that holds
+// more than one rotation takes, the --columns that would pick one (TUM: the last four).
+std::string count_message(const Flow& flow, const io::Record& rec, std::size_t found) {
+  std::string what = "expected " + flow.expects + ", found " + std::to_string(found) + " values";
+  if (rec.layout != nullptr || !rec.groups.empty() || rec.line == 0) return what;
+  for (std::size_t take = found - 1; take > 0; --take) {
+    if (!flow.accepts(take, false)) continue;
+    what += "; to convert " + std::to_string(take) + " of them, give --columns " +
+            std::to_string(found - take + 1) + "-" + std::to_string(found) + " (the last " +
+            std::to_string(take) + ") or other positions";
+    if (flow.groups && found % take == 0) {
+      what += ", or --columns once per rotation (--columns 1-" + std::to_string(take) +
+              " --columns " + std::to_string(take + 1) + "-" + std::to_string(2 * take) + " ...)";
+    }
+    break;
+  }
+  return what;
+}
+
 void flow_record(const Flow& flow, const io::Record& rec, const std::string& source,
                  RecordSink& sink) {
-  if (!flow.accepts(rec.values.size(), rec.line == 0)) {
-    throw io::InputError(record_position(source, rec),
-                         "expected " + flow.expects + ", found " +
-                             std::to_string(rec.values.size()) + " values");
+  if (rec.groups.empty() && !flow.accepts(rec.values.size(), rec.line == 0)) {
+    throw io::InputError(record_position(source, rec), count_message(flow, rec, rec.values.size()));
+  }
+  for (const io::Group& g : rec.groups) {
+    if (!flow.accepts(g.count, false)) {
+      throw io::InputError({source, rec.line, g.count == 0 ? 0 : rec.columns[g.first]},
+                           count_message(flow, rec, g.count) + " in a --columns group");
+    }
   }
   Notes notes;
   sink.start(&rec, &notes);
@@ -134,7 +157,7 @@ void flow_record(const Flow& flow, const io::Record& rec, const std::string& sou
     flow.record(rec, sink, notes);
   } catch (const InvalidValue& e) {
     sink.start(nullptr, nullptr);
-    const int at = e.value_index();
+    const int at = e.value_index();  // (of the whole record: a group's mapping adds its first)
     io::Position where = record_position(source, rec);
     if (at >= 0 && static_cast<std::size_t>(at) < rec.columns.size()) {
       where.column = rec.columns[static_cast<std::size_t>(at)];
@@ -240,18 +263,24 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
 
   io::InputSpec spec;
   spec.layouts = flow.layouts;
-  if (!opts.columns.empty()) {  // --columns: these fields, whatever the command's names
-    io::Layout picked;
-    picked.in = parse_list(opts.columns);
-    picked.out = flow.layouts.empty() ? std::vector<std::string>{} : flow.layouts[0].out;
-    spec.layouts = {picked};
+  spec.groups = column_groups(opts.columns);  // --columns: these fields, whatever the names
+  if (spec.groups.size() > 1 && !flow.groups) {
+    throw UsageError("--columns is given " + std::to_string(spec.groups.size()) +
+                     " times, but this command takes one group of fields a record");
   }
-  const io::Format in_format =
+  // --delimiter: -1 not given, 0 space (the text format), else the CSV delimiter.
+  const int forced = opts.delimiter.empty() ? -1 : io::parse_delimiter(opts.delimiter).value_or(',');
+  io::Format in_format =
       opts.format.empty() ? io::detect_format(input) : *io::parse_format(opts.format);
+  if (forced >= 0 && opts.format.empty()) in_format = forced == 0 ? io::Format::text : io::Format::csv;
+  spec.delimiter = forced > 0 ? static_cast<char>(forced)
+                              : (in_format == io::Format::csv ? io::detect_delimiter(input) : ',');
   const io::Format out_format =
       opts.output_format.empty() ? in_format : *io::parse_format(opts.output_format);
+  const char out_delimiter = in_format == io::Format::csv ? spec.delimiter : ',';
   const std::unique_ptr<io::Reader> reader = io::make_reader(in_format, input, spec);
-  const std::unique_ptr<io::Writer> writer = io::make_writer(out_format, output, opts.precision);
+  const std::unique_ptr<io::Writer> writer =
+      io::make_writer(out_format, output, opts.precision, out_delimiter);
   RecordSink sink(*writer, source, opts.strict, diag);
 
   io::Record rec;
@@ -315,9 +344,21 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.accepts = [&](std::size_t n, bool) { return mapping.accepts(n); };
   flow.expects = mapping.expects;
   flow.layouts = mapping.layouts;
+  flow.groups = true;
   flow.record = [&](const io::Record& in, Sink& sink, Notes& notes) {
     out.clear();
-    mapping.map(in.values, out, notes);
+    if (in.groups.empty()) {
+      mapping.map(in.values, out, notes);
+    } else {  // --columns: each rotation of the record on its own, its output in its place
+      const std::span<const double> all(in.values);
+      for (const io::Group& g : in.groups) {
+        try {
+          mapping.map(all.subspan(g.first, g.count), out, notes);
+        } catch (const InvalidValue& e) {
+          throw InvalidValue(e.what(), static_cast<int>(g.first) + std::max(e.value_index(), 0));
+        }
+      }
+    }
     sink.emit(in, out);
   };
   return run_flow(opts, args, flow);

@@ -47,6 +47,9 @@ struct Flow {
   std::function<void(const io::Record& in, Sink& out, Notes& notes)> record;
   /// Called once after the last record.
   std::function<void(Sink& out)> end;
+  /// Whether a record may hold several --columns groups (a Mapping maps each on its own);
+  /// otherwise a record holds one.
+  bool groups = false;
 };
 
 /// Runs `flow` over the command-line values or the input stream, like run_mapping.

@@ -1,6 +1,9 @@
 #include "cli/options.hpp"
 
+#include <algorithm>
+
 #include "cli/errors.hpp"
+#include "io/format.hpp"
 
 namespace orient::cli {
 
@@ -20,22 +23,6 @@ Convention CommonOptions::convention() const {
   c.homogeneous = homogeneous;
   c.canonical = canonical;
   return c;
-}
-
-std::vector<std::string> parse_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    std::size_t end = text.find(',', at);
-    if (end == std::string::npos) end = text.size();
-    std::string item = text.substr(at, end - at);
-    while (!item.empty() && item.front() == ' ') item.erase(0, 1);
-    while (!item.empty() && item.back() == ' ') item.pop_back();
-    if (item.empty()) throw UsageError("--columns " + text + ": an empty field name");
-    items.push_back(item);
-    at = end + 1;
-  }
-  return items;
 }
 
 void add_common_options(CLI::App& cmd, CommonOptions& o) {
@@ -76,8 +63,19 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
                  "Output format: csv jsonl json text (default: the input's)")
       ->check(CLI::IsMember(formats))
       ->group(output);
+  cmd.add_option("--delimiter", o.delimiter,
+                 "CSV field delimiter: a character, tab, or space for whitespace-separated "
+                 "text (default: detected among , tab ; and spaces)")
+      ->check([](const std::string& d) {
+        return io::parse_delimiter(d) ? std::string()
+                                      : "--delimiter " + d + ": give one character, tab or space";
+      })
+      ->group(output);
   cmd.add_option("--columns", o.columns,
-                 "Input fields holding the values, by name, in order (a,b,c)")
+                 "Input fields holding a rotation's values, in order: names (qx,qy,qz,qw), "
+                 "1-based positions or ranges (5-8); once per rotation of a record")
+      ->allow_extra_args(false)
+      ->type_name("LIST")
       ->group(output);
   cmd.add_flag("--unbuffered", o.unbuffered,
                "Write each record as soon as it is converted (always so on a terminal)")
@@ -88,6 +86,36 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--strict", o.strict,
                "Reject quaternions and matrices that need more than rounding to be a rotation")
       ->group(output);
+}
+
+std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& columns) {
+  std::vector<io::ColumnGroup> groups;
+  for (const std::string& c : columns) {
+    std::string error;
+    std::optional<io::ColumnGroup> g = io::parse_column_group(c, error);
+    if (!g) throw UsageError("--columns " + c + ": " + error);
+    for (std::size_t k = 0; k < g->positions.size(); ++k) {
+      for (std::size_t j = 0; j < k; ++j) {
+        if (g->positions[j] == g->positions[k]) {
+          throw UsageError("--columns " + c + ": field " + std::to_string(g->positions[k]) + " is given twice");
+        }
+      }
+    }
+    for (const io::ColumnGroup& other : groups) {
+      for (std::size_t p : g->positions) {
+        if (std::find(other.positions.begin(), other.positions.end(), p) != other.positions.end()) {
+          throw UsageError("--columns " + c + ": field " + std::to_string(p) + " is in another group too");
+        }
+      }
+      for (const std::string& n : g->names) {
+        if (std::find(other.names.begin(), other.names.end(), n) != other.names.end()) {
+          throw UsageError("--columns " + c + ": field " + n + " is in another group too");
+        }
+      }
+    }
+    groups.push_back(std::move(*g));
+  }
+  return groups;
 }
 
 CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help) {

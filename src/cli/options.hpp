@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/representation.hpp"
+#include "io/format.hpp"
 
 namespace orient::cli {
 
@@ -27,7 +28,8 @@ struct CommonOptions {
   std::string output;         // empty: standard output
   std::string format;         // empty: detected
   std::string output_format;  // empty: the input's (text for command-line values)
-  std::string columns;        // --columns a,b,c: the input fields holding the values
+  std::vector<std::string> columns;  // --columns, once per rotation: its fields (names or positions)
+  std::string delimiter;      // --delimiter: csv's field delimiter (empty: detected)
 
   /// The Convention these flags describe. Throws UsageError for a bad --order.
   Convention convention() const;
@@ -36,8 +38,9 @@ struct CommonOptions {
 /// Adds the shared options to a command; `opts` must outlive the parse.
 void add_common_options(CLI::App& cmd, CommonOptions& opts);
 
-/// "a,b,c" -> {"a", "b", "c"}.
-std::vector<std::string> parse_list(const std::string& text);
+/// The --columns groups. Throws UsageError for a malformed one, or for groups that share
+/// a field.
+std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& columns);
 
 /// Adds a --from / --to style option taking a representation name.
 CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help);

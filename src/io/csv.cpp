@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstring>
 #include <deque>
+#include <optional>
 
 #include "io/fields.hpp"
 #include "io/number.hpp"
@@ -26,13 +27,13 @@ std::string_view trim(std::string_view s) {
 }
 
 // Splits one complete record (quotes balanced) into raw fields.
-void split(std::string_view text, bool has_quotes, std::vector<RawField>& out) {
+void split(std::string_view text, bool has_quotes, char delimiter, std::vector<RawField>& out) {
   out.clear();
   std::size_t at = 0;
   if (!has_quotes) {  // the common case: one pass, no quote state
     std::size_t start = 0;
     for (; at < text.size(); ++at) {
-      if (text[at] == ',') {
+      if (text[at] == delimiter) {
         out.push_back({text.substr(start, at - start), start + 1});
         start = at + 1;
       }
@@ -43,13 +44,13 @@ void split(std::string_view text, bool has_quotes, std::vector<RawField>& out) {
   for (;;) {
     const std::size_t start = at;
     bool quoted = false;
-    while (at < text.size() && (quoted || text[at] != ',')) {
+    while (at < text.size() && (quoted || text[at] != delimiter)) {
       if (text[at] == '"') quoted = !quoted;
       ++at;
     }
     out.push_back({text.substr(start, at - start), start + 1});
     if (at == text.size()) return;
-    ++at;  // the comma
+    ++at;  // the delimiter
   }
 }
 
@@ -60,23 +61,25 @@ void split(std::string_view text, bool has_quotes, std::vector<RawField>& out) {
 class QuoteCheck {
  public:
   enum class Result { complete, open, malformed };
+  explicit QuoteCheck(char delimiter) : d_(delimiter) {}
 
   /// Feeds `text` (a line, or "\n" and the next line of a quoted field). On malformed,
   /// at() is the 0-based offset in `text` of the offending byte and what() says why.
   Result feed(std::string_view text) {
     for (std::size_t i = 0; i < text.size(); ++i) {
       const char c = text[i];
+      const bool pad = c == ' ' || c == '\t';
       switch (state_) {
         case State::field_start:
           if (c == '"') {
             state_ = State::quoted;
             opened_ = i;
-          } else if (c != ' ' && c != '\t' && c != ',') {
+          } else if (c != d_ && !pad) {
             state_ = State::unquoted;
           }
           break;
         case State::unquoted:
-          if (c == ',') state_ = State::field_start;
+          if (c == d_) state_ = State::field_start;
           if (c == '"') return malformed(i, "a quote inside an unquoted field");
           break;
         case State::quoted:
@@ -85,17 +88,18 @@ class QuoteCheck {
         case State::closing:  // a quote in a quoted field: "" or the end of the field
           if (c == '"') {
             state_ = State::quoted;
-          } else if (c == ',') {
+          } else if (c == d_) {
             state_ = State::field_start;
-          } else if (c == ' ' || c == '\t') {
+          } else if (pad) {
             state_ = State::after;
           } else {
             return malformed(i, "text after the closing quote of a field");
           }
           break;
         case State::after:
-          if (c == ',') state_ = State::field_start;
-          if (c != ',' && c != ' ' && c != '\t') {
+          if (c == d_) {
+            state_ = State::field_start;
+          } else if (!pad) {
             return malformed(i, "text after the closing quote of a field");
           }
           break;
@@ -115,6 +119,7 @@ class QuoteCheck {
     what_ = what;
     return Result::malformed;
   }
+  char d_;
   State state_ = State::field_start;
   std::size_t at_ = 0, opened_ = 0;
   const char* what_ = "";
@@ -122,7 +127,9 @@ class QuoteCheck {
 
 class CsvReader : public Reader {
  public:
-  CsvReader(LineInput& in, const InputSpec& spec) : in_(in), spec_(spec) {}
+  CsvReader(LineInput& in, const InputSpec& spec)
+      : in_(in), spec_(spec), d_(spec.delimiter), grouped_(!spec.groups.empty()),
+        check_(spec.delimiter) {}
 
   bool next(Record& rec) override {
     if (fatal_) return false;
@@ -131,18 +138,27 @@ class CsvReader : public Reader {
     if (!started_) {
       started_ = true;
       complete(text);
-      split(text, has_quotes_, fields_);
-      if (is_header()) {
-        read_header(rec.line = line_);
+      split(text, has_quotes_, d_, fields_);
+      if (is_header(fields_)) {
+        read_header(fields_, rec.line = line_);
         if (!read_line(text)) return false;
+      } else if (!comment_.empty()) {
+        // A header written as a comment (EuRoC: "#timestamp [ns],p_RS_R_x [m],..."): the
+        // comment just before the first row, when it names as many fields.
+        std::vector<RawField> names;
+        split(comment_, comment_.find('"') != std::string::npos, d_, names);
+        if (names.size() == fields_.size() && names.size() > 1 && is_header(names)) {
+          read_header(names, comment_line_);
+        }
       }
     }
     rec.clear();
     rec.line = line_;
+    if (grouped_) return grouped(text, rec);
     if (fast(text, rec)) return true;
     rec.clear();
     complete(text);
-    split(text, has_quotes_, fields_);
+    split(text, has_quotes_, d_, fields_);
     if (layout_ == nullptr) return positional(rec);
     return named(rec);
   }
@@ -160,18 +176,20 @@ class CsvReader : public Reader {
     values.clear();
     columns.clear();
     ends_.clear();
+    const char d = d_;
+    const char tab_pad = d == '\t' ? ' ' : '\t';  // a tab pads a field unless it delimits
     for (const char* p = begin;;) {
-      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+      while (p < end && (*p == ' ' || *p == tab_pad)) ++p;
       double v = 0;
       const auto [q, ec] = std::from_chars(p, end, v);
       if (ec != std::errc()) return false;
       values.push_back(v);
       columns.push_back(static_cast<std::size_t>(p - begin) + 1);
       p = q;
-      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+      while (p < end && (*p == ' ' || *p == tab_pad)) ++p;
       if (named) ends_.push_back(static_cast<std::size_t>(p - begin));
       if (p == end) break;
-      if (*p != ',') return false;
+      if (*p != d) return false;
       ++p;
     }
     if (!named) return true;
@@ -186,6 +204,92 @@ class CsvReader : public Reader {
       return text.substr(from, ends_[f] - from);
     });
     return true;
+  }
+
+  // --columns: each group's fields are values, the others pass through, in every row.
+  bool grouped(std::string_view text, Record& rec) {
+    if (!picker_) start_groups(nullptr);
+    complete(text);
+    split(text, has_quotes_, d_, fields_);
+    if (!header_.empty() && fields_.size() != header_.size()) {
+      throw InputError({in_.name(), line_, 1},
+                       "expected " + std::to_string(header_.size()) +
+                           " fields as the header names, found " + std::to_string(fields_.size()));
+    }
+    picker_->pick(
+        fields_.size(), rec,
+        [&](std::size_t i) {
+          rec.values.push_back(number(fields_[i]));
+          rec.columns.push_back(fields_[i].column);
+        },
+        [&](std::size_t i) {
+          return Field{header_.empty() ? std::string() : header_[i], std::string(fields_[i].raw),
+                       Field::Kind::csv};
+        },
+        [&](std::size_t p) {
+          throw InputError({in_.name(), line_, 1}, "--columns names field " + std::to_string(p) +
+                                                       " but the row has " +
+                                                       std::to_string(fields_.size()));
+        });
+    return true;
+  }
+
+  // The groups by position: names resolved through the header (nullptr: there is none),
+  // and under a header, each group's output names, from its input names.
+  void start_groups(const std::vector<std::string>* header) {
+    std::vector<ColumnGroup> groups = spec_.groups;
+    std::vector<const Layout*> layouts;
+    for (ColumnGroup& g : groups) {
+      if (!g.names.empty() && header == nullptr) {
+        fatal_ = true;
+        throw InputError({in_.name(), line_, 1},
+                         "--columns names fields, but the CSV has no header: give positions "
+                         "(--columns 1-4)");
+      }
+      for (const std::string& name : g.names) {
+        const auto it = std::find(header->begin(), header->end(), name);
+        if (it == header->end()) {
+          fatal_ = true;
+          throw InputError({in_.name(), line_, 1}, "--columns names " + name +
+                                                       ", which the header does not: found " +
+                                                       joined(*header));
+        }
+        g.positions.push_back(static_cast<std::size_t>(it - header->begin()) + 1);
+      }
+      if (header == nullptr) continue;
+      std::vector<std::string> input;
+      for (std::size_t p : g.positions) {
+        if (p > header->size()) {
+          fatal_ = true;
+          throw InputError({in_.name(), line_, 1}, "--columns names field " + std::to_string(p) +
+                                                       " but the header has " +
+                                                       std::to_string(header->size()));
+        }
+        input.push_back((*header)[p - 1]);
+      }
+      const std::vector<std::string>& out =
+          spec_.layouts.empty() ? input : spec_.layouts.front().out;
+      group_layouts_.push_back({input, detail::group_output_names(input, out), false, "", 0});
+    }
+    // Groups whose names came out alike (no common prefix or suffix) are numbered.
+    for (std::size_t a = 0; a < group_layouts_.size(); ++a) {
+      for (std::size_t b = a + 1; b < group_layouts_.size(); ++b) {
+        if (group_layouts_[a].out != group_layouts_[b].out) continue;
+        for (std::size_t g = 0; g < group_layouts_.size(); ++g) {
+          for (std::string& n : group_layouts_[g].out) n += std::to_string(g + 1);
+        }
+        a = group_layouts_.size();
+        break;
+      }
+    }
+    for (const Layout& l : group_layouts_) layouts.push_back(&l);
+    picker_.emplace(std::move(groups), std::move(layouts));
+  }
+
+  static std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+    return s;
   }
 
   // The fields that are not values, in order, and where the values go among them.
@@ -217,12 +321,19 @@ class CsvReader : public Reader {
     return true;
   }
 
-  // The next line that is not blank.
+  // The next line that is not blank and not a comment (first non-blank byte '#'). The
+  // last comment before the first row is kept: it may be a header.
   bool read_line(std::string_view& text) {
-    do {
+    for (;;) {
       if (!next_line(text, line_)) return false;
-    } while (trim(text).empty());
-    return true;
+      const std::string_view t = trim(text);
+      if (t.empty()) continue;
+      if (t.front() != '#') return true;
+      if (!started_) {
+        comment_.assign(trim(t.substr(1)));
+        comment_line_ = line_;
+      }
+    }
   }
 
   // Makes `text` a whole record, checking its quotes: a quoted field may continue on the
@@ -276,26 +387,34 @@ class CsvReader : public Reader {
   // A first row is a header when it names the rotation's fields, or when none of its
   // fields is a number. A row of numbers with a typo in one of them is a data row, so
   // that only it is reported (and skipped under --keep-going), not every row after it.
-  bool is_header() const {
+  bool is_header(const std::vector<RawField>& fields) const {
     bool any_number = false, all_numbers = true;
-    for (const RawField& f : fields_) {
+    for (const RawField& f : fields) {
       const bool n = parse_number(value_text(f)).has_value();
       any_number = any_number || n;
       all_numbers = all_numbers && n;
     }
     if (all_numbers) return false;
     if (!any_number) return true;
-    return detail::find_flat_layout(spec_, [&](const std::string& name) {
-             for (const RawField& f : fields_) {
-               if (value_text(f) == name) return true;
-             }
-             return false;
-           }) != nullptr;
+    auto has = [&](const std::string& name) {
+      for (const RawField& f : fields) {
+        if (value_text(f) == name) return true;
+      }
+      return false;
+    };
+    for (const ColumnGroup& g : spec_.groups) {
+      if (!g.names.empty() && std::all_of(g.names.begin(), g.names.end(), has)) return true;
+    }
+    return detail::find_flat_layout(spec_, has) != nullptr;
   }
 
-  void read_header(std::size_t line) {
+  void read_header(const std::vector<RawField>& fields, std::size_t line) {
     header_.clear();
-    for (const RawField& f : fields_) header_.push_back(value_text(f));
+    for (const RawField& f : fields) header_.push_back(value_text(f));
+    if (grouped_) {
+      start_groups(&header_);
+      return;
+    }
     auto index = [this](const std::string& name) {
       return static_cast<std::size_t>(std::find(header_.begin(), header_.end(), name) -
                                       header_.begin());
@@ -324,7 +443,7 @@ class CsvReader : public Reader {
     const std::string_view t = trim(f.raw);
     const std::optional<double> v =
         t.starts_with('"') ? parse_number(value_text(f)) : parse_number(t);
-    if (!v) throw InputError({in_.name(), line_, f.column}, "not a number: " + shown(value_text(f)));
+    if (!v) throw InputError({in_.name(), line_, f.column}, not_a_number(value_text(f)));
     return *v;
   }
 
@@ -359,6 +478,10 @@ class CsvReader : public Reader {
 
   LineInput& in_;
   const InputSpec& spec_;
+  char d_;  // the delimiter
+  bool grouped_;  // --columns
+  std::optional<detail::PositionPicker> picker_;  // ... by position, once known
+  std::deque<Layout> group_layouts_;              // ... and each group's output names
   bool started_ = false;
   bool fatal_ = false;
   bool has_quotes_ = false;  // of the record last read
@@ -368,6 +491,8 @@ class CsvReader : public Reader {
   std::vector<HeldLine> spanned_;       // ... and its lines after the first
   std::deque<HeldLine> replay_;         // lines given back after a malformed record
   std::string replayed_;                // the text of the replayed line last read
+  std::string comment_;                 // the last comment before the first row
+  std::size_t comment_line_ = 0;
   std::vector<RawField> fields_;
   std::vector<double> numbers_;     // fast path, named records: every field's number
   std::vector<std::size_t> starts_, ends_;  // ... and where each field starts and ends
@@ -383,16 +508,17 @@ class CsvReader : public Reader {
 // names.
 class CsvWriter : public Writer {
  public:
-  CsvWriter(Output& out, int precision) : out_(out), precision_(precision) {}
+  CsvWriter(Output& out, int precision, char delimiter)
+      : out_(out), precision_(precision), d_(delimiter) {}
 
   void write(const Record& in, std::span<const double> values) override {
     std::string& b = out_.buffer();
-    if (in.layout == nullptr && in.passthrough.empty() && values.size() <= 16) {
+    if (in.layout == nullptr && in.passthrough.empty() && in.groups.empty() && values.size() <= 16) {
       check_positional(values.size());
       char line[16 * (kMaxNumber + 1)];  // the common record, built here, appended once
       char* p = line;
       for (std::size_t n = 0; n < values.size(); ++n) {
-        if (n != 0) *p++ = ',';
+        if (n != 0) *p++ = d_;
         p = write_number(p, values[n], precision_);
       }
       *p++ = '\n';
@@ -400,38 +526,41 @@ class CsvWriter : public Writer {
       out_.end_record();
       return;
     }
-    if (in.layout == nullptr) {
+    if (!is_named(in)) {
       check_positional(in.passthrough.size() + values.size());
     } else if (shape_ == Shape::none) {  // a header exactly when the input named its fields
       shape_ = Shape::named;
-      row(in, [&](const Field& f) { header_.push_back(f.name); },
-          [&](std::size_t n) { header_.push_back(in.layout->out[n]); }, in.layout->out.size());
+      names(in, values.size(), [&](const std::string& name) { header_.push_back(name); });
       for (std::size_t n = 0; n < header_.size(); ++n) {
-        if (n != 0) b += ',';
-        detail::append_csv_field(b, header_[n]);
+        if (n != 0) b += d_;
+        detail::append_csv_field(b, header_[n], d_);
       }
       b += '\n';
     } else {
       check_named(in, values.size());
     }
     bool first = true;
-    row(in,
+    auto sep = [&] {
+      if (!first) b += d_;
+      first = false;
+    };
+    for_each_part(
+        in, values.size(),
         [&](const Field& f) {
-          if (!first) b += ',';
-          first = false;
+          sep();
           if (f.kind == Field::Kind::csv) {
             b.append(f.text);
           } else {
-            detail::append_csv_field(b, detail::json_to_text(f.text));
+            detail::append_csv_field(b, detail::json_to_text(f.text), d_);
           }
         },
-        [&](std::size_t n) {
-          if (!first) b += ',';
-          first = false;
-          char buf[kMaxNumber];
-          b.append(buf, write_number(buf, values[n], precision_));
-        },
-        values.size());
+        [&](const Layout*, std::size_t from, std::size_t count) {
+          for (std::size_t n = from; n < from + count; ++n) {
+            sep();
+            char buf[kMaxNumber];
+            b.append(buf, write_number(buf, values[n], precision_));
+          }
+        });
     b += '\n';
     out_.end_record();
   }
@@ -439,17 +568,18 @@ class CsvWriter : public Writer {
  private:
   enum class Shape { none, named, positional };
 
-  // Calls field() for each pass-through field and value(n) for each value, in the order
-  // of the row: pass-through fields in place, the values where the rotation was.
-  template <class F, class V>
-  static void row(const Record& in, F field, V value, std::size_t count) {
-    for (std::size_t i = 0; i <= in.passthrough.size(); ++i) {
-      if (i == in.values_at) {
-        for (std::size_t n = 0; n < count; ++n) value(n);
-      }
-      if (i == in.passthrough.size()) break;
-      field(in.passthrough[i]);
-    }
+  static bool is_named(const Record& in) {
+    return in.layout != nullptr || (!in.groups.empty() && in.groups.front().layout != nullptr);
+  }
+
+  // Calls name(n) for each field name of a named output record, in order.
+  template <class Name>
+  static void names(const Record& in, std::size_t out, Name name) {
+    for_each_part(
+        in, out, [&](const Field& f) { name(f.name); },
+        [&](const Layout* l, std::size_t, std::size_t count) {
+          for (std::size_t n = 0; n < count && l != nullptr && n < l->out.size(); ++n) name(l->out[n]);
+        });
   }
 
   void check_positional(std::size_t count) {
@@ -472,16 +602,10 @@ class CsvWriter : public Writer {
     }
     std::size_t at = 0;
     bool same = true;
-    row(in, [&](const Field& f) { same = same && at < header_.size() && header_[at++] == f.name; },
-        [&](std::size_t n) {
-          same = same && at < header_.size() && header_[at++] == in.layout->out[n];
-        },
-        std::min(count, in.layout->out.size()));
+    names(in, count, [&](const std::string& n) { same = same && at < header_.size() && header_[at++] == n; });
     if (same && at == header_.size()) return;
     std::string have;
-    row(in, [&](const Field& f) { have += (have.empty() ? "" : ",") + f.name; },
-        [&](std::size_t n) { have += (have.empty() ? "" : ",") + in.layout->out[n]; },
-        std::min(count, in.layout->out.size()));
+    names(in, count, [&](const std::string& n) { have += (have.empty() ? "" : ",") + n; });
     throw RecordRejected("the record's fields " + have + " differ from the CSV header " +
                          header_text() + " (every CSV row has the header's fields, in order)");
   }
@@ -494,6 +618,7 @@ class CsvWriter : public Writer {
 
   Output& out_;
   int precision_;
+  char d_;  // the delimiter
   Shape shape_ = Shape::none;
   std::vector<std::string> header_;  // the names written, under Shape::named
   std::size_t count_ = 0;            // the fields of every row, under Shape::positional
@@ -505,8 +630,8 @@ std::unique_ptr<Reader> make_csv_reader(LineInput& in, const InputSpec& spec) {
   return std::make_unique<CsvReader>(in, spec);
 }
 
-std::unique_ptr<Writer> make_csv_writer(Output& out, int precision) {
-  return std::make_unique<CsvWriter>(out, precision);
+std::unique_ptr<Writer> make_csv_writer(Output& out, int precision, char delimiter) {
+  return std::make_unique<CsvWriter>(out, precision, delimiter);
 }
 
 }  // namespace orient::io

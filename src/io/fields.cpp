@@ -1,8 +1,51 @@
 #include "io/fields.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 namespace orient::io::detail {
+
+PositionPicker::PositionPicker(std::vector<ColumnGroup> groups, std::vector<const Layout*> layouts) {
+  std::vector<std::size_t> order(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) order[g] = g;
+  auto first = [&](std::size_t g) {
+    return *std::min_element(groups[g].positions.begin(), groups[g].positions.end()) - 1;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return first(a) < first(b); });
+  for (std::size_t g : order) {
+    first_.push_back(first(g));
+    if (!layouts.empty()) layouts_.push_back(layouts[g]);
+    groups_.push_back(std::move(groups[g]));
+  }
+}
+
+std::vector<std::string> group_output_names(const std::vector<std::string>& input,
+                                            const std::vector<std::string>& out) {
+  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  std::string prefix = input.empty() ? std::string() : input.front();
+  std::string suffix = prefix;
+  for (const std::string& name : input) {
+    std::size_t p = 0;
+    while (p < prefix.size() && p < name.size() && prefix[p] == name[p]) ++p;
+    prefix.resize(p);
+    std::size_t s = 0;
+    while (s < suffix.size() && s < name.size() &&
+           suffix[suffix.size() - 1 - s] == name[name.size() - 1 - s]) {
+      ++s;
+    }
+    suffix.erase(0, suffix.size() - s);
+  }
+  if (input.size() < 2) {  // one field: its whole name is no prefix
+    prefix.clear();
+    suffix.clear();
+  }
+  while (!prefix.empty() && letter(prefix.back())) prefix.pop_back();
+  while (!suffix.empty() && letter(suffix.front())) suffix.erase(0, 1);
+  std::vector<std::string> names;
+  for (const std::string& o : out) names.push_back(prefix + o + suffix);
+  return names;
+}
 
 std::string expected_names(const InputSpec& spec) {
   std::string s;
@@ -13,8 +56,9 @@ std::string expected_names(const InputSpec& spec) {
   return s;
 }
 
-void append_csv_field(std::string& out, std::string_view text) {
-  const bool quote = text.find_first_of(",\"\r\n") != std::string_view::npos ||
+void append_csv_field(std::string& out, std::string_view text, char delimiter) {
+  const bool quote = text.find_first_of("\"\r\n") != std::string_view::npos ||
+                     text.find(delimiter) != std::string_view::npos ||
                      (!text.empty() && (text.front() == ' ' || text.back() == ' '));
   if (!quote) {
     out.append(text);

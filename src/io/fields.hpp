@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/format.hpp"
 
@@ -21,12 +22,65 @@ const Layout* find_flat_layout(const InputSpec& spec, Has has) {
   return nullptr;
 }
 
+/// The --columns groups of a record by position: which fields hold each group's values,
+/// and where each group's output goes among the others. Built once per stream (a CSV
+/// header's names are resolved to positions first); pick() runs per record.
+class PositionPicker {
+ public:
+  /// `groups` by position (1-based), not overlapping; `layouts[g]` names group g's output
+  /// (nullptr: positional), or empty for none at all.
+  PositionPicker(std::vector<ColumnGroup> groups, std::vector<const Layout*> layouts);
+
+  /// For a record of `n` fields: value(i) appends field i (0-based) to rec.values and
+  /// rec.columns, raw(i) returns it as a pass-through Field, beyond(p) throws for a
+  /// position past the end.
+  template <class Value, class Raw, class Beyond>
+  void pick(std::size_t n, Record& rec, Value value, Raw raw, Beyond beyond) {
+    owner_.assign(n, -1);
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      for (std::size_t p : groups_[g].positions) {
+        if (p > n) beyond(p);
+        owner_[p - 1] = static_cast<int>(g);
+      }
+    }
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      Group out;
+      out.first = rec.values.size();
+      out.layout = layouts_.empty() ? nullptr : layouts_[g];
+      for (std::size_t p : groups_[g].positions) value(p - 1);  // (a JSON member: several)
+      out.count = rec.values.size() - out.first;
+      rec.groups.push_back(out);
+    }
+    std::size_t g = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (; g < groups_.size() && first_[g] == i; ++g) rec.groups[g].at = rec.passthrough.size();
+      if (owner_[i] < 0) rec.passthrough.push_back(raw(i));
+    }
+  }
+
+  const std::vector<ColumnGroup>& groups() const { return groups_; }
+
+ private:
+  std::vector<ColumnGroup> groups_;       // in the order of their first field
+  std::vector<const Layout*> layouts_;
+  std::vector<std::size_t> first_;        // 0-based first field of each group
+  std::vector<int> owner_;                // per field: its group, or -1 (scratch)
+};
+
+/// The output names of a group whose input fields are `input` (w1 x1 y1 z1, or
+/// field.orientation.x ...), for a command whose output names are `out`: the input
+/// names' common prefix (ending in a non-letter) and suffix (starting with one) around
+/// each output name, so that the output stays where and what the input was
+/// (field.orientation.alpha, alpha1).
+std::vector<std::string> group_output_names(const std::vector<std::string>& input,
+                                            const std::vector<std::string>& out);
+
 /// "w,x,y,z or quat": what a named record must hold, for messages.
 std::string expected_names(const InputSpec& spec);
 
-/// A CSV field as written: quoted when it holds a comma, a quote, a line break, or
+/// A CSV field as written: quoted when it holds the delimiter, a quote, a line break, or
 /// leading or trailing spaces.
-void append_csv_field(std::string& out, std::string_view text);
+void append_csv_field(std::string& out, std::string_view text, char delimiter = ',');
 
 /// The text of a raw CSV field: quotes removed, "" read as ".
 std::string csv_unquote(std::string_view raw);

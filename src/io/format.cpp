@@ -1,6 +1,7 @@
 #include "io/format.hpp"
 
 #include <array>
+#include <charconv>
 
 #include "io/text.hpp"
 
@@ -8,7 +9,7 @@ namespace orient::io {
 
 // The readers and writers of each format (csv.cpp, json.cpp, text.cpp).
 std::unique_ptr<Reader> make_csv_reader(LineInput& in, const InputSpec& spec);
-std::unique_ptr<Writer> make_csv_writer(Output& out, int precision);
+std::unique_ptr<Writer> make_csv_writer(Output& out, int precision, char delimiter);
 std::unique_ptr<Reader> make_jsonl_reader(LineInput& in, const InputSpec& spec);
 std::unique_ptr<Reader> make_json_reader(LineInput& in, const InputSpec& spec);
 std::unique_ptr<Writer> make_json_writer(Output& out, int precision, bool document);
@@ -36,7 +37,68 @@ Format detect_format(LineInput& in) {
     return second == '[' || second == '{' || second == ']' ? Format::json : Format::jsonl;
   }
   if (first < 0) return Format::text;
-  return in.first_line_contains(',') ? Format::csv : Format::text;
+  const std::string_view line = in.peek_data_line();
+  return line.find_first_of(",;\t") != std::string_view::npos ? Format::csv : Format::text;
+}
+
+char detect_delimiter(LineInput& in) {
+  bool quoted = false, semicolon = false;
+  for (char c : in.peek_data_line()) {
+    if (c == '"') quoted = !quoted;
+    if (quoted) continue;
+    if (c == '\t') return '\t';
+    semicolon = semicolon || c == ';';
+  }
+  return semicolon ? ';' : ',';
+}
+
+std::optional<char> parse_delimiter(std::string_view name) {
+  if (name == "tab" || name == "\\t") return '\t';
+  if (name == "space" || name == " ") return '\0';
+  if (name.size() == 1 && name[0] != '"' && name[0] != '\n' && name[0] != '\r') return name[0];
+  return std::nullopt;
+}
+
+std::optional<ColumnGroup> parse_column_group(std::string_view text, std::string& error) {
+  ColumnGroup g;
+  std::size_t at = 0;
+  auto position = [](std::string_view t) -> std::size_t {
+    std::size_t v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return ec == std::errc() && end == t.data() + t.size() ? v : 0;
+  };
+  while (at <= text.size()) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view item = text.substr(at, end - at);
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    at = end + 1;
+    if (item.empty()) {
+      error = "an empty field";
+      return std::nullopt;
+    }
+    const std::size_t dash = item.find('-', 1);
+    const std::size_t from = position(item.substr(0, dash));
+    const std::size_t to = dash == std::string_view::npos ? from : position(item.substr(dash + 1));
+    const bool numeric = item.front() >= '0' && item.front() <= '9';
+    if (numeric && (from == 0 || to == 0)) {
+      error = "'" + std::string(item) + "' is not a 1-based position or range (5, 5-8)";
+      return std::nullopt;
+    }
+    if (numeric) {
+      for (std::size_t p = from; from <= to ? p <= to : p >= to; from <= to ? ++p : --p) {
+        g.positions.push_back(p);
+      }
+    } else {
+      g.names.emplace_back(item);
+    }
+  }
+  if (!g.names.empty() && !g.positions.empty()) {
+    error = "names and positions cannot be mixed in one group";
+    return std::nullopt;
+  }
+  return g;
 }
 
 std::unique_ptr<Reader> make_reader(Format f, LineInput& in, const InputSpec& spec) {
@@ -46,12 +108,12 @@ std::unique_ptr<Reader> make_reader(Format f, LineInput& in, const InputSpec& sp
     case Format::json: return make_json_reader(in, spec);
     case Format::text: break;
   }
-  return make_text_reader(in);
+  return make_text_reader(in, spec);
 }
 
-std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision) {
+std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision, char delimiter) {
   switch (f) {
-    case Format::csv: return make_csv_writer(out, precision);
+    case Format::csv: return make_csv_writer(out, precision, delimiter);
     case Format::jsonl: return make_json_writer(out, precision, false);
     case Format::json: return make_json_writer(out, precision, true);
     case Format::text: break;

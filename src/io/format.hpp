@@ -22,14 +22,37 @@ std::string_view format_name(Format f);
 
 /// Detection (SPEC.md): JSON when the first significant byte is '{' or '[' (json when it
 /// is '[' followed by '[' or '{', an array of records; jsonl otherwise), csv when the
-/// first record has a comma, text otherwise (an empty input is text).
+/// first data line (not blank, not a '#' comment) has a delimiter (see detect_delimiter),
+/// text otherwise (an empty input is text).
 Format detect_format(LineInput& in);
+
+/// The CSV delimiter of the first data line: a tab or ';' when it has one outside quotes
+/// (neither is ever part of a number, and ';' is how spreadsheets that write decimal
+/// commas separate fields), else ','.
+char detect_delimiter(LineInput& in);
+
+/// "tab", "space", or one character: the delimiter --delimiter names ('\0' for space,
+/// which means the text format); nullopt otherwise.
+std::optional<char> parse_delimiter(std::string_view name);
+
+/// One --columns: the fields of one rotation, by name (a CSV header's or a JSON object's)
+/// or by 1-based position, in the order the command takes the values.
+struct ColumnGroup {
+  std::vector<std::string> names;
+  std::vector<std::size_t> positions;
+};
+
+/// "5-8", "2,3,4", "qw,qx,qy,qz": positions and ranges, or names, not both. nullopt with
+/// `error` set otherwise.
+std::optional<ColumnGroup> parse_column_group(std::string_view text, std::string& error);
 
 /// What a command's records look like, for the readers.
 struct InputSpec {
   std::vector<Layout> layouts;       // tried in order against named records
-  std::vector<std::string> columns;  // --columns: these fields, in this order, override
-  Layout columns_layout;             // (filled by the reader from `columns`)
+  /// --columns, each a rotation: these fields hold the values, whatever the layouts say.
+  /// Groups are placed in the record in the order their first fields appear.
+  std::vector<ColumnGroup> groups;
+  char delimiter = ',';              // csv: the field delimiter
 };
 
 class Reader {
@@ -53,6 +76,7 @@ class Writer {
   virtual void finish() {}
 };
 
-std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision);
+/// `delimiter`: csv's field delimiter.
+std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision, char delimiter = ',');
 
 }  // namespace orient::io

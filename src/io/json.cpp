@@ -6,6 +6,8 @@
 // scanner validates what it reads; nlohmann-json unescapes keys and strings that hold
 // escapes and escapes the strings written.
 #include <cmath>
+#include <deque>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -124,6 +126,10 @@ class Scanner {
       i_ = from;
       unexpected("a number");
     }
+    if (!std::isfinite(*v)) {  // 1e400: JSON's grammar, but no reader's double
+      i_ = from;
+      fail("a number beyond the range of a double: " + shown(t));
+    }
     return *v;
   }
 
@@ -234,6 +240,7 @@ class RecordParser {
     if (sc.peek() == '[') {
       if (!sc.numbers(rec.values, rec.columns)) sc.fail_at_stop();
       sc.end();
+      if (!spec_.groups.empty()) pick_positions(text, source, line, column0, rec);
       return;
     }
     if (!sc.eat('{')) sc.unexpected("a record: an array of numbers or an object");
@@ -271,10 +278,116 @@ class RecordParser {
       }
     }
     sc.end();
+    if (!spec_.groups.empty()) {
+      pick_members(source, line, column0, rec);
+      return;
+    }
     pick(rec, source, line, column0);
   }
 
  private:
+  // --columns by position in an array of numbers (nested arrays read flat): the other
+  // numbers pass through as written.
+  void pick_positions(std::string_view text, const std::string& source, std::size_t line,
+                      std::size_t column0, Record& rec) {
+    numbers_.swap(rec.values);
+    number_columns_.swap(rec.columns);
+    rec.values.clear();
+    rec.columns.clear();
+    if (!positions_) positions_.emplace(spec_.groups, std::vector<const Layout*>{});
+    positions_->pick(
+        numbers_.size(), rec,
+        [&](std::size_t i) {
+          rec.values.push_back(numbers_[i]);
+          rec.columns.push_back(number_columns_[i]);
+        },
+        [&](std::size_t i) {
+          const std::size_t from = number_columns_[i] - column0;
+          std::size_t to = from;
+          while (to < text.size() && std::string_view("+-.0123456789eE").find(text[to]) != std::string_view::npos) ++to;
+          return Field{"", std::string(text.substr(from, to - from)), Field::Kind::json};
+        },
+        [&](std::size_t p) {
+          throw InputError({source, line, column0}, "--columns names value " + std::to_string(p) +
+                                                        " but the array has " +
+                                                        std::to_string(numbers_.size()));
+        });
+  }
+
+  // --columns by member name: each group's members are its values (one member holding an
+  // array of numbers is a group by itself, written back nested in its place); the other
+  // members pass through.
+  void pick_members(const std::string& source, std::size_t line, std::size_t column0, Record& rec) {
+    std::vector<ColumnGroup> groups;
+    std::vector<const Layout*> layouts;
+    for (std::size_t g = 0; g < spec_.groups.size(); ++g) {
+      const ColumnGroup& cg = spec_.groups[g];
+      if (cg.names.empty()) {
+        throw InputError({source, line, column0},
+                         "--columns gives positions, but the record is an object: give member names");
+      }
+      ColumnGroup resolved;
+      bool nested = false;
+      for (const std::string& name : cg.names) {
+        const Member* m = member(name);
+        nested = cg.names.size() == 1 && m != nullptr && m->numeric && !m->scalar;
+        if (m == nullptr || !(m->scalar || nested)) not_a_value(name, m, source, line, column0);
+        resolved.positions.push_back(static_cast<std::size_t>(m - members_.data()) + 1);
+      }
+      layouts.push_back(nested ? &group_layouts(g).nested : &group_layouts(g).flat);
+      groups.push_back(std::move(resolved));
+    }
+    detail::PositionPicker picker(std::move(groups), std::move(layouts));
+    picker.pick(
+        members_.size(), rec,
+        [&](std::size_t i) {
+          const Member& m = members_[i];
+          for (std::size_t n = m.first; n < m.first + m.count; ++n) {
+            rec.values.push_back(numbers_[n]);
+            rec.columns.push_back(number_columns_[n]);
+          }
+        },
+        [&](std::size_t i) { return Field{members_[i].key, std::string(members_[i].raw), Field::Kind::json}; },
+        [](std::size_t) {});
+  }
+
+  struct GroupLayouts {
+    Layout flat, nested;
+  };
+  // The output layouts of --columns group g: flat names derived from its member names, or
+  // (one member holding an array) the same member, nested.
+  const GroupLayouts& group_layouts(std::size_t g) {
+    while (group_layouts_.size() <= g) {
+      const ColumnGroup& cg = spec_.groups[group_layouts_.size()];
+      const std::vector<std::string> out = spec_.layouts.empty() ? cg.names : spec_.layouts.front().out;
+      GroupLayouts l;
+      l.flat = {cg.names, detail::group_output_names(cg.names, out), false, "", 0};
+      l.nested = {cg.names, out, true, cg.names.front(), out.size() == 9 || out.size() == 16 ? (out.size() == 9 ? 3U : 4U) : 0U};
+      group_layouts_.push_back(std::move(l));
+    }
+    return group_layouts_[g];
+  }
+
+  // "field z is missing", "... is null", "... is a string": why a named field holds no value.
+  [[noreturn]] void not_a_value(const std::string& name, const Member* m, const std::string& source,
+                                std::size_t line, std::size_t column0) const {
+    if (m == nullptr) throw InputError({source, line, column0}, "field " + name + " is missing");
+    const std::string_view raw = m->raw;
+    const char* what = raw == "null" ? "null"
+                       : raw.starts_with('"') ? "a string, not a number"
+                       : raw.starts_with('[') ? "an array, not a number"
+                       : raw.starts_with('{') ? "an object, not a number"
+                                              : "not a number";
+    throw InputError({source, line, m->column}, "field " + name + " is " + what + ": " + shown(raw));
+  }
+
+  const Member* member(const std::string& key) const {
+    for (const Member& m : members_) {
+      if (m.key == key) return &m;
+    }
+    return nullptr;
+  }
+
   // A key given twice keeps its first place and its last value, as jq and Miller read it.
   void add(Member&& m) {
     for (Member& earlier : members_) {
@@ -318,12 +431,31 @@ class RecordParser {
       }
       return;
     }
+    // The flat layout with the most of its names present says which field is wrong.
+    const Layout* closest = nullptr;
+    std::size_t most = 0;
+    for (const Layout& l : spec_.layouts) {
+      std::size_t present = 0;
+      for (const std::string& name : l.in) present += member(name) != nullptr ? 1 : 0;
+      if (!l.nested && present > most) {
+        most = present;
+        closest = &l;
+      }
+    }
+    if (closest != nullptr) {
+      for (const std::string& name : closest->in) {
+        const Member* m = member(name);
+        if (m == nullptr || !m->scalar) not_a_value(name, m, source, line, column0);
+      }
+    }
     throw InputError({source, line, column0},
                      "the object names no rotation fields: expected " +
                          detail::expected_names(spec_) + " (or --columns)");
   }
 
   const InputSpec& spec_;
+  std::optional<detail::PositionPicker> positions_;  // --columns by position
+  std::deque<GroupLayouts> group_layouts_;           // --columns by name
   std::vector<Member> members_;
   std::vector<double> numbers_;
   std::vector<std::size_t> number_columns_;
@@ -451,8 +583,11 @@ class JsonWriter : public Writer {
     check_text(in);
     std::string& b = out_.buffer();
     if (document_) b += count_++ == 0 ? "[\n" : ",\n";
-    if (in.layout == nullptr) {
+    const bool named = in.layout != nullptr || (!in.groups.empty() && in.groups.front().layout != nullptr);
+    if (!named && in.passthrough.empty()) {
       array(values, 0);
+    } else if (!named) {
+      positional(in, values);
     } else {
       object(in, values);
     }
@@ -502,9 +637,46 @@ class JsonWriter : public Writer {
     b += ']';
   }
 
+  // A pass-through field's value: JSON as it came, or a CSV field as a number when it is
+  // one JSON can read, else as a string.
+  void field_value(const Field& f) {
+    std::string& b = out_.buffer();
+    if (f.kind == Field::Kind::json) {
+      b.append(f.text);  // checked by the JSON reader
+      return;
+    }
+    const std::string text = detail::csv_unquote(f.text);
+    if (is_finite_json_number(text)) {
+      b.append(text);
+    } else {
+      detail::append_json_string(b, text);
+    }
+  }
+
+  // An array whose other elements (--columns by position) stay in place.
+  void positional(const Record& in, std::span<const double> values) {
+    std::string& b = out_.buffer();
+    b += '[';
+    bool first = true;
+    for_each_part(
+        in, values.size(),
+        [&](const Field& f) {
+          if (!first) b += ',';
+          first = false;
+          field_value(f);
+        },
+        [&](const Layout*, std::size_t from, std::size_t count) {
+          for (std::size_t n = from; n < from + count; ++n) {
+            if (!first) b += ',';
+            first = false;
+            append_number(b, values[n], precision_);
+          }
+        });
+    b += ']';
+  }
+
   void object(const Record& in, std::span<const double> values) {
     std::string& b = out_.buffer();
-    const Layout& l = *in.layout;
     b += '{';
     bool first = true;
     auto key = [&](std::string_view k) {
@@ -513,32 +685,24 @@ class JsonWriter : public Writer {
       detail::append_json_string(b, k);
       b += ':';
     };
-    for (std::size_t i = 0; i <= in.passthrough.size(); ++i) {
-      if (i == in.values_at) {
-        if (l.nested) {
-          key(l.nested_out);
-          array(values, l.group);
-        } else {
-          for (std::size_t n = 0; n < values.size() && n < l.out.size(); ++n) {
-            key(l.out[n]);
-            append_number(b, values[n], precision_);
+    for_each_part(
+        in, values.size(),
+        [&](const Field& f) {
+          key(f.name);
+          field_value(f);
+        },
+        [&](const Layout* l, std::size_t from, std::size_t count) {
+          if (l == nullptr) return;
+          if (l->nested) {
+            key(l->nested_out);
+            array(values.subspan(from, count), l->group);
+            return;
           }
-        }
-      }
-      if (i == in.passthrough.size()) break;
-      const Field& f = in.passthrough[i];
-      key(f.name);
-      if (f.kind == Field::Kind::json) {
-        b.append(f.text);  // checked by the JSON reader
-      } else {
-        const std::string text = detail::csv_unquote(f.text);
-        if (is_finite_json_number(text)) {
-          b.append(text);
-        } else {
-          detail::append_json_string(b, text);
-        }
-      }
-    }
+          for (std::size_t n = 0; n < count && n < l->out.size(); ++n) {
+            key(l->out[n]);
+            append_number(b, values[from + n], precision_);
+          }
+        });
     b += '}';
   }
 

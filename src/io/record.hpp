@@ -35,14 +35,27 @@ struct Field {
   Kind kind = Kind::csv;
 };
 
+/// One rotation of a record that holds several (--columns given more than once: the
+/// joints of a BVH frame line), or one picked from other fields (--columns 5-8).
+struct Group {
+  std::size_t first = 0;           // its values: values[first, first + count)
+  std::size_t count = 0;
+  std::size_t at = 0;              // its output goes before passthrough[at]
+  const Layout* layout = nullptr;  // the names of its output (named records); else none
+};
+
 struct Record {
   std::vector<double> values;         // the command's input values, in its order
   std::vector<std::size_t> columns;   // 1-based column of each value, for messages
   std::size_t line = 0;               // 1-based line of the input; 0 for the command line
 
   const Layout* layout = nullptr;     // the named layout matched; nullptr: positional
-  std::vector<Field> passthrough;     // named records: the other fields, in order
+  std::vector<Field> passthrough;     // the other fields, in order
   std::size_t values_at = 0;          // the output values go before passthrough[values_at]
+  /// Empty: the values are one rotation, written at values_at under `layout` (the common
+  /// case). Otherwise the rotations of --columns, in order; each group's output has the
+  /// same number of values (the output values divided evenly).
+  std::vector<Group> groups;
 
   void clear() {
     values.clear();
@@ -50,7 +63,29 @@ struct Record {
     layout = nullptr;
     passthrough.clear();
     values_at = 0;
+    groups.clear();
   }
 };
+
+/// Visits the parts of an output record in order: field(f) for each pass-through field,
+/// values(layout, first, count) for each group of output values (one group of all of
+/// them unless the record has groups). `out` is the number of output values.
+template <class F, class V>
+void for_each_part(const Record& in, std::size_t out, F field, V values) {
+  const std::size_t groups = in.groups.empty() ? 1 : in.groups.size();
+  const std::size_t each = out / groups;
+  std::size_t g = 0;
+  for (std::size_t i = 0; i <= in.passthrough.size(); ++i) {
+    if (in.groups.empty()) {
+      if (i == in.values_at) values(in.layout, std::size_t{0}, out);
+    } else {
+      for (; g < in.groups.size() && in.groups[g].at == i; ++g) {
+        values(in.groups[g].layout, g * each, each);
+      }
+    }
+    if (i == in.passthrough.size()) break;
+    field(in.passthrough[i]);
+  }
+}
 
 }  // namespace orient::io

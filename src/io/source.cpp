@@ -121,20 +121,34 @@ int LineInput::peek_significant(int k) {
   }
 }
 
-bool LineInput::first_line_contains(char c) {
-  std::size_t at = begin_;
-  bool content = false;
+std::string_view LineInput::peek_data_line() {
+  std::size_t at = begin_, start = begin_;  // (as offsets from begin_ across fills)
+  auto line_is_data = [&](std::size_t end) {
+    std::size_t i = start;
+    while (i < end && is_blank(buf_[i])) ++i;
+    return i < end && buf_[i] != '#';
+  };
   for (;;) {
     while (at < end_) {
-      const char ch = buf_[at++];
-      if (ch == '\n' && content) return false;
-      if (!is_blank(ch)) content = true;
-      if (ch == c) return true;
+      if (buf_[at] != '\n') {
+        ++at;
+        continue;
+      }
+      if (line_is_data(at)) {
+        const std::size_t len = at - start;
+        return std::string_view(buf_.data() + start, len > 0 && buf_[at - 1] == '\r' ? len - 1 : len);
+      }
+      start = ++at;
     }
-    const std::size_t offset = at - begin_;
-    if (offset > kMaxLine || !fill()) return false;
+    const std::size_t offset = at - begin_, start_offset = start - begin_;
+    if (offset > kMaxLine || !fill()) break;
     at = begin_ + offset;
+    start = begin_ + start_offset;
   }
+  if (at - begin_ <= kMaxLine && line_is_data(at)) {  // a last line without a newline
+    return std::string_view(buf_.data() + start, at - start);
+  }
+  return {};
 }
 
 int LineInput::peek() {

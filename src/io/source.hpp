@@ -47,8 +47,10 @@ class LineInput {
   /// anything; -1 when the input ends first. Used to detect the format.
   int peek_significant(int k);
 
-  /// Whether the first line that is not blank holds `c`, without consuming anything.
-  bool first_line_contains(char c);
+  /// The first data line: not blank, and not a comment (its first non-blank byte '#'),
+  /// without consuming anything; empty when there is none within kMaxLine bytes. Valid
+  /// until the next call of any other member.
+  std::string_view peek_data_line();
 
   /// Consumes and returns the next byte, or -1 at the end (for the JSON document reader).
   int get();

@@ -1,5 +1,6 @@
 #include "io/text.hpp"
 
+#include "io/fields.hpp"
 #include "io/number.hpp"
 
 namespace orient::io {
@@ -12,7 +13,8 @@ bool is_space(char c) {
 
 class TextReader : public Reader {
  public:
-  explicit TextReader(LineInput& in) : in_(in) {}
+  TextReader(LineInput& in, const InputSpec& spec)
+      : in_(in), picker_(spec.groups, {}), grouped_(!spec.groups.empty()) {}
 
   bool next(Record& rec) override {
     std::string_view line;
@@ -22,13 +24,11 @@ class TextReader : public Reader {
       std::size_t at = 0;
       while (at < line.size() && is_space(line[at])) ++at;
       if (at == line.size() || line[at] == '#') continue;
+      if (grouped_) return pick(line, at, rec);
       while (at < line.size()) {
         std::size_t end = at;
         while (end < line.size() && !is_space(line[end])) ++end;
-        const std::string_view field = line.substr(at, end - at);
-        const std::optional<double> v = parse_number(field);
-        if (!v) throw InputError({in_.name(), rec.line, at + 1}, "not a number: " + shown(field));
-        rec.values.push_back(*v);
+        rec.values.push_back(number(line.substr(at, end - at), rec.line, at));
         rec.columns.push_back(at + 1);
         at = end;
         while (at < line.size() && is_space(line[at])) ++at;
@@ -39,14 +39,60 @@ class TextReader : public Reader {
   }
 
  private:
+  double number(std::string_view field, std::size_t line, std::size_t at) const {
+    const std::optional<double> v = parse_number(field);
+    if (!v) throw InputError({in_.name(), line, at + 1}, not_a_number(field));
+    return *v;
+  }
+
+  // --columns by position: the picked tokens are values, the others pass through as text.
+  bool pick(std::string_view line, std::size_t at, Record& rec) {
+    tokens_.clear();
+    while (at < line.size()) {
+      std::size_t end = at;
+      while (end < line.size() && !is_space(line[end])) ++end;
+      tokens_.push_back({line.substr(at, end - at), at});
+      at = end;
+      while (at < line.size() && is_space(line[at])) ++at;
+    }
+    picker_.pick(
+        tokens_.size(), rec,
+        [&](std::size_t i) {
+          rec.values.push_back(number(tokens_[i].text, rec.line, tokens_[i].at));
+          rec.columns.push_back(tokens_[i].at + 1);
+        },
+        [&](std::size_t i) { return Field{"", std::string(tokens_[i].text), Field::Kind::csv}; },
+        [&](std::size_t p) { beyond(p, tokens_.size(), rec.line); });
+    return true;
+  }
+
+  [[noreturn]] void beyond(std::size_t position, std::size_t n, std::size_t line) const {
+    throw InputError({in_.name(), line, 1}, "--columns names value " + std::to_string(position) +
+                                                " but the line has " + std::to_string(n));
+  }
+
+  struct Token {
+    std::string_view text;
+    std::size_t at;
+  };
   LineInput& in_;
+  detail::PositionPicker picker_;
+  bool grouped_;
+  std::vector<Token> tokens_;
 };
 
 class TextWriter : public Writer {
  public:
   TextWriter(Output& out, int precision) : out_(out), precision_(precision) {}
 
-  void write(const Record&, std::span<const double> values) override {
+  void write(const Record& in, std::span<const double> values) override {
+    // A positional record's other fields (--columns) stay in place; a named record's are
+    // dropped: text has no names to keep them by.
+    if (!in.passthrough.empty() && in.layout == nullptr &&
+        (in.groups.empty() || in.groups.front().layout == nullptr)) {
+      write_in_place(in, values);
+      return;
+    }
     std::string& b = out_.buffer();
     char line[16 * (kMaxNumber + 1)];  // the line is built here and appended once
     char* p = line;
@@ -64,14 +110,45 @@ class TextWriter : public Writer {
   }
 
  private:
+  void write_in_place(const Record& in, std::span<const double> values) {
+    for (const Field& f : in.passthrough) {
+      text_.push_back(f.kind == Field::Kind::csv ? detail::csv_unquote(f.text) : detail::json_to_text(f.text));
+      if (text_.back().empty() || text_.back().find_first_of(" \t\r\n") != std::string::npos) {
+        text_.clear();
+        throw RecordRejected("field " + shown(f.text) + " cannot be written as a text token");
+      }
+    }
+    std::string& b = out_.buffer();
+    bool first = true;
+    std::size_t next = 0;
+    for_each_part(
+        in, values.size(),
+        [&](const Field&) {
+          if (!first) b += ' ';
+          first = false;
+          b += text_[next++];
+        },
+        [&](const Layout*, std::size_t from, std::size_t count) {
+          for (std::size_t n = from; n < from + count; ++n) {
+            if (!first) b += ' ';
+            first = false;
+            append_number(b, values[n], precision_);
+          }
+        });
+    b += '\n';
+    text_.clear();
+    out_.end_record();
+  }
+
   Output& out_;
   int precision_;
+  std::vector<std::string> text_;  // the pass-through fields of the record, as text
 };
 
 }  // namespace
 
-std::unique_ptr<Reader> make_text_reader(LineInput& in) {
-  return std::make_unique<TextReader>(in);
+std::unique_ptr<Reader> make_text_reader(LineInput& in, const InputSpec& spec) {
+  return std::make_unique<TextReader>(in, spec);
 }
 
 std::unique_ptr<Writer> make_text_writer(Output& out, int precision) {
@@ -97,6 +174,21 @@ std::string shown(std::string_view field) {
   }
   if (field.size() > kMaxShown) s += "...";
   return s + "\"";
+}
+
+std::string not_a_number(std::string_view field) {
+  std::string what = "not a number: " + shown(field);
+  // Digits on both sides of a comma, or of a space inside a field: the record was most
+  // likely written with decimal commas (0,966 0,259), which orient never guesses.
+  const auto digit = [&](std::size_t i) { return i < field.size() && field[i] >= '0' && field[i] <= '9'; };
+  for (std::size_t i = 1; i + 1 < field.size(); ++i) {
+    if ((field[i] == ',' || field[i] == ' ') && digit(i - 1) && digit(i + 1) &&
+        field.find('.') == std::string_view::npos) {
+      return what + " (a decimal comma? orient reads numbers with a decimal point only; "
+                    "for example tr , . < file, with --delimiter for the fields)";
+    }
+  }
+  return what;
 }
 
 std::string Position::text() const {

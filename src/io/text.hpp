@@ -7,8 +7,9 @@
 
 namespace orient::io {
 
-/// Blank lines and lines starting with '#' are skipped.
-std::unique_ptr<Reader> make_text_reader(LineInput& in);
+/// Blank lines and lines starting with '#' are skipped. With --columns groups (by
+/// position), the other tokens pass through.
+std::unique_ptr<Reader> make_text_reader(LineInput& in, const InputSpec& spec);
 /// Numbers separated by single spaces; pass-through fields are not written.
 std::unique_ptr<Writer> make_text_writer(Output& out, int precision);
 
@@ -18,5 +19,10 @@ void append_argument(Record& record, const std::string& arg, std::size_t& value_
 
 /// "\"abc\"", shortened past 40 bytes: how a bad field is quoted in a message.
 std::string shown(std::string_view field);
+
+/// "not a number: \"0,966\"", and when the field looks like numbers written with a
+/// decimal comma ("0,966", "966 0" from "0,966 0,259"), a word on that: decimal commas are
+/// never guessed.
+std::string not_a_number(std::string_view field);
 
 }  // namespace orient::io

@@ -105,7 +105,7 @@ TEST_CASE("jsonl: malformed records name their line and column, and the rest go 
   CHECK(c.errors ==
         "in:1:25: unexpected end of the record: expected ',' or '}'\n"
         "in:2:11: expected the end of the record, found \"x\"\n"
-        "in:3:1: the object names no rotation fields: expected w,x,y,z or quat (or --columns)\n"
+        "in:3:6: field w is a string, not a number: \"\\\"1\\\"\"\n"
         "in:4:6: expected a number, found \"nan,0]\"\n"
         "in:5:1: the object names no rotation fields: expected w,x,y,z or quat (or --columns)\n");
 }
