@@ -211,7 +211,7 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
   const std::vector<std::string> out = field_names(to, conv, out_count);
   std::vector<io::Layout> layouts;
   for (auto it = value_counts(from).rbegin(); it != value_counts(from).rend(); ++it) {
-    layouts.push_back({field_names(from, conv, *it), out, false, "", 0});
+    layouts.push_back({field_names(from, conv, *it), out, false, "", 0, field_aliases(from, conv)});
   }
   const std::size_t group = to == Rep::mat ? (conv.homogeneous ? 4 : 3) : 0;
   layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), group});

@@ -145,6 +145,30 @@ std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_
   return {};
 }
 
+std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& conv) {
+  switch (rep) {
+    case Rep::quat: {
+      std::vector<std::vector<std::string>> a;
+      for (const std::string& n : field_names(rep, conv, 4)) a.push_back({"q" + n});
+      return a;
+    }
+    case Rep::euler: {
+      if (conv.order.proper()) return {};
+      static const char* const kAngle[3][2] = {{"roll", "rx"}, {"pitch", "ry"}, {"yaw", "rz"}};
+      std::vector<std::vector<std::string>> a;
+      for (int axis : conv.order.axes) {
+        const auto k = static_cast<std::size_t>(axis);
+        a.push_back({kAngle[k][0], kAngle[k][1]});
+      }
+      return a;
+    }
+    case Rep::rotvec: return {{"rvx"}, {"rvy"}, {"rvz"}};
+    case Rep::mat:
+    case Rep::axis: break;
+  }
+  return {};
+}
+
 Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
   if (!takes_count(rep, v.size())) {
     throw InvalidValue("expected " + describe_values(rep, conv) + " for " +

@@ -58,6 +58,13 @@ std::string describe_values(Rep rep, const Convention& conv);
 /// gamma (the angles in sequence order); axis ax ay az angle; rotvec rx ry rz.
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count);
 
+/// Other names tools give the fields of field_names(rep, conv, count), in the same order,
+/// lower case: qw qx qy qz for a quaternion (a prefix such as q_, quat_ or orientation.
+/// is matched by the reader); roll pitch yaw and rx ry rz for the angles about x, y and z
+/// of a Tait-Bryan sequence (none for proper Euler, whose first and third axes are one);
+/// rvx rvy rvz for a rotation vector.
+std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& conv);
+
 /// The 3x3 rotation part of 9 or 16 matrix values as listed under `conv` (row-major or
 /// --column-major, --row-vectors transposed), as the lecture's p' = M p matrix, before
 /// any check of orthogonality. Throws InvalidValue for a 4x4 that is not a pure rotation.

@@ -149,6 +149,8 @@ class CsvReader : public Reader {
         split(comment_, comment_.find('"') != std::string::npos, d_, names);
         if (names.size() == fields_.size() && names.size() > 1 && is_header(names)) {
           read_header(names, comment_line_);
+          // The output header is a comment too, as the tools that write one read it.
+          if (!grouped_ && slot_of_field_[0] < 0) header_[0].insert(0, "#");
         }
       }
     }
@@ -405,7 +407,13 @@ class CsvReader : public Reader {
     for (const ColumnGroup& g : spec_.groups) {
       if (!g.names.empty() && std::all_of(g.names.begin(), g.names.end(), has)) return true;
     }
-    return detail::find_flat_layout(spec_, has) != nullptr;
+    std::vector<std::string> names;
+    for (const RawField& f : fields) names.push_back(value_text(f));
+    try {
+      return detail::match_layout(spec_, names).has_value();
+    } catch (const detail::InvalidNames&) {
+      return true;  // names, and read_header() says what is wrong with them
+    }
   }
 
   void read_header(const std::vector<RawField>& fields, std::size_t line) {
@@ -415,25 +423,29 @@ class CsvReader : public Reader {
       start_groups(&header_);
       return;
     }
-    auto index = [this](const std::string& name) {
-      return static_cast<std::size_t>(std::find(header_.begin(), header_.end(), name) -
-                                      header_.begin());
-    };
-    layout_ = detail::find_flat_layout(spec_, [&](const std::string& n) {
-      return index(n) < header_.size();
-    });
-    if (layout_ == nullptr) {
+    std::optional<detail::LayoutMatch> match;
+    try {
+      match = detail::match_layout(spec_, header_);
+    } catch (const detail::InvalidNames& e) {
       fatal_ = true;
-      std::string have;
-      for (const std::string& h : header_) have += (have.empty() ? "" : ",") + h;
+      throw InputError({in_.name(), line, 1}, std::string(e.what()) + "; found " + joined(header_));
+    }
+    if (!match) {
+      fatal_ = true;
       throw InputError({in_.name(), line, 1}, "the header names no rotation fields: expected " +
                                                   detail::expected_names(spec_) +
-                                                  " (or --columns); found " + have);
+                                                  " (or --columns with the names or positions "
+                                                  "that hold them); found " + joined(header_));
+    }
+    layout_ = match->layout;
+    if (!match->exact) {  // a family's names: the output keeps their prefix and suffix
+      matched_ = *layout_;
+      matched_.out = detail::group_output_names(match->matched, layout_->out);
+      layout_ = &matched_;
     }
     slot_of_field_.assign(header_.size(), -1);
     field_of_slot_.clear();
-    for (const std::string& name : layout_->in) {
-      const std::size_t f = index(name);
+    for (std::size_t f : match->fields) {
       slot_of_field_[f] = static_cast<int>(field_of_slot_.size());
       field_of_slot_.push_back(f);
     }
@@ -498,6 +510,7 @@ class CsvReader : public Reader {
   std::vector<std::size_t> starts_, ends_;  // ... and where each field starts and ends
   std::vector<std::string> header_;
   const Layout* layout_ = nullptr;
+  Layout matched_;                          // layout_, when a family's names matched
   std::vector<int> slot_of_field_;          // -1: pass-through
   std::vector<std::size_t> field_of_slot_;  // the field of each value, in the layout's order
 };

@@ -47,6 +47,79 @@ std::vector<std::string> group_output_names(const std::vector<std::string>& inpu
   return names;
 }
 
+namespace {
+
+// "q_RS_w []" -> "q_rs_w": lower case, a unit in brackets and the spaces before it removed.
+std::string family_key(std::string_view name) {
+  const std::size_t bracket = name.find('[');
+  if (bracket != std::string_view::npos && name.back() == ']') name = name.substr(0, bracket);
+  while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+  std::string key(name);
+  for (char& c : key) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return key;
+}
+
+}  // namespace
+
+std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector<std::string>& names) {
+  for (const Layout& l : spec.layouts) {  // the names as they are: today's fast answer
+    if (l.nested || l.in.empty()) continue;
+    LayoutMatch m{&l, {}, true, l.in};
+    for (const std::string& name : l.in) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) break;
+      m.fields.push_back(static_cast<std::size_t>(it - names.begin()));
+    }
+    if (m.fields.size() == l.in.size()) return m;
+  }
+  std::vector<std::string> keys;
+  for (const std::string& n : names) keys.push_back(family_key(n));
+  for (const Layout& l : spec.layouts) {
+    if (l.nested || l.in.empty()) continue;
+    // prefix -> the field of each layout name under it (names.size() when none yet)
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> prefixes;
+    for (std::size_t f = 0; f < keys.size(); ++f) {
+      for (std::size_t i = 0; i < l.in.size(); ++i) {
+        std::vector<std::string> forms = {family_key(l.in[i])};
+        if (i < l.aliases.size()) forms.insert(forms.end(), l.aliases[i].begin(), l.aliases[i].end());
+        for (const std::string& form : forms) {
+          const std::string& k = keys[f];
+          if (k.size() < form.size() || k.compare(k.size() - form.size(), form.size(), form) != 0) continue;
+          const std::string prefix = k.substr(0, k.size() - form.size());
+          if (!prefix.empty() && prefix.back() != '.' && prefix.back() != '_' && prefix.back() != ' ') continue;
+          auto it = std::find_if(prefixes.begin(), prefixes.end(), [&](const auto& p) { return p.first == prefix; });
+          if (it == prefixes.end()) {
+            prefixes.push_back({prefix, std::vector<std::size_t>(l.in.size(), names.size())});
+            it = prefixes.end() - 1;
+          }
+          if (it->second[i] == names.size()) it->second[i] = f;
+        }
+      }
+    }
+    std::vector<const std::vector<std::size_t>*> complete;
+    for (const auto& p : prefixes) {
+      if (std::find(p.second.begin(), p.second.end(), names.size()) == p.second.end()) complete.push_back(&p.second);
+    }
+    if (complete.empty()) continue;
+    if (complete.size() > 1) {
+      std::string options;
+      for (const auto* c : complete) {
+        std::string cols;
+        for (std::size_t f : *c) cols += (cols.empty() ? "" : ",") + names[f];
+        options += (options.empty() ? "--columns " : ", or --columns ") + cols;
+      }
+      throw InvalidNames("the names hold " + std::to_string(complete.size()) +
+                         " sets of rotation fields; say which with " + options);
+    }
+    LayoutMatch m{&l, *complete.front(), false, {}};
+    for (std::size_t f : m.fields) m.matched.push_back(names[f]);
+    return m;
+  }
+  return std::nullopt;
+}
+
 std::string expected_names(const InputSpec& spec) {
   std::string s;
   for (const Layout& l : spec.layouts) {

@@ -1,6 +1,8 @@
 // Helpers shared by the CSV and JSON readers and writers (not part of the io interface).
 #pragma once
 
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,6 +76,28 @@ class PositionPicker {
 /// (field.orientation.alpha, alpha1).
 std::vector<std::string> group_output_names(const std::vector<std::string>& input,
                                             const std::vector<std::string>& out);
+
+/// The fields of a record's names that hold a layout's values.
+struct LayoutMatch {
+  const Layout* layout = nullptr;
+  std::vector<std::size_t> fields;  // per layout name, the index of its field in `names`
+  bool exact = true;                // the names themselves, not a family's
+  std::vector<std::string> matched;  // the names matched, in the layout's order
+};
+
+/// Which flat layout of `spec` the field names `names` hold (a CSV header, a JSON object's
+/// keys): the first whose names are all present as they are; else the first whose names
+/// or aliases are all present, case-insensitively, with one common prefix ending in '.',
+/// '_' or ' ' and with a unit in brackets ignored ("q_RS_w []", "field.orientation.x",
+/// "QW"). nullopt when none is; throws InvalidNames when a layout's family is there more
+/// than once (two prefixes), naming the --columns of each.
+std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector<std::string>& names);
+
+/// Names that hold a rotation more than once: the message says which --columns to give.
+class InvalidNames : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// "w,x,y,z or quat": what a named record must hold, for messages.
 std::string expected_names(const InputSpec& spec);

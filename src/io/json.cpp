@@ -368,6 +368,44 @@ class RecordParser {
     return group_layouts_[g];
   }
 
+  // Members named as tools name them (qw, orientation_w, roll): detail::match_layout. The
+  // output keeps their prefix and suffix.
+  bool pick_family(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
+    keys_.clear();
+    for (const Member& m : members_) keys_.push_back(m.key);
+    std::optional<detail::LayoutMatch> match;
+    try {
+      match = detail::match_layout(spec_, keys_);
+    } catch (const detail::InvalidNames& e) {
+      throw InputError({source, line, column0}, e.what());
+    }
+    if (!match) return false;
+    if (match->matched != family_.in) {
+      family_ = *match->layout;
+      family_.in = match->matched;
+      family_.out = detail::group_output_names(match->matched, match->layout->out);
+    }
+    std::vector<ColumnGroup> group(1);
+    for (std::size_t f : match->fields) {
+      if (!members_[f].scalar) not_a_value(members_[f].key, &members_[f], source, line, column0);
+      group.front().positions.push_back(f + 1);
+    }
+    // One group, written as the record's only rotation (values_at, layout).
+    detail::PositionPicker picker(std::move(group), {&family_});
+    picker.pick(
+        members_.size(), rec,
+        [&](std::size_t i) {
+          rec.values.push_back(numbers_[members_[i].first]);
+          rec.columns.push_back(number_columns_[members_[i].first]);
+        },
+        [&](std::size_t i) { return Field{members_[i].key, std::string(members_[i].raw), Field::Kind::json}; },
+        [](std::size_t) {});
+    rec.layout = &family_;
+    rec.values_at = rec.groups.front().at;
+    rec.groups.clear();
+    return true;
+  }
+
   // "field z is missing", "... is null", "... is a string": why a named field holds no value.
   [[noreturn]] void not_a_value(const std::string& name, const Member* m, const std::string& source,
                                 std::size_t line, std::size_t column0) const {
@@ -431,6 +469,7 @@ class RecordParser {
       }
       return;
     }
+    if (pick_family(rec, source, line, column0)) return;
     // The flat layout with the most of its names present says which field is wrong.
     const Layout* closest = nullptr;
     std::size_t most = 0;
@@ -456,6 +495,8 @@ class RecordParser {
   const InputSpec& spec_;
   std::optional<detail::PositionPicker> positions_;  // --columns by position
   std::deque<GroupLayouts> group_layouts_;           // --columns by name
+  Layout family_;                                    // the layout of pick_family's last match
+  std::vector<std::string> keys_;
   std::vector<Member> members_;
   std::vector<double> numbers_;
   std::vector<std::size_t> number_columns_;

@@ -25,6 +25,9 @@ struct Layout {
   bool nested = false;
   std::string nested_out;
   std::size_t group = 0;
+  /// Other names of each `in` field in headers as tools write them (qw for w, roll for
+  /// the x angle), matched as detail::match_layout says; empty: none.
+  std::vector<std::vector<std::string>> aliases = {};
 };
 
 /// A field that is not part of the rotation: kept, value and place, in the output.
