@@ -264,6 +264,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   io::InputSpec spec;
   spec.layouts = flow.layouts;
   spec.groups = column_groups(opts.columns);  // --columns: these fields, whatever the names
+  spec.accepts = [&flow](std::size_t n) { return flow.accepts(n, false); };
   if (spec.groups.size() > 1 && !flow.groups) {
     throw UsageError("--columns is given " + std::to_string(spec.groups.size()) +
                      " times, but this command takes one group of fields a record");

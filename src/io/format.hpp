@@ -1,6 +1,7 @@
 // Record formats and the readers and writers of each.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -53,6 +54,9 @@ struct InputSpec {
   /// Groups are placed in the record in the order their first fields appear.
   std::vector<ColumnGroup> groups;
   char delimiter = ',';              // csv: the field delimiter
+  /// Whether the command takes a record of n values (empty: unknown). The json reader
+  /// asks it to read numpy's [[..],[..],[..]] as one matrix.
+  std::function<bool(std::size_t)> accepts;
 };
 
 class Reader {

@@ -7,6 +7,7 @@
 // escapes and escapes the strings written.
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -524,9 +525,62 @@ class JsonlReader : public Reader {
 // A document holding one array of records, read element by element in constant memory.
 class JsonDocumentReader : public Reader {
  public:
-  JsonDocumentReader(LineInput& in, const InputSpec& spec) : in_(in), parser_(spec) {}
+  JsonDocumentReader(LineInput& in, const InputSpec& spec)
+      : in_(in), parser_(spec), accepts_(spec.accepts) {}
 
   bool next(Record& rec) override {
+    if (!pending_.empty()) {
+      rec = std::move(pending_.front());
+      pending_.pop_front();
+      return true;
+    }
+    if (pending_error_) {
+      const InputError e = *pending_error_;
+      pending_error_.reset();
+      throw e;
+    }
+    if (!element(rec)) return false;
+    if (first_ && accepts_ && positional(rec) && !accepts_(rec.values.size())) one_matrix(rec);
+    first_ = false;
+    return true;
+  }
+
+ private:
+  static bool positional(const Record& r) { return r.layout == nullptr && r.groups.empty(); }
+
+  // [[0,-1,0],[1,0,0],[0,0,1]], numpy's print of a matrix: a document of rows that the
+  // command does not take one by one, but does all together, is one record. (Looked for
+  // only when the first element is refused, so a stream of records costs nothing.)
+  void one_matrix(Record& rec) {
+    constexpr std::size_t kMaxValues = 16;
+    pending_.push_back(rec);
+    std::size_t total = rec.values.size();
+    bool all_positional = true;
+    try {
+      Record more;
+      while (total <= kMaxValues && element(more)) {
+        all_positional = all_positional && positional(more);
+        total += more.values.size();
+        pending_.push_back(std::move(more));
+      }
+    } catch (const InputError& e) {
+      pending_error_ = e;
+    }
+    if (state_ == State::done && !pending_error_ && all_positional && accepts_(total)) {
+      Record whole = std::move(pending_.front());
+      for (std::size_t k = 1; k < pending_.size(); ++k) {
+        whole.values.insert(whole.values.end(), pending_[k].values.begin(), pending_[k].values.end());
+        whole.columns.insert(whole.columns.end(), pending_[k].columns.begin(), pending_[k].columns.end());
+      }
+      pending_.clear();
+      rec = std::move(whole);
+      return;
+    }
+    rec = std::move(pending_.front());
+    pending_.pop_front();
+  }
+
+  bool element(Record& rec) {
     if (state_ == State::done) return false;
     if (state_ == State::start) {
       skip_ws();
@@ -551,7 +605,6 @@ class JsonDocumentReader : public Reader {
     return true;
   }
 
- private:
   enum class State { start, first, between, done };
 
   int peek() { return in_.peek(); }
@@ -610,6 +663,10 @@ class JsonDocumentReader : public Reader {
 
   LineInput& in_;
   RecordParser parser_;
+  std::function<bool(std::size_t)> accepts_;
+  bool first_ = true;
+  std::deque<Record> pending_;                 // read ahead by one_matrix()
+  std::optional<InputError> pending_error_;    // ... and the error that ended it
   State state_ = State::start;
   std::size_t line_ = 1, column_ = 1;
   std::string element_;
