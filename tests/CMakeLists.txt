@@ -43,7 +43,7 @@ add_test(NAME "docs: man page renders cleanly and names every command"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_SOURCE_DIR}/man/orient.1 $<TARGET_FILE:orient>)
 
 # Every example in examples/ is run and compared with its expected output.
-foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework)
+foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames)
   add_test(NAME "example: ${example}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_example.sh
             ${PROJECT_SOURCE_DIR}/examples/${example}.sh $<TARGET_FILE:orient>)
