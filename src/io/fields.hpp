@@ -29,7 +29,7 @@ const Layout* find_flat_layout(const InputSpec& spec, Has has) {
 /// header's names are resolved to positions first); pick() runs per record.
 class PositionPicker {
  public:
-  /// `groups` by position (1-based), not overlapping; `layouts[g]` names group g's output
+  /// `groups` by position (1-based), each non-empty, not overlapping; `layouts[g]` names group g's output
   /// (nullptr: positional), or empty for none at all.
   PositionPicker(std::vector<ColumnGroup> groups, std::vector<const Layout*> layouts);
 
@@ -68,6 +68,14 @@ class PositionPicker {
   std::vector<std::size_t> first_;        // 0-based first field of each group
   std::vector<int> owner_;                // per field: its group, or -1 (scratch)
 };
+
+/// Whether any of `groups` names its fields (rather than giving positions).
+inline bool any_names(const std::vector<ColumnGroup>& groups) {
+  for (const ColumnGroup& g : groups) {
+    if (!g.names.empty()) return true;
+  }
+  return false;
+}
 
 /// The output names of a group whose input fields are `input` (w1 x1 y1 z1, or
 /// field.orientation.x ...), for a command whose output names are `out`: the input

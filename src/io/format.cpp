@@ -83,7 +83,11 @@ std::optional<ColumnGroup> parse_column_group(std::string_view text, std::string
     const std::size_t to = dash == std::string_view::npos ? from : position(item.substr(dash + 1));
     const bool numeric = item.front() >= '0' && item.front() <= '9';
     if (numeric && (from == 0 || to == 0)) {
-      error = "'" + std::string(item) + "' is not a 1-based position or range (5, 5-8)";
+      // (Built by append: GCC 12 at -O3 warns falsely, -Wrestrict, on "'" + string.)
+      std::string what(item);
+      what.insert(what.begin(), '\'');
+      what.append("' is not a 1-based position or range (5, 5-8)");
+      error = std::move(what);
       return std::nullopt;
     }
     if (numeric) {

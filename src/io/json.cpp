@@ -295,6 +295,10 @@ class RecordParser {
     number_columns_.swap(rec.columns);
     rec.values.clear();
     rec.columns.clear();
+    if (detail::any_names(spec_.groups)) {
+      throw InputError({source, line, column0},
+                       "--columns names fields, but the record is an array: give positions (--columns 2-5)");
+    }
     if (!positions_) positions_.emplace(spec_.groups, std::vector<const Layout*>{});
     positions_->pick(
         numbers_.size(), rec,
@@ -476,7 +480,7 @@ class RecordParser {
     std::size_t most = 0;
     for (const Layout& l : spec_.layouts) {
       std::size_t present = 0;
-      for (const std::string& name : l.in) present += member(name) != nullptr ? 1 : 0;
+      for (const std::string& name : l.in) present += member(name) != nullptr ? 1U : 0U;
       if (!l.nested && present > most) {
         most = present;
         closest = &l;

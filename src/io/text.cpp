@@ -14,7 +14,9 @@ bool is_space(char c) {
 class TextReader : public Reader {
  public:
   TextReader(LineInput& in, const InputSpec& spec)
-      : in_(in), picker_(spec.groups, {}), grouped_(!spec.groups.empty()) {}
+      : in_(in), by_name_(detail::any_names(spec.groups)),
+        picker_(by_name_ ? std::vector<ColumnGroup>{} : spec.groups, {}),
+        grouped_(!spec.groups.empty()) {}
 
   bool next(Record& rec) override {
     std::string_view line;
@@ -47,6 +49,10 @@ class TextReader : public Reader {
 
   // --columns by position: the picked tokens are values, the others pass through as text.
   bool pick(std::string_view line, std::size_t at, Record& rec) {
+    if (by_name_) {
+      throw InputError({in_.name(), rec.line, at + 1},
+                       "--columns names fields, but text has no field names: give positions (--columns 5-8)");
+    }
     tokens_.clear();
     while (at < line.size()) {
       std::size_t end = at;
@@ -76,6 +82,7 @@ class TextReader : public Reader {
     std::size_t at;
   };
   LineInput& in_;
+  bool by_name_;
   detail::PositionPicker picker_;
   bool grouped_;
   std::vector<Token> tokens_;

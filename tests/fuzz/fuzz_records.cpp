@@ -83,11 +83,17 @@ struct Run {
 
 Run convert(std::string_view data, std::size_t chunk) {
   std::vector<Rep> rep_of_layout;
-  const io::InputSpec spec = make_spec(rep_of_layout);
+  io::InputSpec spec = make_spec(rep_of_layout);
+  // The input's length picks the --columns of the run (none, positions, or names), so
+  // that every reader path is fuzzed; both chunkings see the same.
+  if (data.size() % 3 == 1) spec.groups = {{{}, {2, 3, 4, 5}}, {{}, {9, 8, 7, 6}}};
+  if (data.size() % 3 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}}};
+  spec.accepts = [](std::size_t n) { return n == 3 || n == 4 || n == 9 || n == 16; };
   MemorySource src(data, chunk);
   io::LineInput in(src, "fuzz");
   const std::string format = ORIENT_FUZZ_FORMAT;
   const io::Format f = format == "detect" ? io::detect_format(in) : *io::parse_format(format);
+  if (f == io::Format::csv) spec.delimiter = io::detect_delimiter(in);
   const std::unique_ptr<io::Reader> reader = io::make_reader(f, in, spec);
 
   Run run;
@@ -98,7 +104,7 @@ Run convert(std::string_view data, std::size_t chunk) {
 
   const Convention conv;
   io::Record rec;
-  std::vector<double> values, other;
+  std::vector<double> values, other;  // (values: every group's output, in order)
   for (std::size_t guard = 0;; ++guard) {
     if (guard > data.size() + 8) broken("the reader does not advance", std::string(data));
     try {
@@ -107,27 +113,43 @@ Run convert(std::string_view data, std::size_t chunk) {
       run.errors += e.where().text() + ": " + e.what() + "\n";
       continue;
     }
-    const Rep rep = rec.layout != nullptr
-                        ? rep_of_layout[static_cast<std::size_t>(rec.layout - spec.layouts.data())]
-                        : positional_rep(rec.values.size());
-    Notes notes;
-    Quat q;
-    try {
-      q = decode(rep, rec.values, conv, notes);
-    } catch (const InvalidValue& e) {
-      run.errors += std::string(e.what()) + "\n";
-      continue;
-    }
-    if (!(std::abs(norm(q) - 1) < 1e-12)) broken("decode gave a quaternion that is not unit", std::string(data));
-    for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
-      other.clear();
-      encode(r, q, conv, other, notes);
-      for (double v : other) {
-        if (!std::isfinite(v)) broken("encode wrote a number that is not finite", std::string(data));
-      }
-    }
+    const bool layout_of_spec =
+        rec.layout >= spec.layouts.data() && rec.layout < spec.layouts.data() + spec.layouts.size();
+    // Each group (or the whole record) is one rotation, as the driver maps it; records
+    // whose groups are of different kinds are skipped (the driver refuses them too).
+    std::vector<std::pair<std::size_t, std::size_t>> parts;
+    if (rec.groups.empty()) parts.push_back({0, rec.values.size()});
+    for (const io::Group& g : rec.groups) parts.push_back({g.first, g.count});
     values.clear();
-    encode(rep, q, conv, values, notes);
+    bool ok = true;
+    for (const auto& [first, count] : parts) {
+      if (!ok || (count != parts.front().second)) {
+        ok = false;
+        break;
+      }
+      const Rep rep = layout_of_spec && rec.groups.empty()
+                          ? rep_of_layout[static_cast<std::size_t>(rec.layout - spec.layouts.data())]
+                          : positional_rep(count);
+      Notes notes;
+      Quat q;
+      try {
+        q = decode(rep, std::span<const double>(rec.values).subspan(first, count), conv, notes);
+      } catch (const InvalidValue& e) {
+        run.errors += std::string(e.what()) + "\n";
+        ok = false;
+        break;
+      }
+      if (!(std::abs(norm(q) - 1) < 1e-12)) broken("decode gave a quaternion that is not unit", std::string(data));
+      for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
+        other.clear();
+        encode(r, q, conv, other, notes);
+        for (double v : other) {
+          if (!std::isfinite(v)) broken("encode wrote a number that is not finite", std::string(data));
+        }
+      }
+      encode(rep, q, conv, values, notes);
+    }
+    if (!ok) continue;
     for (int k = 0; k < 4; ++k) {
       const std::size_t before = outputs[k].buffer().size();
       try {
@@ -199,14 +221,16 @@ void check_csv(const std::string& text) {
   if (!text.empty() && text.back() != '\n') broken("a CSV row without its newline", text);
 }
 
-void check_text(const std::string& text) {
+// Text is numbers, or with --columns, the other tokens passed through: never blank.
+void check_text(const std::string& text, bool numbers_only) {
   std::size_t at = 0;
   while (at < text.size()) {
     const std::size_t end = text.find_first_of(" \n", at);
     if (end == std::string::npos) broken("a text line without its newline", text);
+    if (end == at && !numbers_only) broken("an empty text token", text);
     if (end > at) {
       const std::optional<double> v = io::parse_number(std::string_view(text).substr(at, end - at));
-      if (!v || !std::isfinite(*v)) broken("text output that is not a finite number", text);
+      if (numbers_only && (!v || !std::isfinite(*v))) broken("text output that is not a finite number", text);
     }
     at = end + 1;
   }
@@ -220,7 +244,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_csv(whole.out[0]);
   check_json(whole.out[1], false);
   check_json(whole.out[2], true);
-  check_text(whole.out[3]);
+  check_text(whole.out[3], size % 3 == 0);
   const Run bytewise = convert(bytes, 1);
   for (int k = 0; k < 4; ++k) {
     if (bytewise.out[k] != whole.out[k]) broken("one byte at a time gives another output", whole.out[k]);
