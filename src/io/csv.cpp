@@ -328,6 +328,7 @@ class CsvReader : public Reader {
   bool read_line(std::string_view& text) {
     for (;;) {
       if (!next_line(text, line_)) return false;
+      if (!text.empty() && text[0] != ' ' && text[0] != '\t' && text[0] != '#') return true;
       const std::string_view t = trim(text);
       if (t.empty()) continue;
       if (t.front() != '#') return true;
@@ -535,7 +536,7 @@ class CsvWriter : public Writer {
         p = write_number(p, values[n], precision_);
       }
       *p++ = '\n';
-      b.append(line, p);
+      b.append(line, static_cast<std::size_t>(p - line));  // (pointer and length: no _M_replace)
       out_.end_record();
       return;
     }
@@ -571,7 +572,7 @@ class CsvWriter : public Writer {
           for (std::size_t n = from; n < from + count; ++n) {
             sep();
             char buf[kMaxNumber];
-            b.append(buf, write_number(buf, values[n], precision_));
+            b.append(buf, static_cast<std::size_t>(write_number(buf, values[n], precision_) - buf));
           }
         });
     b += '\n';

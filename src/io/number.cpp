@@ -59,7 +59,7 @@ char* write_number(char* p, double v, int precision) {
 
 void append_number(std::string& out, double v, int precision) {
   char buf[kMaxNumber];
-  out.append(buf, write_number(buf, v, precision));
+  out.append(buf, static_cast<std::size_t>(write_number(buf, v, precision) - buf));
 }
 
 }  // namespace orient::io

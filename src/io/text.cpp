@@ -105,13 +105,13 @@ class TextWriter : public Writer {
     char* p = line;
     for (std::size_t n = 0; n < values.size(); ++n) {
       if (p + kMaxNumber + 1 > line + sizeof line) {
-        b.append(line, p);
+        b.append(line, static_cast<std::size_t>(p - line));
         p = line;
       }
       if (n != 0) *p++ = ' ';
       p = write_number(p, values[n], precision_);
     }
-    b.append(line, p);
+    b.append(line, static_cast<std::size_t>(p - line));
     b += '\n';
     out_.end_record();
   }
