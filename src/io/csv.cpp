@@ -568,11 +568,15 @@ class CsvWriter : public Writer {
             detail::append_csv_field(b, detail::json_to_text(f.text), d_);
           }
         },
-        [&](const Layout*, std::size_t from, std::size_t count) {
+        [&](const Layout*, std::size_t from, std::size_t count, const Group* g) {
           for (std::size_t n = from; n < from + count; ++n) {
             sep();
             char buf[kMaxNumber];
             b.append(buf, static_cast<std::size_t>(write_number(buf, values[n], precision_) - buf));
+          }
+          if (g != nullptr && !g->rest.empty()) {  // the rest of the object that held it
+            sep();
+            detail::append_csv_field(b, g->rest, d_);
           }
         });
     b += '\n';
@@ -591,8 +595,12 @@ class CsvWriter : public Writer {
   static void names(const Record& in, std::size_t out, Name name) {
     for_each_part(
         in, out, [&](const Field& f) { name(f.name); },
-        [&](const Layout* l, std::size_t, std::size_t count) {
-          for (std::size_t n = 0; n < count && l != nullptr && n < l->out.size(); ++n) name(l->out[n]);
+        [&](const Layout* l, std::size_t, std::size_t count, const Group* g) {
+          const std::string path = g != nullptr ? g->path : std::string();
+          for (std::size_t n = 0; n < count && l != nullptr && n < l->out.size(); ++n) {
+            name(path.empty() ? l->out[n] : path + l->out[n]);
+          }
+          if (g != nullptr && !g->rest.empty()) name(g->object_key);
         });
   }
 

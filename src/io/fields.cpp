@@ -13,6 +13,7 @@ PositionPicker::PositionPicker(std::vector<ColumnGroup> groups, std::vector<cons
     return *std::min_element(groups[g].positions.begin(), groups[g].positions.end()) - 1;
   };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return first(a) < first(b); });
+  order_ = order;
   for (std::size_t g : order) {
     first_.push_back(first(g));
     if (!layouts.empty()) layouts_.push_back(layouts[g]);

@@ -61,9 +61,13 @@ class PositionPicker {
   }
 
   const std::vector<ColumnGroup>& groups() const { return groups_; }
+  /// The index in the constructor's `groups` of each of groups(), which are in the order
+  /// of their first field.
+  const std::vector<std::size_t>& order() const { return order_; }
 
  private:
   std::vector<ColumnGroup> groups_;       // in the order of their first field
+  std::vector<std::size_t> order_;
   std::vector<const Layout*> layouts_;
   std::vector<std::size_t> first_;        // 0-based first field of each group
   std::vector<int> owner_;                // per field: its group, or -1 (scratch)

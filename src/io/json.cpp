@@ -287,6 +287,24 @@ class RecordParser {
   }
 
  private:
+  // A leaf of an object member: a path, where its "key": value stands in the member's text,
+  // and its numbers.
+  struct Leaf {
+    std::string path;
+    std::size_t begin = 0, end = 0;    // of "key": value in the member's raw text
+    std::size_t first = 0, count = 0;  // numbers_[first, first + count)
+    bool scalar = false, array = false;
+  };
+  // A rotation inside object member `top`: its leaves (in the group's order), the member's
+  // text with them cut out and `hole` where they were, the path of their object.
+  struct Nested {
+    std::size_t top = 0;
+    std::vector<Leaf> leaves;
+    std::string text, path, rest;
+    std::size_t hole = 0;
+    bool array = false;
+  };
+
   // --columns by position in an array of numbers (nested arrays read flat): the other
   // numbers pass through as written.
   void pick_positions(std::string_view text, const std::string& source, std::size_t line,
@@ -325,6 +343,7 @@ class RecordParser {
   void pick_members(const std::string& source, std::size_t line, std::size_t column0, Record& rec) {
     std::vector<ColumnGroup> groups;
     std::vector<const Layout*> layouts;
+    std::vector<Nested> nested_of_group(spec_.groups.size());
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) {
       const ColumnGroup& cg = spec_.groups[g];
       if (cg.names.empty()) {
@@ -332,20 +351,59 @@ class RecordParser {
                          "--columns gives positions, but the record is an object: give member names");
       }
       ColumnGroup resolved;
-      bool nested = false;
-      for (const std::string& name : cg.names) {
-        const Member* m = member(name);
-        nested = cg.names.size() == 1 && m != nullptr && m->numeric && !m->scalar;
-        if (m == nullptr || !(m->scalar || nested)) not_a_value(name, m, source, line, column0);
-        resolved.positions.push_back(static_cast<std::size_t>(m - members_.data()) + 1);
+      bool array_member = false;
+      const Member* first = member(cg.names.front());
+      if (first == nullptr && cg.names.front().find('.') != std::string::npos) {
+        // A member path (orientation.x, pose.q): the rotation inside an object member.
+        nested_of_group[g] = nested_group(cg.names, source, line, column0);
+        const Nested& n = nested_of_group[g];
+        resolved.positions.push_back(n.top + 1);
+        layouts.push_back(n.array ? &group_layouts(g).leaf_nested : &group_layouts(g).leaf_flat);
+        groups.push_back(std::move(resolved));
+        continue;
+      } else {
+        for (const std::string& name : cg.names) {
+          const Member* m = member(name);
+          array_member = cg.names.size() == 1 && m != nullptr && m->numeric && !m->scalar;
+          if (m == nullptr || !(m->scalar || array_member)) not_a_value(name, m, source, line, column0);
+          resolved.positions.push_back(static_cast<std::size_t>(m - members_.data()) + 1);
+        }
       }
-      layouts.push_back(nested ? &group_layouts(g).nested : &group_layouts(g).flat);
+      layouts.push_back(array_member ? &group_layouts(g).nested : &group_layouts(g).flat);
       groups.push_back(std::move(resolved));
     }
+    for (std::size_t g = 0; g < groups.size(); ++g) {  // one member holds one group at most
+      for (std::size_t h = 0; h < g; ++h) {
+        if (groups[g].positions.front() == groups[h].positions.front() &&
+            (!nested_of_group[g].leaves.empty() || !nested_of_group[h].leaves.empty())) {
+          throw InputError({source, line, column0}, "two --columns groups are in the member " +
+                                                        members_[groups[g].positions.front() - 1].key +
+                                                        ": give them as one");
+        }
+      }
+    }
+    place(std::move(groups), std::move(layouts), nested_of_group, rec);
+  }
+
+  // Puts the resolved groups in the record: their values, the other members passed
+  // through, and for a rotation inside an object member, that member's text around it.
+  void place(std::vector<ColumnGroup> groups, std::vector<const Layout*> layouts,
+             std::vector<Nested>& nested_of_group, Record& rec) {
     detail::PositionPicker picker(std::move(groups), std::move(layouts));
+    const std::vector<std::size_t> order = picker.order();
     picker.pick(
         members_.size(), rec,
         [&](std::size_t i) {
+          for (const Nested& n : nested_of_group) {
+            if (n.leaves.empty() || n.top != i) continue;
+            for (const Leaf& leaf : n.leaves) {
+              for (std::size_t k = leaf.first; k < leaf.first + leaf.count; ++k) {
+                rec.values.push_back(numbers_[k]);
+                rec.columns.push_back(number_columns_[k]);
+              }
+            }
+            return;
+          }
           const Member& m = members_[i];
           for (std::size_t n = m.first; n < m.first + m.count; ++n) {
             rec.values.push_back(numbers_[n]);
@@ -354,10 +412,165 @@ class RecordParser {
         },
         [&](std::size_t i) { return Field{members_[i].key, std::string(members_[i].raw), Field::Kind::json}; },
         [](std::size_t) {});
+    for (std::size_t k = 0; k < rec.groups.size(); ++k) {
+      Nested& n = nested_of_group[order[k]];
+      if (n.leaves.empty()) continue;
+      Group& g = rec.groups[k];
+      g.object_key = members_[n.top].key;
+      g.object_text = std::move(n.text);
+      g.hole = n.hole;
+      g.path = std::move(n.path);
+      g.rest = std::move(n.rest);
+    }
+  }
+
+  // A rotation whose names a tool's family matches inside an object member, without
+  // --columns ({"pose": {"orientation": {"x": ...}}}): written back in its place.
+  bool pick_nested_family(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
+    std::vector<Leaf> leaves;
+    std::vector<std::size_t> tops;
+    for (std::size_t t = 0; t < members_.size(); ++t) {
+      if (members_[t].raw.empty() || members_[t].raw.front() != '{') continue;
+      Scanner sc(members_[t].raw, source, line, members_[t].column);
+      flatten(sc, members_[t].key + ".", t, leaves, tops, 0);
+    }
+    if (leaves.empty()) return false;
+    keys_.clear();
+    for (const Leaf& leaf : leaves) keys_.push_back(leaf.path);
+    std::optional<detail::LayoutMatch> match;
+    try {
+      match = detail::match_layout(spec_, keys_);
+    } catch (const detail::InvalidNames& e) {
+      throw InputError({source, line, column0}, e.what());
+    }
+    if (!match) return false;
+    std::vector<Nested> nested(1);
+    nested.front() = nested_group(match->matched, source, line, column0);
+    std::vector<std::string> last;
+    for (const std::string& n : match->matched) last.push_back(n.substr(n.rfind('.') + 1));
+    family_ = *match->layout;
+    family_.in = last;
+    family_.out = detail::group_output_names(last, match->layout->out);
+    std::vector<ColumnGroup> group(1);
+    group.front().positions.push_back(nested.front().top + 1);
+    place(std::move(group), {&family_}, nested, rec);
+    return true;
+  }
+
+  // The leaves of every object member, flattened to dotted paths (pose.orientation.x).
+  void flatten(Scanner& sc, const std::string& prefix, std::size_t top, std::vector<Leaf>& out,
+               std::vector<std::size_t>& tops, int depth) {
+    if (depth > kMaxDepth) sc.fail("nested too deeply");
+    sc.eat('{');
+    sc.ws();
+    if (sc.eat('}')) return;
+    for (;;) {
+      sc.ws();
+      Leaf leaf;
+      leaf.begin = sc.at();
+      leaf.path = prefix + key_text(sc.string());
+      sc.ws();
+      sc.eat(':');
+      sc.ws();
+      const int c = sc.peek();
+      const std::size_t at = sc.at();
+      leaf.first = numbers_.size();
+      if (c == '{') {
+        const std::size_t before = out.size();
+        flatten(sc, leaf.path + ".", top, out, tops, depth + 1);
+        if (out.size() == before) {  // an empty object is content of its own
+          leaf.end = sc.at();
+          out.push_back(std::move(leaf));
+          tops.push_back(top);
+        }
+      } else {
+        if (c == '-' || (c >= '0' && c <= '9')) {
+          number_columns_.push_back(sc.column());
+          numbers_.push_back(sc.number());
+          leaf.scalar = true;
+        } else if (c == '[' && sc.numbers(numbers_, number_columns_)) {
+          leaf.array = true;
+        } else {
+          sc.skip_value();
+        }
+        (void)at;
+        leaf.count = numbers_.size() - leaf.first;
+        leaf.end = sc.at();
+        out.push_back(std::move(leaf));
+        tops.push_back(top);
+      }
+      sc.ws();
+      if (sc.eat('}')) return;
+      sc.eat(',');
+    }
+  }
+
+  // The group of member paths `names`, which must all lie in one object member.
+  Nested nested_group(const std::vector<std::string>& names, const std::string& source,
+                      std::size_t line, std::size_t column0) {
+    std::vector<Leaf> leaves;
+    std::vector<std::size_t> tops;
+    for (std::size_t t = 0; t < members_.size(); ++t) {
+      if (members_[t].raw.empty() || members_[t].raw.front() != '{') continue;
+      Scanner sc(members_[t].raw, source, line, members_[t].column);
+      flatten(sc, members_[t].key + ".", t, leaves, tops, 0);
+    }
+    Nested n;
+    std::size_t in_top = 0;
+    for (const std::string& name : names) {
+      std::size_t k = 0;
+      while (k < leaves.size() && leaves[k].path != name) ++k;
+      if (k == leaves.size()) throw InputError({source, line, column0}, "field " + name + " is missing");
+      const Leaf& leaf = leaves[k];
+      const bool array = names.size() == 1 && leaf.array;
+      if (!leaf.scalar && !array) {
+        throw InputError({source, line, column0}, "field " + name + " is not a number");
+      }
+      if (!n.leaves.empty() && tops[k] != n.top) {
+        throw InputError({source, line, column0},
+                         "the fields of one --columns group must be in one object member: " + name);
+      }
+      n.top = tops[k];
+      n.array = array;
+      n.leaves.push_back(leaf);
+    }
+    for (std::size_t k = 0; k < leaves.size(); ++k) in_top += tops[k] == n.top ? 1U : 0U;
+    const bool rest = in_top > n.leaves.size();
+    // Cut the leaves out of the member's text, the last first so that offsets hold; the
+    // first (in the text) leaves the hole, the others go with the comma before them.
+    std::vector<const Leaf*> by_place;
+    for (const Leaf& leaf : n.leaves) by_place.push_back(&leaf);
+    std::sort(by_place.begin(), by_place.end(), [](const Leaf* a, const Leaf* b) { return a->begin < b->begin; });
+    n.text = std::string(members_[n.top].raw);
+    for (std::size_t k = by_place.size(); k-- > 0;) {
+      const Leaf& leaf = *by_place[k];
+      std::size_t from = leaf.begin;
+      if (k != 0) {
+        while (from > 0 && n.text[from - 1] != ',') --from;
+        if (from > 0) --from;
+      }
+      n.text.erase(from, leaf.end - from);
+      if (k == 0) n.hole = from;
+    }
+    const std::string& path = n.leaves.front().path;
+    n.path = path.substr(0, path.rfind('.') + 1);
+    if (rest) {  // the text without the hole, and without the comma beside it
+      n.rest = n.text;
+      std::size_t before = n.hole, after = n.hole;
+      while (before > 0 && (n.rest[before - 1] == ' ' || n.rest[before - 1] == '\t')) --before;
+      while (after < n.rest.size() && (n.rest[after] == ' ' || n.rest[after] == '\t')) ++after;
+      if (before > 0 && n.rest[before - 1] == ',') {
+        n.rest.erase(before - 1, n.hole - before + 1);
+      } else if (after < n.rest.size() && n.rest[after] == ',') {
+        n.rest.erase(n.hole, after - n.hole + 1);
+      }
+    }
+    return n;
   }
 
   struct GroupLayouts {
     Layout flat, nested;
+    Layout leaf_flat, leaf_nested;  // of member paths: named by their last parts
   };
   // The output layouts of --columns group g: flat names derived from its member names, or
   // (one member holding an array) the same member, nested.
@@ -367,7 +580,12 @@ class RecordParser {
       const std::vector<std::string> out = spec_.layouts.empty() ? cg.names : spec_.layouts.front().out;
       GroupLayouts l;
       l.flat = {cg.names, detail::group_output_names(cg.names, out), false, "", 0};
-      l.nested = {cg.names, out, true, cg.names.front(), out.size() == 9 || out.size() == 16 ? (out.size() == 9 ? 3U : 4U) : 0U};
+      const std::size_t rows = out.size() == 9 ? 3U : out.size() == 16 ? 4U : 0U;
+      l.nested = {cg.names, out, true, cg.names.front(), rows};
+      std::vector<std::string> leaves;
+      for (const std::string& n : cg.names) leaves.push_back(n.substr(n.rfind('.') + 1));
+      l.leaf_flat = {leaves, detail::group_output_names(leaves, out), false, "", 0};
+      l.leaf_nested = {leaves, out, true, leaves.front(), rows};
       group_layouts_.push_back(std::move(l));
     }
     return group_layouts_[g];
@@ -475,6 +693,7 @@ class RecordParser {
       return;
     }
     if (pick_family(rec, source, line, column0)) return;
+    if (pick_nested_family(rec, source, line, column0)) return;
     // The flat layout with the most of its names present says which field is wrong.
     const Layout* closest = nullptr;
     std::size_t most = 0;
@@ -767,7 +986,7 @@ class JsonWriter : public Writer {
           first = false;
           field_value(f);
         },
-        [&](const Layout*, std::size_t from, std::size_t count) {
+        [&](const Layout*, std::size_t from, std::size_t count, const Group*) {
           for (std::size_t n = from; n < from + count; ++n) {
             if (!first) b += ',';
             first = false;
@@ -793,16 +1012,26 @@ class JsonWriter : public Writer {
           key(f.name);
           field_value(f);
         },
-        [&](const Layout* l, std::size_t from, std::size_t count) {
+        [&](const Layout* l, std::size_t from, std::size_t count, const Group* g) {
           if (l == nullptr) return;
+          const bool inside = g != nullptr && !g->object_key.empty();
+          if (inside) {  // the object that held the rotation, with the output in its place
+            key(g->object_key);
+            b.append(g->object_text, 0, g->hole);
+            first = true;
+          }
           if (l->nested) {
             key(l->nested_out);
             array(values.subspan(from, count), l->group);
-            return;
+          } else {
+            for (std::size_t n = 0; n < count && n < l->out.size(); ++n) {
+              key(l->out[n]);
+              append_number(b, values[from + n], precision_);
+            }
           }
-          for (std::size_t n = 0; n < count && n < l->out.size(); ++n) {
-            key(l->out[n]);
-            append_number(b, values[from + n], precision_);
+          if (inside) {
+            b.append(g->object_text, g->hole);
+            first = false;
           }
         });
     b += '}';

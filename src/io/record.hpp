@@ -45,6 +45,17 @@ struct Group {
   std::size_t count = 0;
   std::size_t at = 0;              // its output goes before passthrough[at]
   const Layout* layout = nullptr;  // the names of its output (named records); else none
+  /// A rotation inside a JSON object member (--columns pose.orientation.x,...): that
+  /// member's key, its text with the rotation's members cut out and `hole` where the
+  /// output members go, and the path of the rotation's object ("pose.orientation.") that
+  /// prefixes its output names in flat formats. `rest` is the member without the
+  /// rotation (JSON), written as a field of its own in flat formats; empty when the member
+  /// holds nothing else. Empty key: top level.
+  std::string object_key;
+  std::string object_text;
+  std::size_t hole = 0;
+  std::string path;
+  std::string rest;
 };
 
 struct Record {
@@ -71,8 +82,9 @@ struct Record {
 };
 
 /// Visits the parts of an output record in order: field(f) for each pass-through field,
-/// values(layout, first, count) for each group of output values (one group of all of
-/// them unless the record has groups). `out` is the number of output values.
+/// values(layout, first, count, group) for each group of output values (one group of all
+/// of them, group nullptr, unless the record has groups). `out` is the number of output
+/// values.
 template <class F, class V>
 void for_each_part(const Record& in, std::size_t out, F field, V values) {
   const std::size_t groups = in.groups.empty() ? 1 : in.groups.size();
@@ -80,10 +92,10 @@ void for_each_part(const Record& in, std::size_t out, F field, V values) {
   std::size_t g = 0;
   for (std::size_t i = 0; i <= in.passthrough.size(); ++i) {
     if (in.groups.empty()) {
-      if (i == in.values_at) values(in.layout, std::size_t{0}, out);
+      if (i == in.values_at) values(in.layout, std::size_t{0}, out, static_cast<const Group*>(nullptr));
     } else {
       for (; g < in.groups.size() && in.groups[g].at == i; ++g) {
-        values(in.groups[g].layout, g * each, each);
+        values(in.groups[g].layout, g * each, each, &in.groups[g]);
       }
     }
     if (i == in.passthrough.size()) break;

@@ -135,7 +135,7 @@ class TextWriter : public Writer {
           first = false;
           b += text_[next++];
         },
-        [&](const Layout*, std::size_t from, std::size_t count) {
+        [&](const Layout*, std::size_t from, std::size_t count, const Group*) {
           for (std::size_t n = from; n < from + count; ++n) {
             if (!first) b += ' ';
             first = false;
