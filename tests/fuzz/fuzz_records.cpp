@@ -86,8 +86,9 @@ Run convert(std::string_view data, std::size_t chunk) {
   io::InputSpec spec = make_spec(rep_of_layout);
   // The input's length picks the --columns of the run (none, positions, or names), so
   // that every reader path is fuzzed; both chunkings see the same.
-  if (data.size() % 3 == 1) spec.groups = {{{}, {2, 3, 4, 5}}, {{}, {9, 8, 7, 6}}};
-  if (data.size() % 3 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}}};
+  if (data.size() % 4 == 1) spec.groups = {{{}, {2, 3, 4, 5}}, {{}, {9, 8, 7, 6}}};
+  if (data.size() % 4 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}}};
+  if (data.size() % 4 == 3) spec.groups = {{{"pose.q"}, {}}, {{"o.x", "o.y", "o.z", "o.w"}, {}}};
   spec.accepts = [](std::size_t n) { return n == 3 || n == 4 || n == 9 || n == 16; };
   MemorySource src(data, chunk);
   io::LineInput in(src, "fuzz");
@@ -244,7 +245,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_csv(whole.out[0]);
   check_json(whole.out[1], false);
   check_json(whole.out[2], true);
-  check_text(whole.out[3], size % 3 == 0);
+  check_text(whole.out[3], size % 4 == 0);
   const Run bytewise = convert(bytes, 1);
   for (int k = 0; k < 4; ++k) {
     if (bytewise.out[k] != whole.out[k]) broken("one byte at a time gives another output", whole.out[k]);
