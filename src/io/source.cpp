@@ -90,7 +90,7 @@ bool LineInput::next(std::string_view& line) {
       }
       buf_.resize(kChunk);
       buf_.shrink_to_fit();
-      throw InputError({name_, line_, 0},
+      throw InputError({name_, line_, 1},
                        "line longer than " + std::to_string(kMaxLine) + " bytes: skipped");
     }
     const std::size_t kept = end_ - begin_;

@@ -160,7 +160,7 @@ TEST_CASE("formats: a line longer than 1 MiB is reported and skipped, in bounded
   std::string in = "1 0 0 0\n" + std::string(3 << 20, '7') + "\n0 1 0 0\n";
   const auto c = convert(in, quat_spec(), Format::text);
   CHECK(c.out == "1 0 0 0\n0 1 0 0\n");
-  CHECK(c.errors == "in:2: line longer than 1048576 bytes: skipped\n");
+  CHECK(c.errors == "in:2:1: line longer than 1048576 bytes: skipped\n");
 }
 
 TEST_CASE("formats: binary garbage is an error, never a crash or a hang") {
