@@ -436,7 +436,8 @@ class CsvReader : public Reader {
       throw InputError({in_.name(), line, 1}, "the header names no rotation fields: expected " +
                                                   detail::expected_names(spec_) +
                                                   " (or --columns with the names or positions "
-                                                  "that hold them); found " + joined(header_));
+                                                  "that hold them); found " + joined(header_) +
+                                                  detail::columns_example(spec_, header_));
     }
     layout_ = match->layout;
     if (!match->exact) {  // a family's names: the output keeps their prefix and suffix

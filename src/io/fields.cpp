@@ -121,6 +121,14 @@ std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector
   return std::nullopt;
 }
 
+std::string columns_example(const InputSpec& spec, const std::vector<std::string>& names) {
+  const std::size_t k = spec.layouts.empty() ? 0 : spec.layouts.front().in.size();
+  if (k == 0 || names.size() < k || spec.layouts.front().nested) return {};
+  std::string cols;
+  for (std::size_t n = names.size() - k; n < names.size(); ++n) cols += (cols.empty() ? "" : ",") + names[n];
+  return " (for example --columns " + cols + ", the last " + std::to_string(k) + " fields, in the order the values are taken)";
+}
+
 std::string expected_names(const InputSpec& spec) {
   std::string s;
   for (const Layout& l : spec.layouts) {

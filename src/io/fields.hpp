@@ -111,6 +111,11 @@ class InvalidNames : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// " (for example --columns c,d,e,f, the last 4 fields)": a --columns that would give the
+/// command as many values as its first layout takes, from the names of a record that
+/// matched none; empty when there are too few.
+std::string columns_example(const InputSpec& spec, const std::vector<std::string>& names);
+
 /// "w,x,y,z or quat": what a named record must hold, for messages.
 std::string expected_names(const InputSpec& spec);
 
