@@ -4,22 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake ninja-build g++ libglm-dev libcli11-dev nlohmann-json3-dev catch2 groff-base)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  log=$(mktemp)
-  if ! { apt-get update -qq && apt-get install -y -qq --no-install-recommends "${missing[@]}"; } >"$log" 2>&1; then
-    cat "$log"
-    echo "setup: apt-get failed" >&2
-    exit 1
-  fi
-  rm -f "$log"
-fi
+bash scripts/apt-install.sh cmake ninja-build g++ libglm-dev libcli11-dev nlohmann-json3-dev \
+  catch2 groff-base
 
 preset=${ORIENT_PRESET:-release}
 cmake --preset "$preset" >/dev/null

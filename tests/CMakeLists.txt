@@ -68,6 +68,7 @@ add_test(NAME "docs: README examples print what they show"
 foreach(format csv jsonl json text detect)
   add_executable(orient_fuzz_replay_${format} fuzz/fuzz_records.cpp fuzz/replay.cpp)
   target_compile_definitions(orient_fuzz_replay_${format} PRIVATE ORIENT_FUZZ_FORMAT="${format}")
+  target_include_directories(orient_fuzz_replay_${format} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(orient_fuzz_replay_${format} PRIVATE orient_io nlohmann_json::nlohmann_json orient_warnings)
   add_test(NAME "fuzz: ${format} reader replays the seed corpus and past crashes"
     COMMAND orient_fuzz_replay_${format} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus

@@ -429,25 +429,15 @@ class RecordParser {
   bool pick_nested_family(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
     std::vector<Leaf> leaves;
     std::vector<std::size_t> tops;
-    for (std::size_t t = 0; t < members_.size(); ++t) {
-      if (members_[t].raw.empty() || members_[t].raw.front() != '{') continue;
-      Scanner sc(members_[t].raw, source, line, members_[t].column);
-      flatten(sc, members_[t].key + ".", t, leaves, tops, 0);
-    }
+    flatten_members(source, line, leaves, tops);
     if (leaves.empty()) return false;
     keys_.clear();
     for (const Leaf& leaf : leaves) keys_.push_back(leaf.path);
-    std::optional<detail::LayoutMatch> match;
-    try {
-      match = detail::match_layout(spec_, keys_);
-    } catch (const detail::InvalidNames& e) {
-      throw InputError({source, line, column0}, e.what());
-    }
+    const std::optional<detail::LayoutMatch> match = match_keys({source, line, column0});
     if (!match) return false;
     std::vector<Nested> nested(1);
     nested.front() = nested_group(match->matched, source, line, column0);
-    std::vector<std::string> last;
-    for (const std::string& n : match->matched) last.push_back(n.substr(n.rfind('.') + 1));
+    const std::vector<std::string> last = last_parts(match->matched);
     family_ = *match->layout;
     family_.in = last;
     family_.out = detail::group_output_names(last, match->layout->out);
@@ -457,7 +447,33 @@ class RecordParser {
     return true;
   }
 
-  // The leaves of every object member, flattened to dotted paths (pose.orientation.x).
+  // keys_ matched against the layouts (detail::match_layout), errors at `where`.
+  std::optional<detail::LayoutMatch> match_keys(const Position& where) const {
+    try {
+      return detail::match_layout(spec_, keys_);
+    } catch (const detail::InvalidNames& e) {
+      throw InputError(where, e.what());
+    }
+  }
+
+  // The leaves of every object member, and the member each is in.
+  void flatten_members(const std::string& source, std::size_t line, std::vector<Leaf>& leaves,
+                       std::vector<std::size_t>& tops) {
+    for (std::size_t t = 0; t < members_.size(); ++t) {
+      if (members_[t].raw.empty() || members_[t].raw.front() != '{') continue;
+      Scanner sc(members_[t].raw, source, line, members_[t].column);
+      flatten(sc, members_[t].key + ".", t, leaves, tops, 0);
+    }
+  }
+
+  // "pose.orientation.x" -> "x", for each name.
+  static std::vector<std::string> last_parts(const std::vector<std::string>& names) {
+    std::vector<std::string> last;
+    for (const std::string& n : names) last.push_back(n.substr(n.rfind('.') + 1));
+    return last;
+  }
+
+  // The leaves of one object member, flattened to dotted paths (pose.orientation.x).
   void flatten(Scanner& sc, const std::string& prefix, std::size_t top, std::vector<Leaf>& out,
                std::vector<std::size_t>& tops, int depth) {
     if (depth > kMaxDepth) sc.fail("nested too deeply");
@@ -510,11 +526,7 @@ class RecordParser {
                       std::size_t line, std::size_t column0) {
     std::vector<Leaf> leaves;
     std::vector<std::size_t> tops;
-    for (std::size_t t = 0; t < members_.size(); ++t) {
-      if (members_[t].raw.empty() || members_[t].raw.front() != '{') continue;
-      Scanner sc(members_[t].raw, source, line, members_[t].column);
-      flatten(sc, members_[t].key + ".", t, leaves, tops, 0);
-    }
+    flatten_members(source, line, leaves, tops);
     Nested n;
     std::size_t in_top = 0;
     for (const std::string& name : names) {
@@ -582,8 +594,7 @@ class RecordParser {
       l.flat = {cg.names, detail::group_output_names(cg.names, out), false, "", 0};
       const std::size_t rows = out.size() == 9 ? 3U : out.size() == 16 ? 4U : 0U;
       l.nested = {cg.names, out, true, cg.names.front(), rows};
-      std::vector<std::string> leaves;
-      for (const std::string& n : cg.names) leaves.push_back(n.substr(n.rfind('.') + 1));
+      const std::vector<std::string> leaves = last_parts(cg.names);
       l.leaf_flat = {leaves, detail::group_output_names(leaves, out), false, "", 0};
       l.leaf_nested = {leaves, out, true, leaves.front(), rows};
       group_layouts_.push_back(std::move(l));
@@ -596,12 +607,7 @@ class RecordParser {
   bool pick_family(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
     keys_.clear();
     for (const Member& m : members_) keys_.push_back(m.key);
-    std::optional<detail::LayoutMatch> match;
-    try {
-      match = detail::match_layout(spec_, keys_);
-    } catch (const detail::InvalidNames& e) {
-      throw InputError({source, line, column0}, e.what());
-    }
+    const std::optional<detail::LayoutMatch> match = match_keys({source, line, column0});
     if (!match) return false;
     if (match->matched != family_.in) {
       family_ = *match->layout;

@@ -3,13 +3,11 @@
 
 #include "support/process.hpp"
 
+using orient::test::has;
 using orient::test::run_orient;
 using orient::test::words;
 
 namespace {
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 // R(10, 20, 30) (xyz, degrees) as a quaternion, w x y z (scipy, to 16 digits).
 const std::string kQ = "0.9515485246437885 0.03813457647485015 0.18930785741199999 0.2392983377447303";
 }  // namespace

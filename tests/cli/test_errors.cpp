@@ -4,15 +4,10 @@
 
 #include "support/process.hpp"
 
+using orient::test::has;
 using orient::test::run_orient;
 using orient::test::run_shell;
 using orient::test::words;
-
-namespace {
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-}  // namespace
 
 TEST_CASE("errors: an unknown option is a usage error (2) with a hint") {
   const auto r = run_orient(words("euler2quat --bogus 1 2 3"));

@@ -14,15 +14,12 @@
 #include "support/process.hpp"
 
 using orient::test::numbers;
+using orient::test::has;
 using orient::test::run_orient;
 using orient::test::run_shell;
 using orient::test::words;
 
 namespace {
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // A scratch directory with one file of poses, removed at the end of the test.
 struct Scratch {

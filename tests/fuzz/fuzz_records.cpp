@@ -22,6 +22,7 @@
 #include "core/representation.hpp"
 #include "io/format.hpp"
 #include "io/number.hpp"
+#include "support/chunk_source.hpp"
 
 #ifndef ORIENT_FUZZ_FORMAT
 #error "define ORIENT_FUZZ_FORMAT: csv, jsonl, json, text or detect"
@@ -35,27 +36,6 @@ using namespace orient;
   std::fprintf(stderr, "fuzz: %s\n%s\n", what, detail.substr(0, 2000).c_str());
   std::abort();
 }
-
-class MemorySource : public io::ByteSource {
- public:
-  MemorySource(std::string_view data, std::size_t chunk) : data_(data), chunk_(chunk) {}
-  std::size_t read(char* buf, std::size_t n) override {
-    const std::size_t k = std::min({n, chunk_, data_.size() - at_});
-    data_.copy(buf, k, at_);
-    at_ += k;
-    return k;
-  }
-
- private:
-  std::string_view data_;
-  std::size_t chunk_;
-  std::size_t at_ = 0;
-};
-
-struct Shape {
-  Rep rep;
-  std::size_t count;
-};
 
 // The layouts of a command that reads and writes one rotation of the same kind.
 io::InputSpec make_spec(std::vector<Rep>& rep_of_layout) {
@@ -90,7 +70,7 @@ Run convert(std::string_view data, std::size_t chunk) {
   if (data.size() % 4 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}}};
   if (data.size() % 4 == 3) spec.groups = {{{"pose.q"}, {}}, {{"o.x", "o.y", "o.z", "o.w"}, {}}};
   spec.accepts = [](std::size_t n) { return n == 3 || n == 4 || n == 9 || n == 16; };
-  MemorySource src(data, chunk);
+  test::ChunkSource src(data, chunk);
   io::LineInput in(src, "fuzz");
   const std::string format = ORIENT_FUZZ_FORMAT;
   const io::Format f = format == "detect" ? io::detect_format(in) : *io::parse_format(format);

@@ -9,25 +9,9 @@
 #include <string>
 
 #include "io/format.hpp"
+#include "support/chunk_source.hpp"
 
 namespace orient::test {
-
-/// Bytes from memory, at most `chunk` at a time.
-class ChunkSource : public io::ByteSource {
- public:
-  ChunkSource(std::string data, std::size_t chunk) : data_(std::move(data)), chunk_(chunk) {}
-  std::size_t read(char* buf, std::size_t n) override {
-    const std::size_t k = std::min({n, chunk_, data_.size() - at_});
-    data_.copy(buf, k, at_);
-    at_ += k;
-    return k;
-  }
-
- private:
-  std::string data_;
-  std::size_t chunk_;
-  std::size_t at_ = 0;
-};
 
 struct Converted {
   std::string out;

@@ -21,6 +21,11 @@ Result run_shell(const std::string& script, const std::string& input = "");
 /// The numbers of a line of output, split on spaces and commas.
 std::vector<double> numbers(const std::string& text);
 
+/// Whether `text` contains `part` (a message, a line of output).
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 /// Splits whitespace-separated arguments: "euler2quat 45 45 45".
 std::vector<std::string> words(const std::string& text);
 
