@@ -31,6 +31,7 @@ std::size_t factor_size(Rep rep, std::size_t n) {
 
 int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
   Notes fixed_notes;
   auto fixed = [&](const std::string& flag, const std::string& text) -> std::optional<Quat> {
     if (text.empty()) return std::nullopt;
@@ -64,11 +65,11 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
       }
     }
     if (right) q = product(q, *right);
-    encode(o.to, normalize(q), conv, out, notes);
+    encode(o.to, normalize(q), out_conv, out, notes);
   };
   // Named records: factors w1 x1 y1 z1 w2 ... (the most that are present), or, with
   // --left or --right, one factor under the plain names or nested {"quat": [...]}.
-  const std::vector<io::Layout> single = rotation_layouts(o.from, o.to, conv);
+  const std::vector<io::Layout> single = rotation_layouts(o.from, o.to, conv, out_conv);
   constexpr int kMaxNamedFactors = 9;
   for (int k = kMaxNamedFactors; k >= 2; --k) {
     for (std::size_t count : value_counts(o.from)) {

@@ -19,13 +19,14 @@ struct ConvertOptions {
 
 int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
   Mapping m;
   m.accepts = [from = o.from](std::size_t n) { return takes_count(from, n); };
   m.expects = describe_values(o.from, conv);
-  m.map = [&o, &conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
-    encode(o.to, decode(o.from, in, conv, notes), conv, out, notes);
+  m.map = [&o, &conv, &out_conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+    encode(o.to, decode(o.from, in, conv, notes), out_conv, out, notes);
   };
-  m.layouts = rotation_layouts(o.from, o.to, conv);
+  m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
   return run_mapping(o.common, args, m);
 }
 

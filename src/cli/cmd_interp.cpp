@@ -69,8 +69,8 @@ class Times {
 
 class Interpolator {
  public:
-  Interpolator(const InterpOptions& o, const Convention& conv, Times times)
-      : o_(o), conv_(conv), times_(std::move(times)) {}
+  Interpolator(const InterpOptions& o, const Convention& conv, const Convention& to, Times times)
+      : o_(o), conv_(conv), to_(to), times_(std::move(times)) {}
 
   void add(double t, const Quat& q, const Vec3* given_angles, const io::Record& shape,
            Sink& out) {
@@ -194,12 +194,16 @@ class Interpolator {
   void write(double t, const Quat& q, Sink& out, std::optional<Vec3> angles = std::nullopt) {
     values_.clear();
     values_.push_back(t);
-    if (angles) {
-      const double k = conv_.unit == AngleUnit::degrees ? 180 / kPi : 1;
-      values_.insert(values_.end(), {angles->x * k, angles->y * k, angles->z * k});
+    if (angles && to_.order == conv_.order) {  // the interpolated angles themselves
+      const double k = to_.unit == AngleUnit::degrees ? 180 / kPi : 1;
+      values_.resize(4);
+      for (std::size_t n = 0; n < 3; ++n) {
+        const std::size_t at = to_.xyz_angles ? static_cast<std::size_t>(to_.order.axes[n]) : n;
+        values_[1 + at] = (*angles)[static_cast<glm::length_t>(n)] * k;
+      }
     } else {
       Notes notes;
-      encode(o_.to, q, conv_, values_, notes);
+      encode(o_.to, q, to_, values_, notes);
     }
     sample_.layout = layout_;
     out.emit(sample_, values_);
@@ -207,6 +211,7 @@ class Interpolator {
 
   const InterpOptions& o_;
   const Convention& conv_;
+  const Convention& to_;  // of the output
   Times times_;
   std::deque<Key> window_;  // at most four keyframes
   bool started_ = false;
@@ -218,6 +223,7 @@ class Interpolator {
 
 int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
   const int sampling = (o.at.empty() ? 0 : 1) + (o.dt != 0 ? 1 : 0) + (o.steps != 0 ? 1 : 0);
   if (sampling != 1) throw UsageError("give one of --at, --dt and --steps");
   if (o.dt < 0) throw UsageError("--dt " + num(o.dt) + ": must be positive");
@@ -226,7 +232,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   for (double t : at) {
     if (!std::isfinite(t)) throw UsageError("--at: not a finite time: " + num(t));
   }
-  Interpolator interp(o, conv, Times(std::move(at), o.dt));
+  Interpolator interp(o, conv, out_conv, Times(std::move(at), o.dt));
 
   Flow flow;
   flow.accepts = [&](std::size_t n, bool command_line) {
@@ -240,7 +246,10 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
       const Quat q = decode(o.from, v, conv, notes);
       if (o.from == Rep::euler) {
         const double k = conv.unit == AngleUnit::degrees ? kPi / 180 : 1;
-        angles = Vec3(v[0], v[1], v[2]) * k;
+        for (std::size_t n = 0; n < 3; ++n) {  // in sequence order, however listed
+          const std::size_t from = conv.xyz_angles ? static_cast<std::size_t>(conv.order.axes[n]) : n;
+          angles[static_cast<glm::length_t>(n)] = v[from] * k;
+        }
       }
       return q;
     } catch (const InvalidValue& e) {
@@ -266,14 +275,14 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   flow.end = [&](Sink& out) { interp.finish(out); };
 
   // Named records: a time field "t" or "time" (kept by name), then the rotation's fields.
-  const std::size_t out_count = o.to == Rep::mat && conv.homogeneous ? 16 : value_counts(o.to)[0];
+  const std::size_t out_count = o.to == Rep::mat && out_conv.homogeneous ? 16 : value_counts(o.to)[0];
   for (const char* time : {"t", "time"}) {
     for (std::size_t count : value_counts(o.from)) {
       io::Layout l;
       l.in = {time};
       l.out = {time};
       for (const std::string& f : field_names(o.from, conv, count)) l.in.push_back(f);
-      for (const std::string& f : field_names(o.to, conv, out_count)) l.out.push_back(f);
+      for (const std::string& f : field_names(o.to, out_conv, out_count)) l.out.push_back(f);
       flow.layouts.push_back(std::move(l));
     }
   }

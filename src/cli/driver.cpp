@@ -202,14 +202,15 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
 
 }  // namespace
 
-std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv) {
-  const std::size_t out_count = to == Rep::mat && conv.homogeneous ? 16 : value_counts(to)[0];
-  const std::vector<std::string> out = field_names(to, conv, out_count);
+std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv,
+                                         const Convention& out_conv) {
+  const std::size_t out_count = to == Rep::mat && out_conv.homogeneous ? 16 : value_counts(to)[0];
+  const std::vector<std::string> out = field_names(to, out_conv, out_count);
   std::vector<io::Layout> layouts;
   for (auto it = value_counts(from).rbegin(); it != value_counts(from).rend(); ++it) {
     layouts.push_back({field_names(from, conv, *it), out, false, "", 0, field_aliases(from, conv)});
   }
-  const std::size_t group = to == Rep::mat ? (conv.homogeneous ? 4 : 3) : 0;
+  const std::size_t group = to == Rep::mat ? (out_conv.homogeneous ? 4 : 3) : 0;
   layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), group});
   return layouts;
 }
@@ -259,6 +260,21 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
 
   io::InputSpec spec;
   spec.layouts = flow.layouts;
+  if (!opts.to_columns.empty()) {  // --to-columns: the output's names, whatever the command's
+    std::string error;
+    const std::optional<io::ColumnGroup> names = io::parse_column_group(opts.to_columns, error);
+    if (!names || names->names.empty()) {
+      throw UsageError("--to-columns " + opts.to_columns + ": give the output's field names");
+    }
+    for (io::Layout& l : spec.layouts) {
+      if (l.out.size() != names->names.size()) {
+        throw UsageError("--to-columns names " + std::to_string(names->names.size()) +
+                         " fields, but the output has " + std::to_string(l.out.size()) + " values");
+      }
+      l.out = names->names;
+      l.flat_out = true;
+    }
+  }
   spec.groups = column_groups(opts.columns);  // --columns: these fields, whatever the names
   spec.accepts = [&flow](std::size_t n) { return flow.accepts(n, false); };
   if (spec.groups.size() > 1 && !flow.groups) {

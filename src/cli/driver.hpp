@@ -71,8 +71,9 @@ io::Record command_line_record(const std::vector<std::string>& args);
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
 
-/// The layouts of a record holding one rotation of `from` (flat names, and nested
-/// {"<from>": [...]}) whose output is one rotation of `to`.
-std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv);
+/// The layouts of a record holding one rotation of `from` under `conv` (flat names, and
+/// nested {"<from>": [...]}) whose output is one rotation of `to` under `out_conv`.
+std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv,
+                                         const Convention& out_conv);
 
 }  // namespace orient::cli

@@ -7,21 +7,57 @@
 
 namespace orient::cli {
 
-Convention CommonOptions::convention() const {
-  Convention c;
-  const std::optional<EulerOrder> o = parse_euler_order(order);
+namespace {
+
+EulerOrder euler_order(const std::string& flag, const std::string& text, bool xyz_angles) {
+  const std::optional<EulerOrder> o = parse_euler_order(text);
   if (!o) {
-    throw UsageError("--order " + order +
+    throw UsageError(flag + " " + text +
                      ": expected one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz "
                      "(lower case extrinsic, upper case intrinsic)");
   }
-  c.order = *o;
+  if (xyz_angles && o->proper()) {
+    throw UsageError("--xyz-angles lists the angles about x, y and z, but " + text +
+                     " turns twice about one axis: give the angles in sequence order");
+  }
+  return *o;
+}
+
+// A --to- pair of flags (--to-radians / --to-degrees): which one, if either.
+std::optional<bool> either(bool yes, bool no, const char* yes_flag, const char* no_flag) {
+  if (yes && no) throw UsageError(std::string(yes_flag) + " and " + no_flag + " contradict each other");
+  if (yes) return true;
+  if (no) return false;
+  return std::nullopt;
+}
+
+}  // namespace
+
+Convention CommonOptions::convention() const {
+  Convention c;
+  c.order = euler_order("--order", order, xyz_angles);
+  c.xyz_angles = xyz_angles;
   c.unit = radians ? AngleUnit::radians : AngleUnit::degrees;
   c.scalar_last = scalar_last;
   c.row_vectors = row_vectors;
   c.column_major = column_major;
   c.homogeneous = homogeneous;
   c.canonical = canonical;
+  return c;
+}
+
+Convention CommonOptions::output_convention() const {
+  Convention c = convention();
+  if (!to_order.empty()) c.order = euler_order("--to-order", to_order, xyz_angles);
+  if (auto r = either(to_radians, to_degrees, "--to-radians", "--to-degrees")) {
+    c.unit = *r ? AngleUnit::radians : AngleUnit::degrees;
+  }
+  c.scalar_last = either(to_scalar_last, to_scalar_first, "--to-scalar-last", "--to-scalar-first")
+                      .value_or(c.scalar_last);
+  c.row_vectors = either(to_row_vectors, to_column_vectors, "--to-row-vectors", "--to-column-vectors")
+                      .value_or(c.row_vectors);
+  c.column_major = either(to_column_major, to_row_major, "--to-column-major", "--to-row-major")
+                       .value_or(c.column_major);
   return c;
 }
 
@@ -45,6 +81,30 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--4x4", o.homogeneous, "Write matrices as 4x4 homogeneous (16 values)")
       ->group(conventions);
   cmd.add_flag("--canonical", o.canonical, "Write quaternions with w >= 0")->group(conventions);
+  cmd.add_flag("--xyz-angles", o.xyz_angles,
+               "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, "
+               "Godot), not in sequence order")
+      ->group(conventions);
+
+  const std::string output_side = "Conventions of the output (default: as the input's)";
+  cmd.add_option("--to-order", o.to_order, "Euler sequence of the output")
+      ->type_name("SEQ")
+      ->group(output_side);
+  cmd.add_flag("--to-radians", o.to_radians, "Output angles in radians")->group(output_side);
+  cmd.add_flag("--to-degrees", o.to_degrees, "Output angles in degrees")->group(output_side);
+  cmd.add_flag("--to-scalar-last", o.to_scalar_last, "Output quaternions as x y z w")->group(output_side);
+  cmd.add_flag("--to-scalar-first", o.to_scalar_first, "Output quaternions as w x y z")->group(output_side);
+  cmd.add_flag("--to-row-vectors", o.to_row_vectors, "Output matrices for row vectors (the transpose)")
+      ->group(output_side);
+  cmd.add_flag("--to-column-vectors", o.to_column_vectors, "Output matrices for column vectors")
+      ->group(output_side);
+  cmd.add_flag("--to-column-major", o.to_column_major, "Output matrix entries column by column")
+      ->group(output_side);
+  cmd.add_flag("--to-row-major", o.to_row_major, "Output matrix entries row by row")->group(output_side);
+  cmd.add_option("--to-columns", o.to_columns,
+                 "Output field names (CSV header, JSON members) of the output values, in order")
+      ->type_name("LIST")
+      ->group(output_side);
 
   const std::string output = "Input and output";
   cmd.add_option("--precision", o.precision,

@@ -19,6 +19,14 @@ struct CommonOptions {
   bool column_major = false;
   bool homogeneous = false;
   bool canonical = false;
+  bool xyz_angles = false;
+  // The output's own conventions (--to-...), overriding the flags above for the output.
+  std::string to_order;  // empty: --order
+  bool to_radians = false, to_degrees = false;
+  bool to_scalar_last = false, to_scalar_first = false;
+  bool to_row_vectors = false, to_column_vectors = false;
+  bool to_column_major = false, to_row_major = false;
+  std::string to_columns;  // --to-columns: the output field names
   // Output and error policy.
   int precision = -1;
   bool strict = false;
@@ -31,8 +39,10 @@ struct CommonOptions {
   std::vector<std::string> columns;  // --columns, once per rotation: its fields (names or positions)
   std::string delimiter;      // --delimiter: csv's field delimiter (empty: detected)
 
-  /// The Convention these flags describe. Throws UsageError for a bad --order.
+  /// The input's Convention these flags describe. Throws UsageError for a bad --order.
   Convention convention() const;
+  /// The output's: convention() with the --to- flags applied.
+  Convention output_convention() const;
 };
 
 /// Adds the shared options to a command; `opts` must outlive the parse.

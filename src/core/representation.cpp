@@ -111,7 +111,9 @@ bool takes_count(Rep rep, std::size_t n) {
 std::string describe_values(Rep rep, const Convention& conv) {
   const char* unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
   switch (rep) {
-    case Rep::euler: return "3 angles in " + std::string(unit) + " (" + conv.order.name() + ")";
+    case Rep::euler:
+      return "3 angles in " + std::string(unit) + " (" + conv.order.name() +
+             (conv.xyz_angles ? ", listed x y z)" : ")");
     case Rep::quat: return conv.scalar_last ? "4 values (x y z w)" : "4 values (w x y z)";
     case Rep::mat: return "9 or 16 matrix entries";
     case Rep::axis: return "4 values (ax ay az angle in " + std::string(unit) + ")";
@@ -122,7 +124,9 @@ std::string describe_values(Rep rep, const Convention& conv) {
 
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count) {
   switch (rep) {
-    case Rep::euler: return {"alpha", "beta", "gamma"};
+    case Rep::euler:
+      return conv.xyz_angles ? std::vector<std::string>{"x", "y", "z"}
+                             : std::vector<std::string>{"alpha", "beta", "gamma"};
     case Rep::quat: return conv.scalar_last ? std::vector<std::string>{"x", "y", "z", "w"}
                                             : std::vector<std::string>{"w", "x", "y", "z"};
     case Rep::mat: {
@@ -156,8 +160,8 @@ std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& c
       if (conv.order.proper()) return {};
       static const char* const kAngle[3][2] = {{"roll", "rx"}, {"pitch", "ry"}, {"yaw", "rz"}};
       std::vector<std::vector<std::string>> a;
-      for (int axis : conv.order.axes) {
-        const auto k = static_cast<std::size_t>(axis);
+      for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
+        const auto k = conv.xyz_angles ? n : static_cast<std::size_t>(conv.order.axes[n]);
         a.push_back({kAngle[k][0], kAngle[k][1]});
       }
       return a;
@@ -180,7 +184,14 @@ Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& n
     }
   }
   switch (rep) {
-    case Rep::euler: return euler_to_quat(conv.order, Vec3(v[0], v[1], v[2]), conv.unit);
+    case Rep::euler: {
+      if (!conv.xyz_angles) return euler_to_quat(conv.order, Vec3(v[0], v[1], v[2]), conv.unit);
+      // Listed x y z: the sequence's n-th angle is the one about its n-th axis.
+      const auto& a = conv.order.axes;
+      return euler_to_quat(conv.order, Vec3(v[static_cast<std::size_t>(a[0])], v[static_cast<std::size_t>(a[1])],
+                                            v[static_cast<std::size_t>(a[2])]),
+                           conv.unit);
+    }
     case Rep::quat: {
       const Quat q = conv.scalar_last ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
       notes.quat_norm = norm(q);
@@ -199,7 +210,13 @@ void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>&
     case Rep::euler: {
       const EulerAngles e = quat_to_euler(conv.order, q);
       notes.gimbal_lock = notes.gimbal_lock || e.gimbal_lock;
-      for (int n = 0; n < 3; ++n) out.push_back(from_radians(e.angles[n], conv.unit));
+      const std::size_t base = out.size();
+      out.resize(base + 3);
+      for (int n = 0; n < 3; ++n) {
+        const std::size_t at = conv.xyz_angles ? static_cast<std::size_t>(conv.order.axes[static_cast<std::size_t>(n)])
+                                               : static_cast<std::size_t>(n);
+        out[base + at] = from_radians(e.angles[n], conv.unit);
+      }
       return;
     }
     case Rep::quat: {

@@ -21,9 +21,13 @@ enum class Rep { euler, quat, mat, axis, rotvec };
 std::optional<Rep> parse_rep(std::string_view name);
 std::string_view rep_name(Rep rep);
 
-/// How values are written, shared by input and output so one set of flags serves a pipeline.
+/// How values are written. A command has one for its input and one for its output: the
+/// flags set both, so one set serves a pipeline, and the --to- flags change the output's.
 struct Convention {
   EulerOrder order;                       // --order, default xyz (extrinsic)
+  bool xyz_angles = false;                // --xyz-angles: Euler angles listed x y z, not in
+                                          // sequence order (Blender, Unity, three.js, Godot);
+                                          // Tait-Bryan sequences only
   AngleUnit unit = AngleUnit::degrees;    // --radians: Euler angles and the axis-angle angle
   bool scalar_last = false;               // --scalar-last: x y z w
   bool row_vectors = false;               // --row-vectors: matrices are the transpose (P' = P R)
@@ -55,7 +59,8 @@ std::string describe_values(Rep rep, const Convention& conv);
 /// The names of the values of `rep` in records with named fields, in the order the values
 /// are listed (SPEC.md): quat w x y z (x y z w with --scalar-last); mat m11 m12 ... m33,
 /// or m11 ... m44 for count 16, column by column with --column-major; euler alpha beta
-/// gamma (the angles in sequence order); axis ax ay az angle; rotvec rx ry rz.
+/// gamma (the angles in sequence order), or x y z with xyz_angles; axis ax ay az angle;
+/// rotvec rx ry rz.
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count);
 
 /// Other names tools give the fields of field_names(rep, conv, count), in the same order,

@@ -1026,7 +1026,7 @@ class JsonWriter : public Writer {
             b.append(g->object_text, 0, g->hole);
             first = true;
           }
-          if (l->nested) {
+          if (l->nested && !l->flat_out) {
             key(l->nested_out);
             array(values.subspan(from, count), l->group);
           } else {

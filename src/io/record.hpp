@@ -28,6 +28,8 @@ struct Layout {
   /// Other names of each `in` field in headers as tools write them (qw for w, roll for
   /// the x angle), matched as detail::match_layout says; empty: none.
   std::vector<std::vector<std::string>> aliases = {};
+  /// A nested layout written flat under the `out` names (--to-columns).
+  bool flat_out = false;
 };
 
 /// A field that is not part of the rotation: kept, value and place, in the output.

@@ -1,0 +1,79 @@
+// Per-side conventions (issue 10): every convention flag sets both sides, a --to- flag
+// the output's. Expected values are closed forms derived by hand, not the code under test.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support/process.hpp"
+
+using orient::test::has;
+using orient::test::numbers;
+using orient::test::run_orient;
+using orient::test::words;
+
+namespace {
+
+void check_close(const std::vector<double>& got, const std::vector<double>& want) {
+  REQUIRE(got.size() == want.size());
+  for (std::size_t n = 0; n < got.size(); ++n) CHECK(std::abs(got[n] - want[n]) < 1e-12);
+}
+
+constexpr double kHalf = 0.7071067811865476;  // sqrt(1/2), correctly rounded
+
+}  // namespace
+
+TEST_CASE("conventions: --to-order re-expresses Euler angles in one command") {
+  // Extrinsic xyz (a, b, c) is Rz(c) Ry(b) Rx(a), which intrinsic ZYX lists as (c, b, a).
+  check_close(numbers(run_orient(words("convert --from euler --to euler --order xyz --to-order ZYX 10 20 30")).out),
+              {30, 20, 10});
+  check_close(numbers(run_orient(words("convert --from euler --to euler --to-order ZYX 30 0 0")).out),
+              {0, 0, 30});
+}
+
+TEST_CASE("conventions: --to-scalar-first, --to-radians and --to-row-vectors change only the output") {
+  CHECK(run_orient(words("convert --from quat --to quat --scalar-last --to-scalar-first 0 0 0.7071067811865476 0.7071067811865476")).out ==
+        "0.7071067811865476 0 0 0.7071067811865476\n");
+  check_close(numbers(run_orient(words("convert --from euler --to euler --to-radians 180 0 0")).out), {M_PI, 0, 0});
+  // Rz(90) = [[0,-1,0],[1,0,0],[0,0,1]]; for row vectors, its transpose.
+  CHECK(numbers(run_orient(words("euler2mat --to-row-vectors 0 0 90")).out) ==
+        std::vector<double>{0, 1, 0, -1, 0, 0, 0, 0, 1});
+  CHECK(numbers(run_orient(words("euler2mat --row-vectors --to-column-vectors 0 0 90")).out) ==
+        std::vector<double>{0, -1, 0, 1, 0, 0, 0, 0, 1});
+  // Read as radians, written as degrees.
+  check_close(numbers(run_orient(words("convert --from euler --to euler --radians --to-degrees 3.141592653589793 0 0")).out),
+              {180, 0, 0});
+}
+
+TEST_CASE("conventions: --xyz-angles lists the angles x y z whatever the sequence") {
+  // 90 degrees about x, listed first whatever the sequence: (cos 45, sin 45, 0, 0).
+  CHECK(numbers(run_orient(words("euler2quat --order zxy --xyz-angles 90 0 0")).out) ==
+        std::vector<double>{kHalf, kHalf, 0, 0});
+  // zxy takes its angles as (z, x, y): listed x y z = (30, 45, 60) is (60, 30, 45) in order.
+  CHECK(run_orient(words("euler2quat --order zxy --xyz-angles 30 45 60")).out ==
+        run_orient(words("euler2quat --order zxy 60 30 45")).out);
+  // and written back in the same listing: 90 about y comes out as (0, 90, 0).
+  check_close(numbers(run_orient(words("quat2euler --order zxy --xyz-angles 0.7071067811865476 0 0.7071067811865476 0")).out),
+              {0, 90, 0});
+  const auto r = run_orient(words("euler2quat --order zxz --xyz-angles 1 2 3"));
+  CHECK(r.status == 2);
+  CHECK(has(r.err, "--xyz-angles"));
+}
+
+TEST_CASE("conventions: --to-columns names the output fields") {
+  const auto r = run_orient({"quat2euler", "--to-columns", "roll,pitch,yaw"}, "t,w,x,y,z\n0,1,0,0,0\n");
+  CHECK(r.out == "t,roll,pitch,yaw\n0,0,0,0\n");
+  const auto j = run_orient({"quat2euler", "--to-columns", "rx,ry,rz"}, "{\"quat\":[1,0,0,0]}\n");
+  CHECK(j.out == "{\"rx\":0,\"ry\":0,\"rz\":0}\n");
+  CHECK(run_orient({"quat2euler", "--to-columns", "a,b"}, "w,x,y,z\n1,0,0,0\n").status == 2);
+}
+
+TEST_CASE("conventions: contradicting --to- flags are a usage error") {
+  CHECK(run_orient(words("euler2quat --to-radians --to-degrees 1 2 3")).status == 2);
+  CHECK(run_orient(words("convert --from quat --to quat --to-scalar-last --to-scalar-first 1 0 0 0")).status == 2);
+  CHECK(run_orient(words("euler2euler --to-order xyy 1 2 3")).status == 2);
+}
+
+TEST_CASE("conventions: interp --method euler with another output sequence goes through the rotation") {
+  // Halfway from the identity to Rx(90) is Rx(45); intrinsic ZYX lists it (0, 0, 45).
+  check_close(numbers(run_orient(words("interp --from euler --method euler --to-order ZYX 0 0 0  90 0 0 --at 0.5")).out),
+              {0.5, 0, 0, 45});
+}
