@@ -564,9 +564,9 @@ class CsvWriter : public Writer {
         [&](const Field& f) {
           sep();
           if (f.kind == Field::Kind::csv) {
-            b.append(f.text);
+            b.append(f.text);  // as the CSV reader checked it
           } else {
-            detail::append_csv_field(b, detail::json_to_text(f.text), d_);
+            detail::append_csv_field(b, detail::field_text(f), d_);
           }
         },
         [&](const Layout*, std::size_t from, std::size_t count, const Group* g) {

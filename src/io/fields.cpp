@@ -243,4 +243,13 @@ std::string json_to_text(std::string_view raw) {
   return nlohmann::json::parse(raw).get<std::string>();
 }
 
+std::string field_text(const Field& f) {
+  switch (f.kind) {
+    case Field::Kind::csv: return csv_unquote(f.text);
+    case Field::Kind::json: return json_to_text(f.text);
+    case Field::Kind::text: break;
+  }
+  return f.text;
+}
+
 }  // namespace orient::io::detail

@@ -142,4 +142,8 @@ bool is_valid_utf8(std::string_view s);
 /// The text of a raw JSON value as a CSV field: strings unescaped, others as written.
 std::string json_to_text(std::string_view raw);
 
+/// The plain text of a pass-through field of any kind: a CSV field unquoted, a JSON
+/// string unescaped (other JSON values as written), a text token as it is.
+std::string field_text(const Field& f);
+
 }  // namespace orient::io::detail

@@ -972,7 +972,7 @@ class JsonWriter : public Writer {
       b.append(f.text);  // checked by the JSON reader
       return;
     }
-    const std::string text = detail::csv_unquote(f.text);
+    const std::string text = detail::field_text(f);
     if (is_finite_json_number(text)) {
       b.append(text);
     } else {

@@ -34,7 +34,9 @@ struct Layout {
 
 /// A field that is not part of the rotation: kept, value and place, in the output.
 struct Field {
-  enum class Kind { csv, json };  // csv: the raw CSV field; json: the raw JSON value
+  // csv: the raw CSV field (quotes and all); json: the raw JSON value; text: the text
+  // itself (a token of a text line), quoted as each format needs it.
+  enum class Kind { csv, json, text };
   std::string name;
   std::string text;
   Kind kind = Kind::csv;

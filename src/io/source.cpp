@@ -141,9 +141,11 @@ std::string_view LineInput::peek_data_line() {
       start = ++at;
     }
     const std::size_t offset = at - begin_, start_offset = start - begin_;
-    if (offset > kMaxLine || !fill()) break;
+    if (offset > kMaxLine) break;
+    const bool more = fill();  // (which may move the unread bytes to the front, even at the end)
     at = begin_ + offset;
     start = begin_ + start_offset;
+    if (!more) break;
   }
   if (at - begin_ <= kMaxLine && line_is_data(at)) {  // a last line without a newline
     return std::string_view(buf_.data() + start, at - start);

@@ -67,7 +67,7 @@ class TextReader : public Reader {
           rec.values.push_back(number(tokens_[i].text, rec.line, tokens_[i].at));
           rec.columns.push_back(tokens_[i].at + 1);
         },
-        [&](std::size_t i) { return Field{"", std::string(tokens_[i].text), Field::Kind::csv}; },
+        [&](std::size_t i) { return Field{"", std::string(tokens_[i].text), Field::Kind::text}; },
         [&](std::size_t p) { beyond(p, tokens_.size(), rec.line); });
     return true;
   }
@@ -119,7 +119,7 @@ class TextWriter : public Writer {
  private:
   void write_in_place(const Record& in, std::span<const double> values) {
     for (const Field& f : in.passthrough) {
-      text_.push_back(f.kind == Field::Kind::csv ? detail::csv_unquote(f.text) : detail::json_to_text(f.text));
+      text_.push_back(detail::field_text(f));
       if (text_.back().empty() || text_.back().find_first_of(" \t\r\n") != std::string::npos) {
         text_.clear();
         throw RecordRejected("field " + shown(f.text) + " cannot be written as a text token");
