@@ -5,6 +5,7 @@ add_library(orient_core STATIC
   core/matrix.cpp
   core/axis_angle.cpp
   core/interpolate.cpp
+  core/frame.cpp
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)

@@ -20,6 +20,7 @@ struct RotateOptions {
 
 int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
   std::optional<Quat> by;
   if (!o.by.empty()) {
     Notes notes;
@@ -42,8 +43,11 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
         throw InvalidValue("not a finite number in the point", static_cast<int>(n));
       }
     }
-    const Quat q = by ? *by : decode(o.from, in.first(rot), conv, notes);
-    const Vec3 p = rotate(q, Vec3(in[rot], in[rot + 1], in[rot + 2]));
+    const Quat q = by ? *by : decode(o.from, in.first(rot), conv, notes);  // (reference frame)
+    Vec3 p(in[rot], in[rot + 1], in[rot + 2]);
+    if (conv.frame) p = conv.frame->to_reference * p;  // the point, as the rotation, in the
+    p = rotate(q, p);                                  // reference frame, then out of it
+    if (out_conv.frame) p = glm::transpose(out_conv.frame->to_reference) * p;
     out.insert(out.end(), {p.x, p.y, p.z});
   };
   // Named records: the rotation's fields and px py pz; with --by, px py pz or x y z.

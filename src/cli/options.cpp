@@ -23,6 +23,17 @@ EulerOrder euler_order(const std::string& flag, const std::string& text, bool xy
   return *o;
 }
 
+std::optional<Frame> frame_of(const std::string& flag, const std::string& code) {
+  if (code.empty()) return std::nullopt;
+  std::optional<Frame> f = parse_frame(code);
+  if (!f) {
+    throw UsageError(flag + " " + code +
+                     ": give where +x, +y, +z point, one letter each of R/L, U/D, F/B (FLU, RUF, "
+                     "RDF) or of E/W, N/S, U/D (ENU, NED), three different axes");
+  }
+  return f;
+}
+
 // A --to- pair of flags (--to-radians / --to-degrees): which one, if either.
 std::optional<bool> either(bool yes, bool no, const char* yes_flag, const char* no_flag) {
   if (yes && no) throw UsageError(std::string(yes_flag) + " and " + no_flag + " contradict each other");
@@ -43,11 +54,16 @@ Convention CommonOptions::convention() const {
   c.column_major = column_major;
   c.homogeneous = homogeneous;
   c.canonical = canonical;
+  c.frame = frame_of("--frame", frame);
   return c;
 }
 
 Convention CommonOptions::output_convention() const {
   Convention c = convention();
+  if (!to_frame.empty()) {
+    if (frame.empty()) throw UsageError("--to-frame " + to_frame + " needs --frame, the input's frame");
+    c.frame = frame_of("--to-frame", to_frame);
+  }
   if (!to_order.empty()) c.order = euler_order("--to-order", to_order, xyz_angles);
   if (auto r = either(to_radians, to_degrees, "--to-radians", "--to-degrees")) {
     c.unit = *r ? AngleUnit::radians : AngleUnit::degrees;
@@ -101,6 +117,13 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--to-column-major", o.to_column_major, "Output matrix entries column by column")
       ->group(output_side);
   cmd.add_flag("--to-row-major", o.to_row_major, "Output matrix entries row by row")->group(output_side);
+  cmd.add_option("--frame", o.frame,
+                 "Coordinate frame of the values: where +x +y +z point (FLU, RUF, RDF, ENU, NED)")
+      ->type_name("CODE")
+      ->group(conventions);
+  cmd.add_option("--to-frame", o.to_frame, "The output's coordinate frame (needs --frame)")
+      ->type_name("CODE")
+      ->group(output_side);
   cmd.add_option("--to-columns", o.to_columns,
                  "Output field names (CSV header, JSON members) of the output values, in order")
       ->type_name("LIST")

@@ -27,6 +27,7 @@ struct CommonOptions {
   bool to_row_vectors = false, to_column_vectors = false;
   bool to_column_major = false, to_row_major = false;
   std::string to_columns;  // --to-columns: the output field names
+  std::string frame, to_frame;  // --frame, --to-frame: coordinate frame codes (FLU, RUF, ...)
   // Output and error policy.
   int precision = -1;
   bool strict = false;

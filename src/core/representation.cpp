@@ -173,7 +173,19 @@ std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& c
   return {};
 }
 
+namespace {
+Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes);
+}  // namespace
+
 Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+  const Quat q = decode_in_frame(rep, v, conv, notes);
+  if (!conv.frame) return q;
+  return to_reference(*conv.frame, q);
+}
+
+namespace {
+
+Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
   if (!takes_count(rep, v.size())) {
     throw InvalidValue("expected " + describe_values(rep, conv) + " for " +
                        std::string(rep_name(rep)) + ", found " + std::to_string(v.size()));
@@ -204,8 +216,11 @@ Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& n
   return {};
 }
 
-void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out,
+}  // namespace
+
+void encode(Rep rep, const Quat& in_reference, const Convention& conv, std::vector<double>& out,
             Notes& notes) {
+  const Quat q = conv.frame ? from_reference(*conv.frame, in_reference) : in_reference;
   switch (rep) {
     case Rep::euler: {
       const EulerAngles e = quat_to_euler(conv.order, q);

@@ -11,6 +11,7 @@
 
 #include "core/constants.hpp"
 #include "core/euler.hpp"
+#include "core/frame.hpp"
 #include "core/types.hpp"
 
 namespace orient {
@@ -34,6 +35,9 @@ struct Convention {
   bool column_major = false;              // --column-major: entries listed column by column
   bool homogeneous = false;               // --4x4: write 16 entries (input accepts 9 or 16)
   bool canonical = false;                 // --canonical: write quaternions with w >= 0
+  /// --frame: the coordinate frame the values are given in. decode() returns rotations in
+  /// the reference frame and encode() takes them so, when a frame is set; none: no change.
+  std::optional<Frame> frame;
 };
 
 /// What decoding and encoding noticed, for the caller to report. Nothing here is an error.

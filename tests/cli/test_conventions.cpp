@@ -77,3 +77,37 @@ TEST_CASE("conventions: interp --method euler with another output sequence goes 
   check_close(numbers(run_orient(words("interp --from euler --method euler --to-order ZYX 0 0 0  90 0 0 --at 0.5")).out),
               {0.5, 0, 0, 45});
 }
+
+TEST_CASE("frames: a turn about Unity's up axis is a turn the other way about Blender's +z") {
+  // RUF (x right, y up, z forward) is left-handed, RFU right-handed. The same physical turn,
+  // clockwise seen from above, is +90 about +y in Unity and -90 about +z, that is +90
+  // about -z, in Blender.
+  CHECK(run_orient(words("convert --from axis --to axis --frame RUF --to-frame RFU 0 1 0 90")).out ==
+        "0 0 -1 90\n");
+  // Points move with the frame: Unity's up (0, 1, 0) is Blender's (0, 0, 1)...
+  CHECK(run_orient(words("rotate --frame RUF --to-frame RFU 1 0 0 0  0 1 0")).out == "0 0 1\n");
+  // ... and Unity's forward turned 90 about up is its right, Blender's +x.
+  CHECK(run_orient(words("rotate --frame RUF --to-frame RFU 0.7071067811865476 0 0.7071067811865476 0  0 0 1")).out ==
+        "1 0 0\n");
+}
+
+TEST_CASE("frames: world frames, and right-handed body frames keep the angle") {
+  // NED's z is down: a yaw about +z in NED is a turn about -z (down) in ENU.
+  CHECK(run_orient(words("convert --from axis --to axis --frame NED --to-frame ENU 0 0 1 90")).out ==
+        "0 0 -1 90\n");
+  // FLU's up is RDF's -y (RDF's y points down).
+  CHECK(run_orient(words("convert --from axis --to axis --frame FLU --to-frame RDF 0 0 1 90")).out ==
+        "0 -1 0 90\n");
+  // Round trip through a left-handed frame and back.
+  CHECK(run_orient(words("convert --from quat --to quat --frame RUF --to-frame RUF 0.5 0.5 0.5 0.5")).out ==
+        "0.5 0.5 0.5 0.5\n");
+}
+
+TEST_CASE("frames: a code that is not three different axes of one family is a usage error") {
+  for (const char* code : {"RRU", "RLU", "RU", "RUFX", "RFN", "XYZ"}) {
+    const auto r = run_orient({"euler2quat", "--frame", code, "1", "2", "3"});
+    CHECK(r.status == 2);
+    CHECK(has(r.err, "--frame"));
+  }
+  CHECK(run_orient(words("euler2quat --to-frame RUF 1 2 3")).status == 2);  // needs --frame
+}
