@@ -563,8 +563,11 @@ class CsvWriter : public Writer {
         in, values.size(),
         [&](const Field& f) {
           sep();
-          if (f.kind == Field::Kind::csv) {
-            b.append(f.text);  // as the CSV reader checked it
+          // A raw CSV field as the reader checked it, unless it holds this writer's
+          // delimiter unquoted (read with another one): then quoted anew.
+          if (f.kind == Field::Kind::csv &&
+              (f.text.starts_with('"') || f.text.find(d_) == std::string::npos)) {
+            b.append(f.text);
           } else {
             detail::append_csv_field(b, detail::field_text(f), d_);
           }
