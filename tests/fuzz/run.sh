@@ -19,6 +19,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_CO
 cmake --build "$build" -j2 --target "${targets[@]/#/orient_fuzz_}" >/dev/null
 mkdir -p "$build/findings"
 status=0
+passed=0 failed=0
 for t in "${targets[@]}"; do
   work="$build/corpus-$t"
   mkdir -p "$work"
@@ -31,9 +32,12 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t FOUND A FAILURE; its log: $build/$t.log; inputs: $build/findings/"
     tail -40 "$build/$t.log"
     status=1
+    failed=$((failed + 1))
   else
     grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" "$build/$t.log" | tr '\n' ' '
     echo
+    passed=$((passed + 1))
   fi
 done
+echo "fuzz: $passed passed, $failed failed"
 exit $status
