@@ -27,6 +27,7 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
     encode(o.to, decode(o.from, in, conv, notes), out_conv, out, notes);
   };
   m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
+  if (o.to == Rep::all) m.positional = m.layouts.front();  // every record labelled, named
   return run_mapping(o.common, args, m);
 }
 
@@ -84,7 +85,8 @@ void setup_convert(CLI::App& app, int& status) {
       add_rep_option(*cmd, "--from", opts->from,
                      "Representation read: euler quat mat axis rotvec (default quat)");
       add_rep_option(*cmd, "--to", opts->to,
-                     "Representation written: euler quat mat axis rotvec (default quat)");
+                     "Representation written: euler quat mat axis rotvec, or all (default quat)",
+                     true);
     }
     add_common_options(*cmd, opts->common);
     cmd->footer(footer);

@@ -207,6 +207,7 @@ class Explainer {
       case Rep::mat: return mat(v);
       case Rep::axis: return axis(v);
       case Rep::rotvec: return rotvec(v);
+      case Rep::all: break;  // (not offered by explain)
     }
     return {};
   }
@@ -275,7 +276,8 @@ class Explainer {
         if (rep == Rep::rotvec) line("rotation vector = theta axis (radians)");
         break;
       }
-      case Rep::quat: break;
+      case Rep::quat:
+      case Rep::all: break;
     }
     std::string s = std::string(rep_name(rep)) + " =";
     for (double v : out) s += " " + n(v);

@@ -275,7 +275,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   flow.end = [&](Sink& out) { interp.finish(out); };
 
   // Named records: a time field "t" or "time" (kept by name), then the rotation's fields.
-  const std::size_t out_count = o.to == Rep::mat && out_conv.homogeneous ? 16 : value_counts(o.to)[0];
+  const std::size_t out_count = output_count(o.to, out_conv);
   for (const char* time : {"t", "time"}) {
     for (std::size_t count : value_counts(o.from)) {
       io::Layout l;
@@ -298,7 +298,7 @@ void setup_interp(CLI::App& app, int& status) {
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the keyframes (default quat)");
   CLI::Option* to =
-      add_rep_option(*cmd, "--to", opts->to, "Representation written (default: the --from)");
+      add_rep_option(*cmd, "--to", opts->to, "Representation written, or all (default: the --from)", true);
   const std::string sampling = "Sampling (give one)";
   cmd->add_option("--at", opts->at, "Sample at these times (T,T,...; between A and B: 0 to 1)")
       ->group(sampling);

@@ -204,7 +204,7 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
 
 std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv,
                                          const Convention& out_conv) {
-  const std::size_t out_count = to == Rep::mat && out_conv.homogeneous ? 16 : value_counts(to)[0];
+  const std::size_t out_count = output_count(to, out_conv);
   const std::vector<std::string> out = field_names(to, out_conv, out_count);
   std::vector<io::Layout> layouts;
   for (auto it = value_counts(from).rbegin(); it != value_counts(from).rend(); ++it) {
@@ -212,7 +212,36 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
   }
   const std::size_t group = to == Rep::mat ? (out_conv.homogeneous ? 4 : 3) : 0;
   layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), group});
+  if (to == Rep::all) {  // in JSON one member a representation, in text a labelled line
+    const std::vector<io::Part> parts = all_parts(out_conv);
+    for (io::Layout& l : layouts) l.parts = parts;
+  }
   return layouts;
+}
+
+std::vector<io::Part> all_parts(const Convention& conv) {
+  std::vector<io::Part> parts;
+  for (Rep rep : kAllParts) {
+    io::Part p;
+    p.name = std::string(rep_name(rep));
+    p.count = output_count(rep, conv);
+    p.rows = rep == Rep::mat ? (conv.homogeneous ? 4 : 3) : 0;
+    const std::string unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
+    switch (rep) {
+      case Rep::quat: p.label = conv.scalar_last ? "quaternion (x y z w)" : "quaternion (w x y z)"; break;
+      case Rep::mat:
+        p.label = std::string("matrix (") + (conv.column_major != conv.row_vectors ? "by columns" : "by rows") +
+                  (conv.row_vectors ? ", P' = P M)" : ", p' = M p)");
+        break;
+      case Rep::euler:
+        p.label = "euler (" + conv.order.name() + (conv.xyz_angles ? ", listed x y z, " : ", ") + unit + ")";
+        break;
+      case Rep::axis: p.label = "axis-angle (x y z angle, " + unit + ")"; break;
+      default: p.label = "rotation vector (radians)"; break;
+    }
+    parts.push_back(std::move(p));
+  }
+  return parts;
 }
 
 io::Record command_line_record(const std::vector<std::string>& args) {
@@ -362,6 +391,7 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.expects = mapping.expects;
   flow.layouts = mapping.layouts;
   flow.groups = true;
+  io::Record shaped;  // a positional record given the mapping's positional layout
   flow.record = [&](const io::Record& in, Sink& sink, Notes& notes) {
     out.clear();
     if (in.groups.empty()) {
@@ -375,6 +405,12 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
           throw InvalidValue(e.what(), static_cast<int>(g.first) + std::max(e.value_index(), 0));
         }
       }
+    }
+    if (mapping.positional && in.layout == nullptr && in.groups.empty()) {
+      shaped = in;
+      shaped.layout = &*mapping.positional;
+      sink.emit(shaped, out);
+      return;
     }
     sink.emit(in, out);
   };

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ struct Mapping {
   std::function<void(std::span<const double> in, std::vector<double>& out, Notes& notes)> map;
   /// How records with named fields name the values, tried in order (see io::Layout).
   std::vector<io::Layout> layouts;
+  /// How positional records are written, when not as positional (--to all: labelled).
+  std::optional<io::Layout> positional;
 };
 
 /// Where a flow writes its output records.
@@ -70,6 +73,9 @@ io::Record command_line_record(const std::vector<std::string>& args);
 
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
+
+/// The parts of Rep::all written under `conv`: each representation's name, values, label.
+std::vector<io::Part> all_parts(const Convention& conv);
 
 /// The layouts of a record holding one rotation of `from` under `conv` (flat names, and
 /// nested {"<from>": [...]}) whose output is one rotation of `to` under `out_conv`.

@@ -201,11 +201,13 @@ std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& colum
   return groups;
 }
 
-CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help) {
+CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help,
+                            bool written) {
   std::map<std::string, Rep> names;
   for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
     names.emplace(rep_name(r), r);
   }
+  if (written) names.emplace(rep_name(Rep::all), Rep::all);
   return cmd.add_option(flag, rep, help)->transform(CLI::CheckedTransformer(names, CLI::ignore_case));
 }
 

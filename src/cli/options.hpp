@@ -53,7 +53,9 @@ void add_common_options(CLI::App& cmd, CommonOptions& opts);
 /// a field.
 std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& columns);
 
-/// Adds a --from / --to style option taking a representation name.
-CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help);
+/// Adds a --from / --to style option taking a representation name; `written` (an
+/// output's) also offers `all`.
+CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help,
+                            bool written = false);
 
 }  // namespace orient::cli

@@ -85,7 +85,8 @@ std::vector<Reading> readings(Rep rep, std::span<const double> v, const Conventi
                                           : "the angle in degrees read as radians",
           v, c);
       break;
-    case Rep::rotvec: break;
+    case Rep::rotvec:
+    case Rep::all: break;  // (all is never read)
   }
   // Last, as the most general: for a matrix it is the transpose again.
   out.push_back({"the inverse (conjugate) of the rotation", conjugate(as_given)});
@@ -108,6 +109,7 @@ double rounding_degrees(Rep rep, int decimals, const Convention& conv) {
     // The angle off by `half`, the direction of a unit axis by up to sqrt(3) half.
     case Rep::axis: radians = half * unit + kPi * std::sqrt(3.0) * half; break;
     case Rep::rotvec: radians = std::sqrt(3.0) * half; break;
+    case Rep::all: break;  // (all is never read)
   }
   return radians * 180 / kPi;
 }

@@ -15,7 +15,7 @@ namespace orient {
 
 namespace {
 
-constexpr std::array<std::string_view, 5> kRepNames = {"euler", "quat", "mat", "axis", "rotvec"};
+constexpr std::array<std::string_view, 6> kRepNames = {"euler", "quat", "mat", "axis", "rotvec", "all"};
 
 std::string number_text(double v) {
   char buf[32];
@@ -68,14 +68,21 @@ std::span<const std::size_t> value_counts(Rep rep) {
   static constexpr std::size_t three[] = {3};
   static constexpr std::size_t four[] = {4};
   static constexpr std::size_t mat[] = {9, 16};
+  static constexpr std::size_t all[] = {23, 30};
   switch (rep) {
     case Rep::quat:
     case Rep::axis: return four;
     case Rep::mat: return mat;
+    case Rep::all: return all;
     case Rep::euler:
     case Rep::rotvec: break;
   }
   return three;
+}
+
+std::size_t output_count(Rep rep, const Convention& conv) {
+  const std::span<const std::size_t> counts = value_counts(rep);
+  return conv.homogeneous ? counts.back() : counts.front();
 }
 
 Mat3 matrix_from_values(std::span<const double> v, const Convention& conv) {
@@ -118,6 +125,7 @@ std::string describe_values(Rep rep, const Convention& conv) {
     case Rep::mat: return "9 or 16 matrix entries";
     case Rep::axis: return "4 values (ax ay az angle in " + std::string(unit) + ")";
     case Rep::rotvec: return "3 values (rx ry rz, radians)";
+    case Rep::all: return "every representation";
   }
   return {};
 }
@@ -145,6 +153,16 @@ std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_
     }
     case Rep::axis: return {"ax", "ay", "az", "angle"};
     case Rep::rotvec: return {"rx", "ry", "rz"};
+    case Rep::all: {  // each part's names; Euler's x y z renamed apart from the quaternion's
+      std::vector<std::string> names;
+      for (Rep part : kAllParts) {
+        const std::size_t n = part == Rep::mat ? (count == 30 ? 16 : 9) : value_counts(part)[0];
+        for (std::string name : field_names(part, conv, n)) {
+          names.push_back(part == Rep::euler && conv.xyz_angles ? "euler_" + name : name);
+        }
+      }
+      return names;
+    }
   }
   return {};
 }
@@ -168,7 +186,8 @@ std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& c
     }
     case Rep::rotvec: return {{"rvx"}, {"rvy"}, {"rvz"}};
     case Rep::mat:
-    case Rep::axis: break;
+    case Rep::axis:
+    case Rep::all: break;
   }
   return {};
 }
@@ -212,8 +231,9 @@ Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv,
     case Rep::mat: return matrix_to_unit_quat(matrix_from_values(v, conv), notes);
     case Rep::axis: return axis_angle_to_quat(Vec3(v[0], v[1], v[2]), v[3], conv.unit);
     case Rep::rotvec: return rotvec_to_quat(Vec3(v[0], v[1], v[2]));
+    case Rep::all: break;
   }
-  return {};
+  throw InvalidValue("'all' is written, not read: give the representation of the input");
 }
 
 }  // namespace
@@ -264,6 +284,12 @@ void encode(Rep rep, const Quat& in_reference, const Convention& conv, std::vect
     case Rep::rotvec: {
       const Vec3 r = quat_to_rotvec(q);
       out.insert(out.end(), {r.x, r.y, r.z});
+      return;
+    }
+    case Rep::all: {
+      Convention in_frame = conv;  // q is in the output's frame already
+      in_frame.frame.reset();
+      for (Rep part : kAllParts) encode(part, q, in_frame, out, notes);
       return;
     }
   }

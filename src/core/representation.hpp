@@ -16,7 +16,9 @@
 
 namespace orient {
 
-enum class Rep { euler, quat, mat, axis, rotvec };
+/// `all` is written, never read: every representation at once (--to all), in the order
+/// quat, mat, euler, axis, rotvec.
+enum class Rep { euler, quat, mat, axis, rotvec, all };
 
 /// "euler", "quat", "mat", "axis", "rotvec"; nullopt for anything else.
 std::optional<Rep> parse_rep(std::string_view name);
@@ -56,6 +58,12 @@ std::span<const std::size_t> value_counts(Rep rep);
 
 /// Whether `rep` takes `n` values (one of value_counts(rep)).
 bool takes_count(Rep rep, std::size_t n);
+
+/// The number of values encode() writes for `rep` (a matrix: 16 with --4x4).
+std::size_t output_count(Rep rep, const Convention& conv);
+
+/// The representations `all` writes, in its order.
+inline constexpr Rep kAllParts[] = {Rep::quat, Rep::mat, Rep::euler, Rep::axis, Rep::rotvec};
 
 /// "w x y z", "3 angles (xyz)", ...: what the values are, for messages and help.
 std::string describe_values(Rep rep, const Convention& conv);

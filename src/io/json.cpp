@@ -1026,7 +1026,14 @@ class JsonWriter : public Writer {
             b.append(g->object_text, 0, g->hole);
             first = true;
           }
-          if (l->nested && !l->flat_out) {
+          if (!l->parts.empty() && !l->flat_out) {  // --to all: a member a representation
+            std::size_t at = from;
+            for (const Part& p : l->parts) {
+              key(p.name);
+              array(values.subspan(at, p.count), p.rows);
+              at += p.count;
+            }
+          } else if (l->nested && !l->flat_out) {
             key(l->nested_out);
             array(values.subspan(from, count), l->group);
           } else {

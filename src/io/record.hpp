@@ -19,6 +19,15 @@ namespace orient::io {
 /// `out` names the output values the same way (CSV headers, flat JSON members); a nested
 /// layout writes them as one member `nested_out`, in inner arrays of `group` values
 /// (matrix rows) when group is not 0.
+/// One of several representations written together (--to all): its member name in JSON,
+/// its number of values (rows of a matrix), and its label in text.
+struct Part {
+  std::string name;
+  std::size_t count = 0;
+  std::size_t rows = 0;
+  std::string label;
+};
+
 struct Layout {
   std::vector<std::string> in;
   std::vector<std::string> out;
@@ -30,6 +39,9 @@ struct Layout {
   std::vector<std::vector<std::string>> aliases = {};
   /// A nested layout written flat under the `out` names (--to-columns).
   bool flat_out = false;
+  /// Several representations (--to all): JSON writes one member each, text one labelled
+  /// line each (a matrix as its rows), CSV the `out` names.
+  std::vector<Part> parts = {};
 };
 
 /// A field that is not part of the rotation: kept, value and place, in the output.

@@ -93,6 +93,11 @@ class TextWriter : public Writer {
   TextWriter(Output& out, int precision) : out_(out), precision_(precision) {}
 
   void write(const Record& in, std::span<const double> values) override {
+    const Layout* l = in.layout != nullptr ? in.layout : (in.groups.empty() ? nullptr : in.groups.front().layout);
+    if (l != nullptr && !l->parts.empty()) {
+      write_labelled(*l, values);
+      return;
+    }
     // A positional record's other fields (--columns) stay in place; a named record's are
     // dropped: text has no names to keep them by.
     if (!in.passthrough.empty() && in.layout == nullptr &&
@@ -117,6 +122,25 @@ class TextWriter : public Writer {
   }
 
  private:
+  // --to all: a line a representation, "label: values", a matrix as its rows; records
+  // apart by a blank line.
+  void write_labelled(const Layout& l, std::span<const double> values) {
+    std::string& b = out_.buffer();
+    if (records_++ != 0) b += '\n';
+    std::size_t at = 0;
+    for (const Part& p : l.parts) {
+      b += p.label;
+      b += ':';
+      for (std::size_t n = 0; n < p.count && at + n < values.size(); ++n) {
+        b += p.rows != 0 && n % (p.count / p.rows) == 0 ? "\n  " : " ";
+        append_number(b, values[at + n], precision_);
+      }
+      b += '\n';
+      at += p.count;
+    }
+    out_.end_record();
+  }
+
   void write_in_place(const Record& in, std::span<const double> values) {
     for (const Field& f : in.passthrough) {
       text_.push_back(detail::field_text(f));
@@ -150,6 +174,7 @@ class TextWriter : public Writer {
   Output& out_;
   int precision_;
   std::vector<std::string> text_;  // the pass-through fields of the record, as text
+  std::size_t records_ = 0;        // labelled records written
 };
 
 }  // namespace
