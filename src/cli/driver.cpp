@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "cli/errors.hpp"
 #include "cli/files.hpp"
@@ -131,10 +132,15 @@ std::string count_message(const Flow& flow, const io::Record& rec, std::size_t f
   return what;
 }
 
+// `accepted`: a value count of a stream record already accepted (a stream's records are
+// mostly of one count, and asking the flow is two std::function calls on the hot path).
 void flow_record(const Flow& flow, const io::Record& rec, const std::string& source,
-                 RecordSink& sink) {
-  if (rec.groups.empty() && !flow.accepts(rec.values.size(), rec.line == 0)) {
-    throw io::InputError(record_position(source, rec), count_message(flow, rec, rec.values.size()));
+                 RecordSink& sink, std::size_t& accepted) {
+  if (rec.groups.empty() && rec.values.size() != accepted) {
+    if (!flow.accepts(rec.values.size(), rec.line == 0)) {
+      throw io::InputError(record_position(source, rec), count_message(flow, rec, rec.values.size()));
+    }
+    if (rec.line != 0) accepted = rec.values.size();
   }
   for (const io::Group& g : rec.groups) {
     if (!flow.accepts(g.count, false)) {
@@ -186,7 +192,8 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
                       output, opts.precision);
   const std::string source = "command line";
   RecordSink sink(*writer, source, opts.strict, diag);
-  flow_record(flow, rec, source, sink);
+  std::size_t accepted = std::numeric_limits<std::size_t>::max();  // (checked above)
+  flow_record(flow, rec, source, sink, accepted);
   sink.start(nullptr, nullptr);
   try {
     if (flow.end) flow.end(sink);
@@ -326,6 +333,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   RecordSink sink(*writer, source, opts.strict, diag);
 
   io::Record rec;
+  std::size_t accepted = std::numeric_limits<std::size_t>::max();  // no count accepted yet
   int status = kSuccess;
   std::size_t last_line = 0, last_column = 0;  // of the last record read, for errors at the end
   auto last = [&] { return io::Position{source, last_line, last_column}; };
@@ -368,7 +376,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
       if (!reader->next(rec)) break;
       last_line = rec.line;  // (numbers only: this is the hot path)
       last_column = rec.columns.empty() ? 0 : rec.columns.front();
-      flow_record(flow, rec, source, sink);
+      flow_record(flow, rec, source, sink, accepted);
     } catch (const io::InputError& e) {
       fail(e);
     }

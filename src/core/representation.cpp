@@ -193,18 +193,9 @@ std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& c
 }
 
 namespace {
-Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes);
-}  // namespace
 
-Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
-  const Quat q = decode_in_frame(rep, v, conv, notes);
-  if (!conv.frame) return q;
-  return to_reference(*conv.frame, q);
-}
-
-namespace {
-
-Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+// (Inline in decode(), so that the common case costs one test of conv.frame.)
+[[gnu::always_inline]] inline Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
   if (!takes_count(rep, v.size())) {
     throw InvalidValue("expected " + describe_values(rep, conv) + " for " +
                        std::string(rep_name(rep)) + ", found " + std::to_string(v.size()));
@@ -237,6 +228,11 @@ Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv,
 }
 
 }  // namespace
+
+Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+  const Quat q = decode_in_frame(rep, v, conv, notes);
+  return conv.frame ? to_reference(*conv.frame, q) : q;
+}
 
 void encode(Rep rep, const Quat& in_reference, const Convention& conv, std::vector<double>& out,
             Notes& notes) {
