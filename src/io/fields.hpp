@@ -11,19 +11,6 @@
 
 namespace orient::io::detail {
 
-/// The first of spec.layouts whose input names are all present by `has(name)`, for
-/// flat (not nested) layouts. nullptr if none.
-template <class Has>
-const Layout* find_flat_layout(const InputSpec& spec, Has has) {
-  for (const Layout& l : spec.layouts) {
-    if (l.nested) continue;
-    bool all = !l.in.empty();
-    for (const std::string& name : l.in) all = all && has(name);
-    if (all) return &l;
-  }
-  return nullptr;
-}
-
 /// The --columns groups of a record by position: which fields hold each group's values,
 /// and where each group's output goes among the others. Built once per stream (a CSV
 /// header's names are resolved to positions first); pick() runs per record.

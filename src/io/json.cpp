@@ -489,7 +489,6 @@ class RecordParser {
       sc.eat(':');
       sc.ws();
       const int c = sc.peek();
-      const std::size_t at = sc.at();
       leaf.first = numbers_.size();
       if (c == '{') {
         const std::size_t before = out.size();
@@ -509,7 +508,6 @@ class RecordParser {
         } else {
           sc.skip_value();
         }
-        (void)at;
         leaf.count = numbers_.size() - leaf.first;
         leaf.end = sc.at();
         out.push_back(std::move(leaf));
