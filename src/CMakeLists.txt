@@ -6,6 +6,7 @@ add_library(orient_core STATIC
   core/axis_angle.cpp
   core/interpolate.cpp
   core/frame.cpp
+  core/preset.cpp
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)
@@ -39,7 +40,8 @@ add_library(orient_cli STATIC
   cli/cmd_rotate.cpp
   cli/cmd_interp.cpp
   cli/cmd_check.cpp
-  cli/cmd_explain.cpp)
+  cli/cmd_explain.cpp
+  cli/cmd_presets.cpp)
 target_include_directories(orient_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli PRIVATE ORIENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orient_cli PUBLIC orient_io CLI11::CLI11 PRIVATE orient_warnings)

@@ -60,6 +60,7 @@ int run(int argc, char** argv) {
   setup_check(app, status);
   setup_identify(app, status);
   setup_explain(app, status);
+  setup_presets(app, status);
 
   auto command = [&app]() -> std::string {
     const auto subs = app.get_subcommands();

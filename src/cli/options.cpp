@@ -3,24 +3,28 @@
 #include <algorithm>
 
 #include "cli/errors.hpp"
+#include "core/preset.hpp"
 #include "io/format.hpp"
 
 namespace orient::cli {
 
 namespace {
 
-EulerOrder euler_order(const std::string& flag, const std::string& text, bool xyz_angles) {
+EulerOrder euler_order(const std::string& flag, const std::string& text) {
   const std::optional<EulerOrder> o = parse_euler_order(text);
   if (!o) {
     throw UsageError(flag + " " + text +
                      ": expected one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz "
                      "(lower case extrinsic, upper case intrinsic)");
   }
-  if (xyz_angles && o->proper()) {
-    throw UsageError("--xyz-angles lists the angles about x, y and z, but " + text +
-                     " turns twice about one axis: give the angles in sequence order");
-  }
   return *o;
+}
+
+const Preset& preset_of(const std::string& flag, const std::string& name) {
+  if (const Preset* p = find_preset(name)) return *p;
+  std::string names;
+  for (const Preset& p : presets()) names.append(" ").append(p.name);
+  throw UsageError(flag + " " + name + ": expected one of" + names + " (orient presets says what each sets)");
 }
 
 std::optional<Frame> frame_of(const std::string& flag, const std::string& code) {
@@ -34,7 +38,7 @@ std::optional<Frame> frame_of(const std::string& flag, const std::string& code) 
   return f;
 }
 
-// A --to- pair of flags (--to-radians / --to-degrees): which one, if either.
+// A pair of flags (--scalar-last / --scalar-first): which one, if either.
 std::optional<bool> either(bool yes, bool no, const char* yes_flag, const char* no_flag) {
   if (yes && no) throw UsageError(std::string(yes_flag) + " and " + no_flag + " contradict each other");
   if (yes) return true;
@@ -42,29 +46,55 @@ std::optional<bool> either(bool yes, bool no, const char* yes_flag, const char* 
   return std::nullopt;
 }
 
+// Angles listed x y z (`why`: the flag or preset that asked) need a Tait-Bryan sequence.
+void check_listing(const Convention& c, const std::string& why) {
+  if (c.xyz_angles && c.order.proper()) {
+    throw UsageError(why + " lists the angles about x, y and z, but " + c.order.name() +
+                     " turns twice about one axis: give the angles in sequence order");
+  }
+}
+
+// Which flag set the listing of `c`, for check_listing.
+std::string listing_source(const CommonOptions& o, bool output) {
+  if (output && !o.to_preset.empty() && !preset_of("--to-preset", o.to_preset).order.empty()) {
+    return "--to-preset " + o.to_preset;
+  }
+  if (o.xyz_angles || o.preset.empty()) return "--xyz-angles";
+  return "--preset " + o.preset;
+}
+
 }  // namespace
 
 Convention CommonOptions::convention() const {
   Convention c;
-  c.order = euler_order("--order", order, xyz_angles);
-  c.xyz_angles = xyz_angles;
+  if (!preset.empty()) apply_preset(preset_of("--preset", preset), c);
+  if (!order.empty()) c.order = euler_order("--order", order);
+  c.xyz_angles = c.xyz_angles || xyz_angles;
   c.unit = radians ? AngleUnit::radians : AngleUnit::degrees;
-  c.scalar_last = scalar_last;
-  c.row_vectors = row_vectors;
-  c.column_major = column_major;
+  c.scalar_last = either(scalar_last, scalar_first, "--scalar-last", "--scalar-first").value_or(c.scalar_last);
+  c.row_vectors = either(row_vectors, column_vectors, "--row-vectors", "--column-vectors").value_or(c.row_vectors);
+  c.column_major = either(column_major, row_major, "--column-major", "--row-major").value_or(c.column_major);
   c.homogeneous = homogeneous;
   c.canonical = canonical;
-  c.frame = frame_of("--frame", frame);
+  if (!frame.empty()) c.frame = frame_of("--frame", frame);
+  check_listing(c, listing_source(*this, false));
   return c;
 }
 
 Convention CommonOptions::output_convention() const {
   Convention c = convention();
+  const bool input_frame = c.frame.has_value();
+  if (!to_preset.empty()) {
+    apply_preset(preset_of("--to-preset", to_preset), c);
+    if (!input_frame) c.frame.reset();  // no frame to change from: conventions only
+  }
   if (!to_frame.empty()) {
-    if (frame.empty()) throw UsageError("--to-frame " + to_frame + " needs --frame, the input's frame");
+    if (!input_frame) {
+      throw UsageError("--to-frame " + to_frame + " needs the input's frame: --frame, or a --preset with one");
+    }
     c.frame = frame_of("--to-frame", to_frame);
   }
-  if (!to_order.empty()) c.order = euler_order("--to-order", to_order, xyz_angles);
+  if (!to_order.empty()) c.order = euler_order("--to-order", to_order);
   if (auto r = either(to_radians, to_degrees, "--to-radians", "--to-degrees")) {
     c.unit = *r ? AngleUnit::radians : AngleUnit::degrees;
   }
@@ -74,25 +104,38 @@ Convention CommonOptions::output_convention() const {
                       .value_or(c.row_vectors);
   c.column_major = either(to_column_major, to_row_major, "--to-column-major", "--to-row-major")
                        .value_or(c.column_major);
+  check_listing(c, listing_source(*this, true));
   return c;
 }
 
 void add_common_options(CLI::App& cmd, CommonOptions& o) {
   const std::string conventions = "Conventions";
+  cmd.add_option("--preset", o.preset,
+                 "A tool's conventions: blender maya three unity godot ros aerospace gltf opengl "
+                 "scipy (orient presets); the flags below override it")
+      ->type_name("NAME")
+      ->group(conventions);
   cmd.add_option("--order", o.order,
                  "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; "
                  "lower case extrinsic (fixed axes), upper case intrinsic (moving axes)")
+      ->type_name("SEQ")
       ->group(conventions);
   cmd.add_flag("--radians", o.radians,
                "Angles in radians (default degrees); a rotation vector is always radians")
       ->group(conventions);
   cmd.add_flag("--scalar-last", o.scalar_last, "Quaternions as x y z w (default w x y z)")
       ->group(conventions);
+  cmd.add_flag("--scalar-first", o.scalar_first, "Quaternions as w x y z (the default)")
+      ->group(conventions);
   cmd.add_flag("--row-vectors", o.row_vectors,
                "Matrices act on row vectors, P' = P M: read and write the transpose")
       ->group(conventions);
+  cmd.add_flag("--column-vectors", o.column_vectors, "Matrices act on column vectors, P' = M P (the default)")
+      ->group(conventions);
   cmd.add_flag("--column-major", o.column_major,
                "Matrix entries listed column by column (OpenGL memory order)")
+      ->group(conventions);
+  cmd.add_flag("--row-major", o.row_major, "Matrix entries listed row by row (the default)")
       ->group(conventions);
   cmd.add_flag("--4x4", o.homogeneous, "Write matrices as 4x4 homogeneous (16 values)")
       ->group(conventions);
@@ -103,6 +146,9 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
       ->group(conventions);
 
   const std::string output_side = "Conventions of the output (default: as the input's)";
+  cmd.add_option("--to-preset", o.to_preset, "The output's tool conventions (orient presets)")
+      ->type_name("NAME")
+      ->group(output_side);
   cmd.add_option("--to-order", o.to_order, "Euler sequence of the output")
       ->type_name("SEQ")
       ->group(output_side);

@@ -12,11 +12,13 @@ namespace orient::cli {
 
 struct CommonOptions {
   // Conventions (SPEC.md): the same flags on every command, so a pipeline keeps one set.
-  std::string order = "xyz";
+  // A preset sets a tool's conventions (core/preset.hpp); every flag given overrides it.
+  std::string preset, to_preset;  // --preset: both sides; --to-preset: the output's
+  std::string order;              // empty: the preset's, else xyz
   bool radians = false;
-  bool scalar_last = false;
-  bool row_vectors = false;
-  bool column_major = false;
+  bool scalar_last = false, scalar_first = false;
+  bool row_vectors = false, column_vectors = false;
+  bool column_major = false, row_major = false;
   bool homogeneous = false;
   bool canonical = false;
   bool xyz_angles = false;
@@ -40,9 +42,11 @@ struct CommonOptions {
   std::vector<std::string> columns;  // --columns, once per rotation: its fields (names or positions)
   std::string delimiter;      // --delimiter: csv's field delimiter (empty: detected)
 
-  /// The input's Convention these flags describe. Throws UsageError for a bad --order.
+  /// The input's Convention: the --preset's, then the flags. Throws UsageError for a bad
+  /// --order, --preset or --frame, or for two flags that contradict each other.
   Convention convention() const;
-  /// The output's: convention() with the --to- flags applied.
+  /// The output's: convention(), then the --to-preset's (its frame only when the input has
+  /// one), then the --to- flags.
   Convention output_convention() const;
 };
 

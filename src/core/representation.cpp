@@ -132,9 +132,18 @@ std::string describe_values(Rep rep, const Convention& conv) {
 
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count) {
   switch (rep) {
-    case Rep::euler:
+    case Rep::euler: {
+      if (conv.rpy_names && !conv.order.proper()) {
+        static const char* const kByAxis[3] = {"roll", "pitch", "yaw"};
+        std::vector<std::string> names;
+        for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
+          names.emplace_back(kByAxis[conv.xyz_angles ? n : static_cast<std::size_t>(conv.order.axes[n])]);
+        }
+        return names;
+      }
       return conv.xyz_angles ? std::vector<std::string>{"x", "y", "z"}
                              : std::vector<std::string>{"alpha", "beta", "gamma"};
+    }
     case Rep::quat: return conv.scalar_last ? std::vector<std::string>{"x", "y", "z", "w"}
                                             : std::vector<std::string>{"w", "x", "y", "z"};
     case Rep::mat: {

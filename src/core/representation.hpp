@@ -31,6 +31,8 @@ struct Convention {
   bool xyz_angles = false;                // --xyz-angles: Euler angles listed x y z, not in
                                           // sequence order (Blender, Unity, three.js, Godot);
                                           // Tait-Bryan sequences only
+  bool rpy_names = false;                 // Tait-Bryan angles named roll pitch yaw, for the
+                                          // angles about x, y and z (ROS, aerospace)
   AngleUnit unit = AngleUnit::degrees;    // --radians: Euler angles and the axis-angle angle
   bool scalar_last = false;               // --scalar-last: x y z w
   bool row_vectors = false;               // --row-vectors: matrices are the transpose (P' = P R)
@@ -71,7 +73,8 @@ std::string describe_values(Rep rep, const Convention& conv);
 /// The names of the values of `rep` in records with named fields, in the order the values
 /// are listed (SPEC.md): quat w x y z (x y z w with --scalar-last); mat m11 m12 ... m33,
 /// or m11 ... m44 for count 16, column by column with --column-major; euler alpha beta
-/// gamma (the angles in sequence order), or x y z with xyz_angles; axis ax ay az angle;
+/// gamma (the angles in sequence order), or x y z with xyz_angles, or roll pitch yaw
+/// (each angle named by its axis) with rpy_names; axis ax ay az angle;
 /// rotvec rx ry rz.
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count);
 

@@ -1,0 +1,47 @@
+// presets [NAME]: the tool conventions --preset and --to-preset name, what each sets, and
+// where it is confirmed. The table is core/preset.cpp's; this only prints it.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/errors.hpp"
+#include "core/preset.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+void print(const Preset& p) {
+  std::string s(p.name);
+  s.resize(std::max<std::size_t>(s.size() + 1, 11), ' ');
+  s.append(p.tool).append("\n           sets: ").append(describe_preset(p));
+  if (!p.angle_unit.empty()) s.append("\n           angles: ").append(p.angle_unit).append(" (orient: degrees unless --radians)");
+  s.append("\n           source: ").append(p.source).append("\n");
+  std::fputs(s.c_str(), stdout);
+}
+
+}  // namespace
+
+void setup_presets(CLI::App& app, int& status) {
+  auto name = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("presets", "List the tool conventions of --preset and --to-preset");
+  cmd->add_option("name", *name, "Show only this preset");
+  cmd->footer(
+      "A preset sets what its tool has: the Euler sequence and how the angles are listed and\n"
+      "named, the quaternion order, the matrix layout, the coordinate frame. Any flag given\n"
+      "with it overrides it; --to-preset sets the output's, and --to- flags override that.\n"
+      "Unreal is left out: its rotator negates pitch and roll (see orient(1)).");
+  cmd->callback([name, &status] {
+    if (!name->empty()) {
+      const Preset* p = find_preset(*name);
+      if (p == nullptr) throw UsageError("no preset " + *name + " (orient presets lists them)");
+      print(*p);
+    } else {
+      for (const Preset& p : presets()) print(p);
+    }
+    status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
+  });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,13 @@
+#!/bin/sh
+# Runs one oracle test with the tools scripts/oracles.sh installed in DIR, or skips it
+# (exit 77, CTest's SKIP_RETURN_CODE) with a message saying how to install them.
+#   run.sh DIR blender|scipy_presets|three ORIENT
+dir=$1 test=$2 orient=$3
+here=$(dirname "$0")
+if [ "$test" = three ]; then
+  command -v node >/dev/null 2>&1 || { echo "skipped: node is not installed"; exit 77; }
+  exec node "$here/three.mjs" "$orient" "$dir/js"
+fi
+python="$dir/venv/bin/python"
+[ -x "$python" ] || { echo "skipped: no $dir/venv; bash scripts/oracles.sh installs bpy, scipy and three there"; exit 77; }
+exec "$python" -W ignore "$here/$test.py" "$orient"
