@@ -15,6 +15,7 @@ add_executable(orient_core_tests
   core/test_representation.cpp
   core/test_properties.cpp
   core/test_diagnose.cpp
+  core/test_preset.cpp
   io/test_number.cpp
   io/test_formats.cpp
   io/test_argument.cpp
@@ -53,7 +54,7 @@ foreach(oracle blender three scipy_presets)
 endforeach()
 
 # Every example in examples/ is run and compared with its expected output.
-foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames)
+foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames blender-to-three)
   add_test(NAME "example: ${example}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_example.sh
             ${PROJECT_SOURCE_DIR}/examples/${example}.sh $<TARGET_FILE:orient>)

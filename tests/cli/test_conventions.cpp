@@ -133,3 +133,76 @@ TEST_CASE("convert --to all: every representation at once, labelled in text, one
   // all is written, never read.
   CHECK(run_orient(words("convert --from all --to quat 1 0 0 0")).status == 2);
 }
+
+TEST_CASE("presets: euler2quat --preset unity 30 45 60 is Unity's Quaternion.Euler(30, 45, 60)") {
+  // Unity writes x y z w; the values are those of qy(45) qx(30) qz(60), the issue's.
+  CHECK(run_orient(words("euler2quat --preset unity 30 45 60")).out ==
+        "0.39190383732912004 0.2005621211465751 0.360423405650356 0.8223631719059994\n");
+}
+
+TEST_CASE("presets: the frames of two tools, derived by hand") {
+  // Unity RUF to Blender RFU: x stays x, Unity's up y is Blender's z and forward z is y,
+  // a change of handedness (det -1), so an axis v becomes -(x, z, y). Unity's (0, 90, 0)
+  // turns forward to the right; in Blender forward +y to right +x is -90 about z.
+  check_close(numbers(run_orient(words("convert --from euler --to euler --preset unity --to-preset blender 0 90 0")).out),
+              {0, 0, -90});
+  // Unity's (90, 0, 0) tips up (+y) to forward (+z); in Blender up +z to forward +y is -90
+  // about x.
+  check_close(numbers(run_orient(words("convert --from euler --to euler --preset unity --to-preset blender 90 0 0")).out),
+              {-90, 0, 0});
+  // Blender RFU to three.js RUB: x stays, up z is y, forward y is -z (det +1): a turn
+  // about Blender's up is the same turn about three's y.
+  check_close(numbers(run_orient(words("convert --from euler --to euler --preset blender --to-preset three 0 0 90")).out),
+              {0, 90, 0});
+  // ROS FLU to aerospace NED (read facing north: FRD): y and z change sign (det +1).
+  // Yaw left (+90 about up) is -90 about down; roll stays, pitch changes sign.
+  check_close(numbers(run_orient(words("convert --from euler --to euler --preset ros --to-preset aerospace 30 20 90")).out),
+              {-90, -20, 30});
+}
+
+TEST_CASE("presets: flags override a preset, --to- flags the --to-preset") {
+  // Unity lists x y z w; --scalar-first puts w first on both sides.
+  CHECK(run_orient(words("euler2quat --preset unity --scalar-first 0 0 90")).out == "0.7071067811865476 0 0 0.7071067811865476\n");
+  CHECK(run_orient(words("euler2quat --preset unity --to-scalar-first 0 0 90")).out == "0.7071067811865476 0 0 0.7071067811865476\n");
+  // --order after --preset blender keeps Blender's listing (x y z) in the new sequence:
+  // extrinsic zyx with angles listed x y z, 90 about x then 90 about... here only z turns.
+  check_close(numbers(run_orient(words("convert --from euler --to quat --preset blender --order zyx 0 0 90")).out),
+              {0.7071067811865476, 0, 0, 0.7071067811865476});
+  // three's matrices are column by column; --row-major lists them row by row. Rz(90).
+  CHECK(numbers(run_orient(words("euler2mat --preset three 0 0 90")).out) == std::vector<double>{0, 1, 0, -1, 0, 0, 0, 0, 1});
+  CHECK(numbers(run_orient(words("euler2mat --preset three --row-major 0 0 90")).out) == std::vector<double>{0, -1, 0, 1, 0, 0, 0, 0, 1});
+  // A preset without a frame on one side changes conventions, not axes.
+  CHECK(run_orient(words("convert --from quat --to quat --preset scipy --to-preset unity 0 0 0.6 0.8")).out == "0 0 0.6 0.8\n");
+  CHECK(run_orient(words("convert --from quat --to quat --preset unity --to-preset scipy 0 0 0.6 0.8")).out == "0 0 0.6 0.8\n");
+}
+
+TEST_CASE("presets: field names follow the preset") {
+  CHECK(run_orient(words("quat2euler --preset ros"), "x,y,z,w\n0,0,0,1\n").out == "roll,pitch,yaw\n0,0,0\n");
+  CHECK(run_orient(words("quat2euler --preset aerospace"), "w,x,y,z\n1,0,0,0\n").out == "yaw,pitch,roll\n0,0,0\n");
+  CHECK(run_orient(words("quat2euler --preset godot"), "x,y,z,w\n0,0,0,1\n").out == "x,y,z\n0,0,0\n");
+  // and are read back: ROS's roll pitch yaw, in any order of columns.
+  CHECK(run_orient(words("euler2quat --preset ros"), "yaw,roll,pitch\n0,0,0\n").out == "x,y,z,w\n0,0,0,1\n");
+}
+
+TEST_CASE("presets: unknown names and contradictions are usage errors") {
+  const auto unknown = run_orient(words("euler2quat --preset unreal 1 2 3"));
+  CHECK(unknown.status == 2);
+  CHECK(has(unknown.err, "--preset unreal: expected one of blender maya three unity godot ros aerospace gltf opengl scipy"));
+  const auto proper = run_orient(words("euler2quat --preset blender --order zxz 1 2 3"));
+  CHECK(proper.status == 2);
+  CHECK(has(proper.err, "--preset blender lists the angles about x, y and z, but zxz turns twice"));
+  CHECK(run_orient(words("euler2quat --scalar-last --scalar-first 1 2 3")).status == 2);
+  CHECK(run_orient(words("euler2quat --preset scipy --to-frame RUF 1 2 3")).status == 2);  // no input frame
+}
+
+TEST_CASE("presets: orient presets lists every preset with what it sets") {
+  const auto all = run_orient(words("presets"));
+  CHECK(all.status == 0);
+  for (const char* name : {"blender", "maya", "three", "unity", "godot", "ros", "aerospace", "gltf", "opengl", "scipy"}) {
+    CHECK(has(all.out, std::string("\n") + name + " ") == (std::string(name) != "blender"));
+  }
+  CHECK(all.out.rfind("blender ", 0) == 0);
+  const auto one = run_orient(words("presets unity"));
+  CHECK(has(one.out, "sets: euler zxy listed x y z, quaternion x y z w, matrix row by row for column vectors, frame RUF"));
+  CHECK(run_orient(words("presets unreal")).status == 2);
+}

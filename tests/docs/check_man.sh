@@ -1,10 +1,10 @@
 #!/bin/sh
-# Renders the man page with every groff warning on (groff exits 0 on warnings: any
+# Renders the man page (tables by tbl) with every groff warning on (groff exits 0 on warnings: any
 # output is a failure), then checks that every command and option of `orient --help`
 # is documented.
 set -eu
 man=$1 orient=$2
-warnings=$(groff -man -ww -z "$man" 2>&1)
+warnings=$(groff -t -man -ww -z "$man" 2>&1)
 if [ -n "$warnings" ]; then
   echo "$warnings"
   exit 1
