@@ -7,6 +7,7 @@ add_library(orient_core STATIC
   core/interpolate.cpp
   core/frame.cpp
   core/preset.cpp
+  core/pose.cpp
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)
@@ -37,6 +38,7 @@ add_library(orient_cli STATIC
   cli/driver.cpp
   cli/cmd_convert.cpp
   cli/cmd_compose.cpp
+  cli/cmd_inverse.cpp
   cli/cmd_rotate.cpp
   cli/cmd_interp.cpp
   cli/cmd_check.cpp

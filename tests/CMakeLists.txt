@@ -33,6 +33,7 @@ add_executable(orient_cli_tests
   cli/test_check.cpp
   cli/test_hardening.cpp
   cli/test_conventions.cpp
+  cli/test_poses.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

@@ -55,6 +55,7 @@ int run(int argc, char** argv) {
   int status = kSuccess;
   setup_convert(app, status);
   setup_compose(app, status);
+  setup_inverse(app, status);
   setup_rotate(app, status);
   setup_interp(app, status);
   setup_check(app, status);

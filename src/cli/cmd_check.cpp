@@ -128,6 +128,7 @@ Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
 }
 
 int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
+  refuse_pose(o.common, "check");
   const Convention conv = o.common.convention();
   const double tol = o.tolerance >= 0 ? o.tolerance : kCheckToleranceDegrees;
   if (!args.empty()) {
@@ -205,6 +206,7 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
 }
 
 int run_identify(const CheckOptions& o, const std::vector<std::string>& args) {
+  refuse_pose(o.common, "identify");
   if (args.empty()) throw UsageError("identify takes the input's values, then the answer's");
   const Args a = parse_args(args, o.from, o.given);
   const std::span<const double> v = a.rec.values;

@@ -7,6 +7,7 @@
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
 #include "core/errors.hpp"
+#include "core/pose.hpp"
 #include "core/quaternion.hpp"
 
 namespace orient::cli {
@@ -22,8 +23,8 @@ struct ComposeOptions {
 };
 
 // The number of values per factor for `n` values of `rep`: matrices may be 3x3 or 4x4.
-std::size_t factor_size(Rep rep, std::size_t n) {
-  for (std::size_t c : value_counts(rep)) {
+std::size_t factor_size(Rep rep, std::size_t n, const Convention& conv) {
+  for (std::size_t c : value_counts(rep, conv)) {
     if (n != 0 && n % c == 0) return c;
   }
   return 0;
@@ -33,46 +34,54 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
   Notes fixed_notes;
-  auto fixed = [&](const std::string& flag, const std::string& text) -> std::optional<Quat> {
+  // (Plain rotations are poses without a translation: one product serves both.)
+  auto fixed = [&](const std::string& flag, const std::string& text) -> std::optional<Pose> {
     if (text.empty()) return std::nullopt;
     const std::vector<double> v = parse_values(flag, text);
     try {
-      return decode(o.from, v, conv, fixed_notes);
+      return conv.pose ? decode_pose(o.from, v, conv, fixed_notes) : Pose{decode(o.from, v, conv, fixed_notes)};
     } catch (const InvalidValue& e) {
       throw UsageError(flag + ": " + e.what());
     }
   };
-  const std::optional<Quat> left = fixed("--left", o.left);
-  const std::optional<Quat> right = fixed("--right", o.right);
+  const std::optional<Pose> left = fixed("--left", o.left);
+  const std::optional<Pose> right = fixed("--right", o.right);
   const std::size_t fixed_count = (left ? 1U : 0U) + (right ? 1U : 0U);
 
   Mapping m;
   m.accepts = [&](std::size_t n) {
-    const std::size_t size = factor_size(o.from, n);
+    const std::size_t size = factor_size(o.from, n, conv);
     return size != 0 && n / size + fixed_count >= 2;
   };
   m.expects = "2 or more rotations of " + describe_values(o.from, conv) +
               (fixed_count != 0 ? " (with --left/--right, 1 or more)" : "");
   m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
-    const std::size_t size = factor_size(o.from, in.size());
-    Quat q = left.value_or(Quat(1, 0, 0, 0));
+    const std::size_t size = factor_size(o.from, in.size(), conv);
+    Pose t = left.value_or(Pose{Quat(1, 0, 0, 0)});
     for (std::size_t at = 0; at < in.size(); at += size) {
       try {
-        q = product(q, decode(o.from, in.subspan(at, size), conv, notes));
+        const std::span<const double> f = in.subspan(at, size);
+        t = compose(t, conv.pose ? decode_pose(o.from, f, conv, notes) : Pose{decode(o.from, f, conv, notes)});
       } catch (const InvalidValue& e) {  // point at the value within the whole record
         throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at)
                                                           : static_cast<int>(at) + e.value_index());
       }
     }
-    if (right) q = product(q, *right);
-    encode(o.to, normalize(q), out_conv, out, notes);
+    if (right) t = compose(t, *right);
+    t.q = normalize(t.q);
+    if (out_conv.pose) {
+      encode_pose(o.to, t, out_conv, out, notes);
+    } else {
+      encode(o.to, t.q, out_conv, out, notes);
+    }
   };
   // Named records: factors w1 x1 y1 z1 w2 ... (the most that are present), or, with
   // --left or --right, one factor under the plain names or nested {"quat": [...]}.
+  if (conv.pose && o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
   const std::vector<io::Layout> single = rotation_layouts(o.from, o.to, conv, out_conv);
   constexpr int kMaxNamedFactors = 9;
   for (int k = kMaxNamedFactors; k >= 2; --k) {
-    for (std::size_t count : value_counts(o.from)) {
+    for (std::size_t count : value_counts(o.from, conv)) {
       io::Layout l;
       l.out = single.front().out;
       for (int f = 1; f <= k; ++f) {

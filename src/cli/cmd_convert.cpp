@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
+#include "cli/errors.hpp"
 #include "cli/options.hpp"
 
 namespace orient::cli {
@@ -21,11 +22,18 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
   Mapping m;
-  m.accepts = [from = o.from](std::size_t n) { return takes_count(from, n); };
+  m.accepts = [from = o.from, &conv](std::size_t n) { return takes_count(from, n, conv); };
   m.expects = describe_values(o.from, conv);
-  m.map = [&o, &conv, &out_conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
-    encode(o.to, decode(o.from, in, conv, notes), out_conv, out, notes);
-  };
+  if (conv.pose) {
+    if (o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
+    m.map = [&o, &conv, &out_conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+      encode_pose(o.to, decode_pose(o.from, in, conv, notes), out_conv, out, notes);
+    };
+  } else {
+    m.map = [&o, &conv, &out_conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+      encode(o.to, decode(o.from, in, conv, notes), out_conv, out, notes);
+    };
+  }
   m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
   if (o.to == Rep::all) m.positional = m.layouts.front();  // every record labelled, named
   return run_mapping(o.common, args, m);

@@ -309,6 +309,7 @@ Explained parse_command(const ExplainOptions& o) {
 }
 
 int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
+  refuse_pose(o.common, "explain");
   const Convention conv = o.common.convention();
   const Explained what = parse_command(o);
   const io::Record rec = command_line_record(args);

@@ -222,6 +222,7 @@ class Interpolator {
 };
 
 int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
+  refuse_pose(o.common, "interp");
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
   const int sampling = (o.at.empty() ? 0 : 1) + (o.dt != 0 ? 1 : 0) + (o.steps != 0 ? 1 : 0);

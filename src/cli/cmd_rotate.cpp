@@ -1,4 +1,4 @@
-// rotate: p' = q p q^-1 for a rotation, then a point.
+// rotate: p' = q p q^-1 for a rotation, then a point (p' = R p + t for a --pose).
 #include <memory>
 #include <string>
 
@@ -6,6 +6,7 @@
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
 #include "core/errors.hpp"
+#include "core/pose.hpp"
 #include "core/quaternion.hpp"
 
 namespace orient::cli {
@@ -21,18 +22,19 @@ struct RotateOptions {
 int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
-  std::optional<Quat> by;
+  std::optional<Pose> by;  // (a rotation: a pose without a translation)
   if (!o.by.empty()) {
     Notes notes;
+    const std::vector<double> v = parse_values("--by", o.by);
     try {
-      by = decode(o.from, parse_values("--by", o.by), conv, notes);
+      by = conv.pose ? decode_pose(o.from, v, conv, notes) : Pose{decode(o.from, v, conv, notes)};
     } catch (const InvalidValue& e) {
       throw UsageError(std::string("--by: ") + e.what());
     }
   }
   Mapping m;
   m.accepts = [&](std::size_t n) {
-    return by ? n == 3 : n > 3 && takes_count(o.from, n - 3);
+    return by ? n == 3 : n > 3 && takes_count(o.from, n - 3, conv);
   };
   m.expects = by ? std::string("3 point coordinates (x y z)")
                  : describe_values(o.from, conv) + " then 3 point coordinates";
@@ -43,10 +45,11 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
         throw InvalidValue("not a finite number in the point", static_cast<int>(n));
       }
     }
-    const Quat q = by ? *by : decode(o.from, in.first(rot), conv, notes);  // (reference frame)
+    const std::span<const double> r = in.first(rot);  // (decoded into the reference frame)
+    const Pose t = by ? *by : conv.pose ? decode_pose(o.from, r, conv, notes) : Pose{decode(o.from, r, conv, notes)};
     Vec3 p(in[rot], in[rot + 1], in[rot + 2]);
     if (conv.frame) p = conv.frame->to_reference * p;  // the point, as the rotation, in the
-    p = rotate(q, p);                                  // reference frame, then out of it
+    p = transform(t, p);                               // reference frame, then out of it
     if (out_conv.frame) p = glm::transpose(out_conv.frame->to_reference) * p;
     out.insert(out.end(), {p.x, p.y, p.z});
   };
@@ -56,7 +59,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     m.layouts.push_back({p, p, false, "", 0});
     m.layouts.push_back({xyz, xyz, false, "", 0});
   } else {
-    for (std::size_t count : value_counts(o.from)) {
+    for (std::size_t count : value_counts(o.from, conv)) {
       std::vector<std::string> in = field_names(o.from, conv, count);
       in.insert(in.end(), p.begin(), p.end());
       m.layouts.push_back({in, p, false, "", 0});

@@ -14,5 +14,6 @@ void setup_check(CLI::App& app, int& status);     // check and identify
 void setup_identify(CLI::App& app, int& status);
 void setup_explain(CLI::App& app, int& status);
 void setup_presets(CLI::App& app, int& status);
+void setup_inverse(CLI::App& app, int& status);
 
 }  // namespace orient::cli

@@ -214,10 +214,13 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
   const std::size_t out_count = output_count(to, out_conv);
   const std::vector<std::string> out = field_names(to, out_conv, out_count);
   std::vector<io::Layout> layouts;
-  for (auto it = value_counts(from).rbegin(); it != value_counts(from).rend(); ++it) {
+  const std::span<const std::size_t> counts = value_counts(from, conv);
+  for (auto it = counts.rbegin(); it != counts.rend(); ++it) {
     layouts.push_back({field_names(from, conv, *it), out, false, "", 0, field_aliases(from, conv)});
   }
-  const std::size_t group = to == Rep::mat ? (out_conv.homogeneous ? 4 : 3) : 0;
+  // A matrix nested in JSON is written as its rows: 3 or 4 (4x3 for a pose's row vectors).
+  const std::size_t group =
+      to != Rep::mat ? 0 : (out_conv.homogeneous || (out_conv.pose && out_conv.row_vectors)) ? 4 : 3;
   layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), group});
   if (to == Rep::all) {  // in JSON one member a representation, in text a labelled line
     const std::vector<io::Part> parts = all_parts(out_conv);

@@ -76,6 +76,7 @@ Convention CommonOptions::convention() const {
   c.column_major = either(column_major, row_major, "--column-major", "--row-major").value_or(c.column_major);
   c.homogeneous = homogeneous;
   c.canonical = canonical;
+  c.pose = pose;
   if (!frame.empty()) c.frame = frame_of("--frame", frame);
   check_listing(c, listing_source(*this, false));
   return c;
@@ -106,6 +107,12 @@ Convention CommonOptions::output_convention() const {
                        .value_or(c.column_major);
   check_listing(c, listing_source(*this, true));
   return c;
+}
+
+void refuse_pose(const CommonOptions& opts, const char* command) {
+  if (opts.pose) {
+    throw UsageError(std::string(command) + " does not take --pose yet: convert, inverse, compose and rotate do");
+  }
 }
 
 void add_common_options(CLI::App& cmd, CommonOptions& o) {
@@ -140,6 +147,10 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--4x4", o.homogeneous, "Write matrices as 4x4 homogeneous (16 values)")
       ->group(conventions);
   cmd.add_flag("--canonical", o.canonical, "Write quaternions with w >= 0")->group(conventions);
+  cmd.add_flag("--pose", o.pose,
+               "Each rotation with a translation: tx ty tz then the rotation, or a 3x4 [R|t] "
+               "(KITTI) or 4x4 matrix")
+      ->group(conventions);
   cmd.add_flag("--xyz-angles", o.xyz_angles,
                "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, "
                "Godot), not in sequence order")

@@ -22,6 +22,7 @@ struct CommonOptions {
   bool homogeneous = false;
   bool canonical = false;
   bool xyz_angles = false;
+  bool pose = false;  // --pose: rotations with translations
   // The output's own conventions (--to-...), overriding the flags above for the output.
   std::string to_order;  // empty: --order
   bool to_radians = false, to_degrees = false;
@@ -49,6 +50,9 @@ struct CommonOptions {
   /// one), then the --to- flags.
   Convention output_convention() const;
 };
+
+/// Throws UsageError when --pose is given to a command that does not take poses yet.
+void refuse_pose(const CommonOptions& opts, const char* command);
 
 /// Adds the shared options to a command; `opts` must outlive the parse.
 void add_common_options(CLI::App& cmd, CommonOptions& opts);

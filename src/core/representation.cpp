@@ -1,5 +1,6 @@
 #include "core/representation.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -80,10 +81,69 @@ std::span<const std::size_t> value_counts(Rep rep) {
   return three;
 }
 
+std::span<const std::size_t> value_counts(Rep rep, const Convention& conv) {
+  if (!conv.pose) return value_counts(rep);
+  static constexpr std::size_t six[] = {6};
+  static constexpr std::size_t seven[] = {7};
+  static constexpr std::size_t mat[] = {12, 16};
+  switch (rep) {
+    case Rep::quat:
+    case Rep::axis: return seven;
+    case Rep::mat: return mat;
+    case Rep::all: return value_counts(rep);
+    case Rep::euler:
+    case Rep::rotvec: break;
+  }
+  return six;
+}
+
+bool takes_count(Rep rep, std::size_t n, const Convention& conv) {
+  for (std::size_t c : value_counts(rep, conv)) {
+    if (c == n) return true;
+  }
+  return false;
+}
+
 std::size_t output_count(Rep rep, const Convention& conv) {
-  const std::span<const std::size_t> counts = value_counts(rep);
+  const std::span<const std::size_t> counts = value_counts(rep, conv);
   return conv.homogeneous ? counts.back() : counts.front();
 }
+
+namespace {
+
+// Where entry (row, col) of a pose's 4x4 H = [R t; 0 1] (for column vectors) is listed
+// among `count` values: all 16, or the 12 of [R|t] (for row vectors, its transpose 4x3).
+std::size_t pose_index(int row, int col, std::size_t count, const Convention& conv) {
+  if (count == 16) return matrix_index(row, col, 4, conv);
+  const bool by_columns = conv.column_major != conv.row_vectors;
+  return static_cast<std::size_t>(by_columns ? col * 3 + row : row * 4 + col);
+}
+
+// The name of entry (row, col) of H as listed: m<row><col> of the matrix written, which
+// for row vectors is the transpose.
+std::string pose_entry_name(int row, int col, const Convention& conv) {
+  std::string name = "m";
+  name.append(std::to_string((conv.row_vectors ? col : row) + 1))
+      .append(std::to_string((conv.row_vectors ? row : col) + 1));
+  return name;
+}
+
+std::vector<std::string> pose_field_names(Rep rep, const Convention& conv, std::size_t count) {
+  Convention rotation = conv;
+  rotation.pose = false;
+  if (rep != Rep::mat) {
+    std::vector<std::string> names = {"tx", "ty", "tz"};
+    for (std::string& n : field_names(rep, rotation, count - 3)) names.push_back(std::move(n));
+    return names;
+  }
+  std::vector<std::string> names(count);
+  for (int r = 0; r < (count == 16 ? 4 : 3); ++r) {
+    for (int c = 0; c < 4; ++c) names[pose_index(r, c, count, conv)] = pose_entry_name(r, c, conv);
+  }
+  return names;
+}
+
+}  // namespace
 
 Mat3 matrix_from_values(std::span<const double> v, const Convention& conv) {
   const int n = v.size() == 16 ? 4 : 3;
@@ -98,9 +158,11 @@ Mat3 matrix_from_values(std::span<const double> v, const Convention& conv) {
       // Precondition of a 4x4: a pure rotation, last row and column 0 0 0 1.
       const double expected = (r == 3 && c == 3) ? 1.0 : 0.0;
       if (std::abs(v[at] - expected) > kRoundingTolerance) {
+        const bool translation = c == 3 && r < 3;  // (r, c) of the matrix for column vectors
         throw InvalidValue("4x4 matrix is not a pure rotation: m" + std::to_string(r + 1) +
                                std::to_string(c + 1) + " is " + number_text(v[at]) +
-                               ", expected " + number_text(expected),
+                               ", expected " + number_text(expected) +
+                               (translation ? " (a translation: --pose reads rotations with translations)" : ""),
                            static_cast<int>(at));
       }
     }
@@ -116,6 +178,13 @@ bool takes_count(Rep rep, std::size_t n) {
 }
 
 std::string describe_values(Rep rep, const Convention& conv) {
+  if (conv.pose && rep != Rep::all) {
+    if (rep == Rep::mat) return conv.row_vectors ? "12 (4x3 [R; t]) or 16 pose matrix entries"
+                                                 : "12 (3x4 [R|t]) or 16 pose matrix entries";
+    Convention rotation = conv;
+    rotation.pose = false;
+    return "tx ty tz, then " + describe_values(rep, rotation);
+  }
   const char* unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
   switch (rep) {
     case Rep::euler:
@@ -131,6 +200,7 @@ std::string describe_values(Rep rep, const Convention& conv) {
 }
 
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count) {
+  if (conv.pose && rep != Rep::all) return pose_field_names(rep, conv, count);
   switch (rep) {
     case Rep::euler: {
       if (conv.rpy_names && !conv.order.proper()) {
@@ -177,6 +247,13 @@ std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_
 }
 
 std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& conv) {
+  if (conv.pose) {  // tx ty tz have none; the rotation's follow them
+    Convention rotation = conv;
+    rotation.pose = false;
+    std::vector<std::vector<std::string>> a = field_aliases(rep, rotation);
+    if (!a.empty()) a.insert(a.begin(), 3, {});
+    return a;
+  }
   switch (rep) {
     case Rep::quat: {
       std::vector<std::vector<std::string>> a;
@@ -296,6 +373,96 @@ void encode(Rep rep, const Quat& in_reference, const Convention& conv, std::vect
       in_frame.frame.reset();
       for (Rep part : kAllParts) encode(part, q, in_frame, out, notes);
       return;
+    }
+  }
+}
+
+namespace {
+
+// decode() of `values`, its errors' value indices moved by `index` (a value's place in
+// the record from its place in `values`).
+template <class Index>
+Quat decode_part(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes, Index index) {
+  try {
+    return decode(rep, values, conv, notes);
+  } catch (const InvalidValue& e) {
+    if (e.value_index() < 0) throw;
+    throw InvalidValue(e.what(), static_cast<int>(index(static_cast<std::size_t>(e.value_index()))));
+  }
+}
+
+}  // namespace
+
+Pose decode_pose(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+  if (!takes_count(rep, v.size(), conv)) {
+    throw InvalidValue("expected " + describe_values(rep, conv) + " for a pose, found " + std::to_string(v.size()));
+  }
+  for (std::size_t n = 0; n < v.size(); ++n) {
+    if (!std::isfinite(v[n])) throw InvalidValue("not a finite number: " + number_text(v[n]), static_cast<int>(n));
+  }
+  Convention rotation = conv;
+  rotation.pose = false;
+  Pose p;
+  if (rep != Rep::mat) {
+    p.t = Vec3(v[0], v[1], v[2]);
+    p.q = decode_part(rep, v.subspan(3), rotation, notes, [](std::size_t k) { return k + 3; });
+  } else {
+    const std::size_t count = v.size();
+    if (count == 16) {  // precondition: the last row of H is 0 0 0 1
+      for (int c = 0; c < 4; ++c) {
+        const std::size_t at = pose_index(3, c, count, conv);
+        const double expected = c == 3 ? 1.0 : 0.0;
+        if (std::abs(v[at] - expected) > kRoundingTolerance) {
+          throw InvalidValue(std::string("4x4 pose: the last ") + (conv.row_vectors ? "column" : "row") +
+                                 " must be 0 0 0 1, but " + pose_entry_name(3, c, conv) + " is " +
+                                 number_text(v[at]),
+                             static_cast<int>(at));
+        }
+      }
+    }
+    std::array<double, 9> r{};  // R row by row, for column vectors
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) r[static_cast<std::size_t>(i * 3 + j)] = v[pose_index(i, j, count, conv)];
+    }
+    // A uniform scale s keeps the columns orthogonal with length s: name it, as a
+    // rotation's check would only say "far from orthogonal".
+    const double s0 = std::hypot(r[0], r[3], r[6]), s1 = std::hypot(r[1], r[4], r[7]),
+                 s2 = std::hypot(r[2], r[5], r[8]);
+    const double smax = std::max({s0, s1, s2}), smin = std::min({s0, s1, s2});
+    if (smax - smin <= kOrthogonalityLimit * smax && std::abs(smax - 1) > kOrthogonalityLimit) {
+      throw InvalidValue("the 3x3 part of the pose has a uniform scale of " + number_text(smax) +
+                         ": a pose is a rotation and a translation (divide the scale out)");
+    }
+    rotation.row_vectors = rotation.column_major = rotation.homogeneous = false;
+    p.q = decode_part(Rep::mat, r, rotation, notes, [&](std::size_t k) {
+      return pose_index(static_cast<int>(k / 3), static_cast<int>(k % 3), count, conv);
+    });
+    p.t = Vec3(v[pose_index(0, 3, count, conv)], v[pose_index(1, 3, count, conv)], v[pose_index(2, 3, count, conv)]);
+  }
+  if (conv.frame) p.t = conv.frame->to_reference * p.t;
+  return p;
+}
+
+void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<double>& out, Notes& notes) {
+  Convention rotation = conv;
+  rotation.pose = false;
+  const Vec3 t = conv.frame ? glm::transpose(conv.frame->to_reference) * p.t : p.t;
+  if (rep != Rep::mat) {
+    out.insert(out.end(), {t.x, t.y, t.z});
+    encode(rep, p.q, rotation, out, notes);
+    return;
+  }
+  rotation.row_vectors = rotation.column_major = rotation.homogeneous = false;
+  std::vector<double> r;  // R row by row, for column vectors
+  r.reserve(9);
+  encode(Rep::mat, p.q, rotation, r, notes);
+  const std::size_t count = output_count(Rep::mat, conv);
+  const std::size_t base = out.size();
+  out.resize(base + count, 0.0);
+  for (int i = 0; i < (count == 16 ? 4 : 3); ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const double value = i == 3 ? (j == 3 ? 1.0 : 0.0) : j == 3 ? t[i] : r[static_cast<std::size_t>(i * 3 + j)];
+      out[base + pose_index(i, j, count, conv)] = value;
     }
   }
 }

@@ -12,6 +12,7 @@
 #include "core/constants.hpp"
 #include "core/euler.hpp"
 #include "core/frame.hpp"
+#include "core/pose.hpp"
 #include "core/types.hpp"
 
 namespace orient {
@@ -39,6 +40,7 @@ struct Convention {
   bool column_major = false;              // --column-major: entries listed column by column
   bool homogeneous = false;               // --4x4: write 16 entries (input accepts 9 or 16)
   bool canonical = false;                 // --canonical: write quaternions with w >= 0
+  bool pose = false;                      // --pose: each rotation with a translation (Pose)
   /// --frame: the coordinate frame the values are given in. decode() returns rotations in
   /// the reference frame and encode() takes them so, when a frame is set; none: no change.
   std::optional<Frame> frame;
@@ -60,6 +62,12 @@ std::span<const std::size_t> value_counts(Rep rep);
 
 /// Whether `rep` takes `n` values (one of value_counts(rep)).
 bool takes_count(Rep rep, std::size_t n);
+
+/// The value counts of `rep` under `conv`: value_counts(rep), or for a pose (conv.pose)
+/// tx ty tz then the rotation's values (6 or 7), or a matrix [R|t] of 12 (3x4: 4x3 for
+/// row vectors) or 16 values.
+std::span<const std::size_t> value_counts(Rep rep, const Convention& conv);
+bool takes_count(Rep rep, std::size_t n, const Convention& conv);
 
 /// The number of values encode() writes for `rep` (a matrix: 16 with --4x4).
 std::size_t output_count(Rep rep, const Convention& conv);
@@ -101,5 +109,17 @@ Quat decode(Rep rep, std::span<const double> values, const Convention& conv, Not
 /// Appends the values of unit quaternion q written as `rep` to `out`.
 void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out,
             Notes& notes);
+
+/// The pose of `values` (conv.pose counts): the translation first, then the rotation as
+/// decode() reads it; a matrix [R|t], 4x4 with last row 0 0 0 1 (last column for row
+/// vectors). Throws InvalidValue as decode() does, with the index in `values`, and for a
+/// 4x4 whose last row is not 0 0 0 1 or a 3x3 part with a scale (the scale named when it
+/// is uniform). The translation is copied, and with a frame only permuted and negated, so
+/// it comes out as the same doubles.
+Pose decode_pose(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes);
+
+/// Appends pose p written as `rep` under `conv` (12 or, with --4x4, 16 matrix values).
+void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<double>& out,
+                 Notes& notes);
 
 }  // namespace orient

@@ -1,0 +1,60 @@
+// inverse: the rotation undone, R^T (q*); for a --pose, T^-1 = (R^T, -R^T t).
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/pose.hpp"
+#include "core/quaternion.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct InverseOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  Rep to = Rep::quat;  // default: the --from
+};
+
+int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
+  if (conv.pose && o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
+  Mapping m;
+  m.accepts = [&](std::size_t n) { return takes_count(o.from, n, conv); };
+  m.expects = describe_values(o.from, conv);
+  m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+    if (conv.pose) {
+      encode_pose(o.to, inverse(decode_pose(o.from, in, conv, notes)), out_conv, out, notes);
+    } else {
+      encode(o.to, conjugate(decode(o.from, in, conv, notes)), out_conv, out, notes);
+    }
+  };
+  m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
+  if (o.to == Rep::all) m.positional = m.layouts.front();
+  return run_mapping(o.common, args, m);
+}
+
+}  // namespace
+
+void setup_inverse(CLI::App& app, int& status) {
+  auto opts = std::make_shared<InverseOptions>();
+  CLI::App* cmd = app.add_subcommand("inverse", "Invert rotations (R^T) or, with --pose, rigid motions");
+  cmd->allow_extras();
+  add_rep_option(*cmd, "--from", opts->from, "Representation read: euler quat mat axis rotvec (default quat)");
+  CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation written, or all (default: the --from)", true);
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: one rotation (or pose) as --from says. The inverse of a pose p' = R p + t is\n"
+      "p = R^T p' - R^T t.\n\nExample (KITTI's 3x4 [R|t]: 90 degrees about z, then 1 along x):\n"
+      "  $ orient inverse --from mat --pose 0 -1 0 1  1 0 0 0  0 0 1 0\n"
+      "  0 1 0 0 -1 0 0 1 0 0 1 0\n");
+  cmd->callback([cmd, opts, to, &status] {
+    if (to->count() == 0) opts->to = opts->from;
+    status = run_inverse(*opts, cmd->remaining());
+  });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,165 @@
+// Poses (--pose): a rotation with a translation, p' = R p + t. Expected values are
+// matrices multiplied by hand here, never the code under test.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "support/process.hpp"
+
+using orient::test::has;
+using orient::test::numbers;
+using orient::test::run_orient;
+using orient::test::words;
+
+namespace {
+
+void check_close(const std::vector<double>& got, const std::vector<double>& want, double tol = 1e-12) {
+  REQUIRE(got.size() == want.size());
+  for (std::size_t n = 0; n < got.size(); ++n) CHECK(std::abs(got[n] - want[n]) <= tol);
+}
+
+// Rz(90) with t = (1, 2, 3): H = [[0,-1,0,1],[1,0,0,2],[0,0,1,3],[0,0,0,1]].
+const std::string kRz90T123 = "1 2 3 0.7071067811865476 0 0 0.7071067811865476";
+
+}  // namespace
+
+TEST_CASE("poses: a KITTI line becomes a TUM line, the translation the same doubles") {
+  CHECK(run_orient(words("mat2quat --pose --scalar-last 1 0 0 1.5 0 1 0 -2.25 0 0 1 3e-7")).out ==
+        "1.5 -2.25 3e-07 0 0 0 1\n");
+  // Rz(90), t = (10.1, 20.2, 30.3): w = z = sqrt(1/2).
+  const auto got = numbers(run_orient(words("mat2quat --pose --scalar-last 0 -1 0 10.1 1 0 0 20.2 0 0 1 30.3")).out);
+  REQUIRE(got.size() == 7);
+  CHECK(got[0] == 10.1);
+  CHECK(got[1] == 20.2);
+  CHECK(got[2] == 30.3);
+  check_close({got[3], got[4], got[5], got[6]}, {0, 0, std::sqrt(0.5), std::sqrt(0.5)}, 1e-15);
+}
+
+TEST_CASE("poses: KITTI to TUM to KITTI, at 1e-12, for turns about every axis") {
+  std::string kitti;
+  std::vector<double> want;
+  for (int k = 0; k < 24; ++k) {
+    const double a = 0.37 * k - 4, c = std::cos(a), s = std::sin(a);
+    const double t[3] = {k * 1.25 - 7, 1e6 / (k + 1), -0.001 * k};
+    // Rx, Ry or Rz by a, written out: rows of [R|t].
+    double r[9];
+    if (k % 3 == 0) {
+      const double m[9] = {1, 0, 0, 0, c, -s, 0, s, c};
+      std::copy(m, m + 9, r);
+    } else if (k % 3 == 1) {
+      const double m[9] = {c, 0, s, 0, 1, 0, -s, 0, c};
+      std::copy(m, m + 9, r);
+    } else {
+      const double m[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+      std::copy(m, m + 9, r);
+    }
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 4; ++col) {
+        const double v = col == 3 ? t[row] : r[row * 3 + col];
+        want.push_back(v);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g ", v);
+        kitti += buf;
+      }
+    }
+    kitti.back() = '\n';
+  }
+  const auto tum = run_orient(words("mat2quat --pose --scalar-last --format text"), kitti);
+  REQUIRE(tum.status == 0);
+  const auto back = run_orient(words("quat2mat --pose --scalar-last --format text"), tum.out);
+  REQUIRE(back.status == 0);
+  const std::vector<double> got = numbers(back.out);
+  REQUIRE(got.size() == want.size());
+  for (std::size_t n = 0; n < got.size(); ++n) {
+    if (n % 4 == 3) {
+      CHECK(got[n] == want[n]);  // a translation no command changes: the same double
+    } else {
+      CHECK(std::abs(got[n] - want[n]) <= 1e-12);
+    }
+  }
+}
+
+TEST_CASE("poses: the translation moves with the matrix layout") {
+  CHECK(numbers(run_orient(words("quat2mat --pose " + kRz90T123)).out) ==
+        std::vector<double>{0, -1, 0, 1, 1, 0, 0, 2, 0, 0, 1, 3});
+  CHECK(numbers(run_orient(words("quat2mat --pose --4x4 " + kRz90T123)).out) ==
+        std::vector<double>{0, -1, 0, 1, 1, 0, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1});
+  // Column by column: the columns of [R|t], t last.
+  CHECK(numbers(run_orient(words("quat2mat --pose --column-major " + kRz90T123)).out) ==
+        std::vector<double>{0, 1, 0, -1, 0, 0, 0, 0, 1, 1, 2, 3});
+  // For row vectors the transpose, [R^T; t] (4x3), row by row; 4x4 with t in the last row.
+  CHECK(numbers(run_orient(words("quat2mat --pose --row-vectors " + kRz90T123)).out) ==
+        std::vector<double>{0, 1, 0, -1, 0, 0, 0, 0, 1, 1, 2, 3});
+  CHECK(numbers(run_orient(words("quat2mat --pose --row-vectors --4x4 " + kRz90T123)).out) ==
+        std::vector<double>{0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1});
+  // And read back in every layout.
+  for (const char* layout : {"", "--column-major", "--row-vectors", "--row-vectors --column-major", "--4x4"}) {
+    const std::string flags = std::string("--pose ") + layout + " ";
+    const auto m = run_orient(words("quat2mat " + flags + kRz90T123));
+    check_close(numbers(run_orient(words("mat2quat " + flags + m.out)).out),
+                {1, 2, 3, std::sqrt(0.5), 0, 0, std::sqrt(0.5)});
+  }
+}
+
+TEST_CASE("poses: field names") {
+  CHECK(run_orient(words("quat2mat --pose"), "tx,ty,tz,w,x,y,z\n1,2,3,1,0,0,0\n").out ==
+        "m11,m12,m13,m14,m21,m22,m23,m24,m31,m32,m33,m34\n1,0,0,1,0,1,0,2,0,0,1,3\n");
+  CHECK(run_orient(words("quat2mat --pose --row-vectors"), "tx,ty,tz,w,x,y,z\n1,2,3,1,0,0,0\n").out ==
+        "m11,m12,m13,m21,m22,m23,m31,m32,m33,m41,m42,m43\n1,0,0,0,1,0,0,0,1,1,2,3\n");
+  // TUM's names: tx ty tz qx qy qz qw.
+  CHECK(run_orient(words("quat2euler --pose --scalar-last"), "tx,ty,tz,qx,qy,qz,qw\n1,2,3,0,0,0,1\n").out ==
+        "tx,ty,tz,alpha,beta,gamma\n1,2,3,0,0,0\n");
+  CHECK(run_orient(words("quat2axis --pose --output-format jsonl 1 2 3 1 0 0 0")).out == "[1,2,3,1,0,0,0]\n");
+}
+
+TEST_CASE("poses: compose, inverse and rotate, multiplied out by hand") {
+  // T1 = (Rz90, (1,0,0)), T2 = (I, (1,0,0)): T1 T2 = (Rz90, Rz90 (1,0,0) + (1,0,0)) = (Rz90, (1,1,0)).
+  check_close(numbers(run_orient(words("compose --pose 1 0 0 0.7071067811865476 0 0 0.7071067811865476  1 0 0 1 0 0 0")).out),
+              {1, 1, 0, std::sqrt(0.5), 0, 0, std::sqrt(0.5)});
+  // T2 T1 = (Rz90, (1,0,0) + (1,0,0)) = (Rz90, (2,0,0)).
+  check_close(numbers(run_orient(words("compose --pose 1 0 0 1 0 0 0  1 0 0 0.7071067811865476 0 0 0.7071067811865476")).out),
+              {2, 0, 0, std::sqrt(0.5), 0, 0, std::sqrt(0.5)});
+  // (Rz90, (1,2,3))^-1 = (Rz(-90), -Rz(-90) (1,2,3)) = (Rz(-90), -(2,-1,3)) = (Rz(-90), (-2,1,-3)).
+  check_close(numbers(run_orient(words("inverse --pose " + kRz90T123)).out),
+              {-2, 1, -3, std::sqrt(0.5), 0, 0, -std::sqrt(0.5)});
+  check_close(numbers(run_orient(words("inverse --from mat --pose 0 -1 0 1  1 0 0 2  0 0 1 3")).out),
+              {0, 1, 0, -2, -1, 0, 0, 1, 0, 0, 1, -3}, 1e-15);
+  // Without --pose, the plain inverse.
+  check_close(numbers(run_orient(words("inverse 0.7071067811865476 0 0 0.7071067811865476")).out),
+              {std::sqrt(0.5), 0, 0, -std::sqrt(0.5)});
+  // p' = R p + t: Rz90 (1,0,0) + (1,2,3) = (1,3,3).
+  check_close(numbers(run_orient(words("rotate --pose " + kRz90T123 + "  1 0 0")).out), {1, 3, 3});
+}
+
+TEST_CASE("poses: inverse times pose is the identity; composition is associative") {
+  const std::string a = "0.3 -1.2 5 0.5 0.5 0.5 0.5", b = "-2 0.25 1 0.9 0.1 -0.3 0.2", c = "7 8 -9 0.1 0.2 0.3 0.9";
+  const auto inv = run_orient(words("inverse --pose " + a));
+  check_close(numbers(run_orient(words("compose --pose --canonical " + a + " " + inv.out)).out), {0, 0, 0, 1, 0, 0, 0});
+  const auto ab = run_orient(words("compose --pose " + a + " " + b));
+  const auto bc = run_orient(words("compose --pose " + b + " " + c));
+  check_close(numbers(run_orient(words("compose --pose --canonical " + ab.out + " " + c)).out),
+              numbers(run_orient(words("compose --pose --canonical " + a + " " + bc.out)).out));
+}
+
+TEST_CASE("poses: frames move the translation as a point") {
+  // Unity RUF to Blender RFU: (x, y, z) -> (x, z, y), exactly.
+  CHECK(run_orient(words("convert --from quat --to quat --pose --frame RUF --to-frame RFU 1.1 2.2 3.3 1 0 0 0")).out ==
+        "1.1 3.3 2.2 1 0 0 0\n");
+}
+
+TEST_CASE("poses: bad input is named") {
+  const auto scaled = run_orient(words("mat2quat --pose 2 0 0 0 0 2 0 0 0 0 2 0"));
+  CHECK(scaled.status == 3);
+  CHECK(has(scaled.err, "uniform scale of 2"));
+  const auto row = run_orient(words("mat2quat --pose 1 0 0 0 0 1 0 0 0 0 1 0 0 0.5 0 1"));
+  CHECK(row.status == 3);
+  CHECK(has(row.err, "value 14: 4x4 pose: the last row must be 0 0 0 1, but m42 is 0.5"));
+  const auto plain = run_orient(words("mat2quat 1 0 0 5 0 1 0 0 0 0 1 0 0 0 0 1"));
+  CHECK(plain.status == 3);
+  CHECK(has(plain.err, "m14 is 5, expected 0 (a translation: --pose reads"));
+  const auto count = run_orient(words("quat2mat --pose"), "1,0,0,0\n");
+  CHECK(count.status == 3);
+  CHECK(has(count.err, "stdin:1:1: expected tx ty tz, then 4 values (w x y z), found 4 values"));
+  CHECK(run_orient(words("interp --pose 0 0 0 1 0 0 0  1 1 1 1 0 0 0 --at 0.5")).status == 2);
+  CHECK(run_orient(words("convert --pose --to all 1 2 3 1 0 0 0")).status == 2);
+}
