@@ -1,6 +1,7 @@
 """SciPy's conventions (--preset scipy) against scipy.spatial.transform.Rotation itself, in
 all 24 sequences: scipy's sequence letters mean what orient's mean (lower case extrinsic,
-upper case intrinsic), as_quat is x y z w, as_matrix row by row for column vectors.
+upper case intrinsic), as_quat is x y z w, as_matrix row by row for column vectors;
+and --pose against RigidTransform (KITTI 3x4 to TUM lines and back).
     python scipy_presets.py ORIENT"""
 import os
 import random
@@ -46,5 +47,30 @@ for seq in SEQUENCES + [s.upper() for s in SEQUENCES]:
         if min(abs(theirs[1] - s) for s in singular) > 1e-3:
             check_angles(f"quat2euler {seq} {q} angles", e, list(theirs), 1e-12)
         check_rotation(f"mat2quat {seq} {q}", m, q, TOL)
+
+# Poses: orient's TUM lines from KITTI's 3x4 [R|t] (mat2quat --pose --scalar-last) are
+# the poses scipy's RigidTransform reads from the same 4x4 matrices.
+try:
+    from scipy.spatial.transform import RigidTransform
+except ImportError:  # scipy before 1.16
+    RigidTransform = None
+if RigidTransform is not None:
+    import numpy as np
+    quats = [[x, y, z, w] for w, x, y, z in quat_cases(rng)]
+    poses = []
+    for q in quats:
+        h = np.eye(4)
+        h[:3, :3] = Rotation.from_quat(q).as_matrix()
+        h[:3, 3] = [rng.uniform(-100, 100) for _ in range(3)]
+        poses.append(h)
+    tum = orient(ORIENT, ["mat2quat", "--pose", "--scalar-last"], [list(h[:3, :].ravel()) for h in poses])
+    for h, row in zip(poses, tum):
+        rt = RigidTransform.from_matrix(h)
+        check(f"mat2quat --pose {h.tolist()} translation", row[:3], list(rt.translation), 0)
+        check_rotation(f"mat2quat --pose {h.tolist()} rotation", row[3:], list(rt.rotation.as_quat()), TOL)
+    back = orient(ORIENT, ["quat2mat", "--pose", "--scalar-last", "--4x4"], tum)
+    for row, m in zip(tum, back):
+        want = RigidTransform.from_components(row[:3], Rotation.from_quat(row[3:])).as_matrix()
+        check(f"quat2mat --pose {row}", m, list(want.ravel()), TOL)
 
 done("scipy")
