@@ -48,9 +48,9 @@ void setup_inverse(CLI::App& app, int& status) {
   add_common_options(*cmd, opts->common);
   cmd->footer(
       "Values: one rotation (or pose) as --from says. The inverse of a pose p' = R p + t is\n"
-      "p = R^T p' - R^T t.\n\nExample (KITTI's 3x4 [R|t]: 90 degrees about z, then 1 along x):\n"
-      "  $ orient inverse --from mat --pose 0 -1 0 1  1 0 0 0  0 0 1 0\n"
-      "  0 1 0 0 -1 0 0 1 0 0 1 0\n");
+      "p = R^T p' - R^T t.\n\nExample (90 degrees about z, then t = (1, 2, 3)):\n"
+      "  $ orient inverse --pose 1 2 3 0.7071067811865476 0 0 0.7071067811865476\n"
+      "  -2 1 -3 0.7071067811865476 0 0 -0.7071067811865476\n");
   cmd->callback([cmd, opts, to, &status] {
     if (to->count() == 0) opts->to = opts->from;
     status = run_inverse(*opts, cmd->remaining());

@@ -20,7 +20,7 @@ namespace {
 
 const std::vector<std::string> kCommands = {"convert",   "euler2quat", "euler2mat", "quat2mat",
                                             "quat2euler", "mat2quat",  "mat2euler", "axis2quat",
-                                            "quat2axis", "compose",    "rotate",    "interp",    "check",     "identify"};
+                                            "quat2axis", "compose",    "inverse",   "rotate",    "interp",    "check",     "identify"};
 
 // 90 degrees about z in every representation, derived by hand (default conventions).
 const std::map<std::string, std::vector<double>> kRz90 = {
