@@ -10,6 +10,7 @@
 #include "cli/errors.hpp"
 #include "core/diagnose.hpp"
 #include "core/errors.hpp"
+#include "core/pose.hpp"
 #include "io/number.hpp"
 #include "io/fields.hpp"
 #include "io/text.hpp"
@@ -23,6 +24,7 @@ struct CheckOptions {
   Rep from = Rep::quat;
   Rep given = Rep::quat;  // default: the --from
   double tolerance = -1;  // degrees; < 0: the command's default
+  double distance_tolerance = kCheckToleranceDistance;  // --pose: of the translations
 };
 
 std::string fixed(double v, int digits) {
@@ -32,9 +34,9 @@ std::string fixed(double v, int digits) {
 }
 
 // Where the first rotation's values end in n values holding two rotations.
-std::size_t split_point(Rep a, Rep b, std::size_t n) {
-  for (std::size_t c : value_counts(a)) {
-    if (c < n && takes_count(b, n - c)) return c;
+std::size_t split_point(Rep a, Rep b, std::size_t n, const Convention& conv) {
+  for (std::size_t c : value_counts(a, conv)) {
+    if (c < n && takes_count(b, n - c, conv)) return c;
   }
   return 0;
 }
@@ -45,7 +47,7 @@ struct Args {
   int decimals[2] = {0, 0};
 };
 
-Args parse_args(const std::vector<std::string>& args, Rep a, Rep b) {
+Args parse_args(const std::vector<std::string>& args, Rep a, Rep b, const Convention& conv) {
   Args out;
   std::size_t value_number = 0;
   std::vector<int> decimals;
@@ -69,10 +71,12 @@ Args parse_args(const std::vector<std::string>& args, Rep a, Rep b) {
     }
   }
   const std::size_t n = out.rec.values.size();
-  const std::size_t split = split_point(a, b, n);
+  const std::size_t split = split_point(a, b, n, conv);
   if (split == 0) {
-    throw UsageError("expected " + describe_values(a, Convention{}) + " then " +
-                     describe_values(b, Convention{}) + ", found " + std::to_string(n) + " values");
+    Convention shown;  // the default conventions, with --pose if given
+    shown.pose = conv.pose;
+    throw UsageError("expected " + describe_values(a, shown) + " then " +
+                     describe_values(b, shown) + ", found " + std::to_string(n) + " values");
   }
   for (std::size_t k = 0; k < decimals.size(); ++k) {
     int& side = out.decimals[k < split ? 0 : 1];
@@ -81,10 +85,10 @@ Args parse_args(const std::vector<std::string>& args, Rep a, Rep b) {
   return out;
 }
 
-Quat decode_or_throw(Rep rep, std::span<const double> v, const Convention& conv, std::size_t offset) {
+Pose decode_or_throw(Rep rep, std::span<const double> v, const Convention& conv, std::size_t offset) {
   Notes notes;
   try {
-    return decode(rep, v, conv, notes);
+    return conv.pose ? decode_pose(rep, v, conv, notes) : Pose{decode(rep, v, conv, notes)};
   } catch (const InvalidValue& e) {
     throw io::InputError({"command line", 0, offset + static_cast<std::size_t>(std::max(0, e.value_index())) + 1},
                          e.what());
@@ -97,6 +101,7 @@ struct Verdict {
   bool same;
   std::string mistake;  // empty when none explains it
   double mistake_degrees = 0;
+  double distance = 0;  // --pose: between the translations
 };
 
 // The mistake may be in reading the answer's numbers, or the question's: both are tried.
@@ -127,25 +132,57 @@ Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
   return v;
 }
 
+// Poses: the rotations judged as rotations, and the translations by their distance. An
+// answer that is the whole inverse pose (world-to-camera for camera-to-world) says so.
+Verdict judge_pose(Rep expected_rep, std::span<const double> expected, Rep given_rep,
+                   std::span<const double> given, const Convention& conv, double tolerance,
+                   double distance_tolerance) {
+  Convention rotation = conv;
+  rotation.pose = false;
+  Verdict v = judge(expected_rep, pose_rotation_values(expected_rep, expected, conv), given_rep,
+                    pose_rotation_values(given_rep, given, conv), rotation, tolerance);
+  Notes notes;
+  const Pose e = decode_pose(expected_rep, expected, conv, notes), g = decode_pose(given_rep, given, conv, notes);
+  v.distance = length(e.t - g.t);
+  v.same = v.same && v.distance <= distance_tolerance;
+  if (v.same) return v;
+  const Pose inv = inverse(g);
+  const double d = degrees_apart(e.q, inv.q), dist = length(e.t - inv.t);
+  if (d <= tolerance && dist <= distance_tolerance && v.distance > distance_tolerance) {
+    v.mistake = "the inverse pose, (R^T, -R^T t): world-to-camera for camera-to-world, or back";
+    v.mistake_degrees = d;
+  }
+  return v;
+}
+
 int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
-  refuse_pose(o.common, "check");
   const Convention conv = o.common.convention();
   const double tol = o.tolerance >= 0 ? o.tolerance : kCheckToleranceDegrees;
+  const double dtol = o.distance_tolerance;
+  if (dtol < 0) throw UsageError("--distance-tolerance " + fixed(dtol, 6) + ": must be 0 or more");
+  auto verdict_of = [&](std::span<const double> expected, std::span<const double> given) {
+    return conv.pose ? judge_pose(o.from, expected, o.given, given, conv, tol, dtol)
+                     : judge(o.from, expected, o.given, given, conv, tol);
+  };
   if (!args.empty()) {
-    const Args a = parse_args(args, o.from, o.given);
+    const Args a = parse_args(args, o.from, o.given, conv);
     const std::span<const double> v = a.rec.values;
-    const std::size_t split = split_point(o.from, o.given, v.size());
+    const std::size_t split = split_point(o.from, o.given, v.size(), conv);
     decode_or_throw(o.from, v.first(split), conv, 0);  // values that are no rotation
     decode_or_throw(o.given, v.subspan(split), conv, split);
-    const Verdict verdict = judge(o.from, v.first(split), o.given, v.subspan(split), conv, tol);
+    const Verdict verdict = verdict_of(v.first(split), v.subspan(split));
+    const std::string what = conv.pose ? "pose" : "rotation";
+    const std::string apart = conv.pose ? fixed(verdict.degrees, 4) + " degrees and " + fixed(verdict.distance, 4) +
+                                              " apart (tolerances " + fixed(tol, 4) + " degrees, " + fixed(dtol, 4) + ")\n"
+                                        : fixed(verdict.degrees, 4) + " degrees apart (tolerance " + fixed(tol, 4) + ")\n";
     std::string out;
     if (verdict.same) {
-      out = "same rotation: " + fixed(verdict.degrees, 4) + " degrees apart (tolerance " +
-            fixed(tol, 4) + ")\n";
+      out = "same " + what + ": " + apart;
     } else {
-      out = "different rotations: " + fixed(verdict.degrees, 4) + " degrees apart (tolerance " +
-            fixed(tol, 4) + ")\n";
-      if (!verdict.mistake.empty()) {
+      out = "different " + what + "s: " + apart;
+      if (conv.pose && verdict.mistake.empty() && verdict.degrees <= tol) {
+        out += "the rotations agree; the translations differ\n";
+      } else if (!verdict.mistake.empty()) {
         out += "likely mistake: " + verdict.mistake + " (read so, " +
                fixed(verdict.mistake_degrees, 4) + " degrees apart)\n";
       } else {
@@ -166,23 +203,35 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
   // A stream: each record holds the expected rotation, then the given one.
   bool all_same = true;
   Flow flow;
-  flow.accepts = [&](std::size_t n, bool) { return split_point(o.from, o.given, n) != 0; };
+  flow.accepts = [&](std::size_t n, bool) { return split_point(o.from, o.given, n, conv) != 0; };
   flow.expects = describe_values(o.from, conv) + " then " + describe_values(o.given, conv);
   io::Record result;
   std::vector<double> values;
   flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
     const std::span<const double> v = in.values;
-    const std::size_t split = split_point(o.from, o.given, v.size());
-    decode(o.from, v.first(split), conv, notes);
+    const std::size_t split = split_point(o.from, o.given, v.size(), conv);
+    if (conv.pose) {
+      decode_pose(o.from, v.first(split), conv, notes);
+    } else {
+      decode(o.from, v.first(split), conv, notes);
+    }
     try {
       Notes given_notes;
-      decode(o.given, v.subspan(split), conv, given_notes);
+      if (conv.pose) {
+        decode_pose(o.given, v.subspan(split), conv, given_notes);
+      } else {
+        decode(o.given, v.subspan(split), conv, given_notes);
+      }
     } catch (const InvalidValue& e) {
       throw InvalidValue(e.what(), static_cast<int>(split) + std::max(0, e.value_index()));
     }
-    const Verdict verdict = judge(o.from, v.first(split), o.given, v.subspan(split), conv, tol);
+    const Verdict verdict = verdict_of(v.first(split), v.subspan(split));
     all_same = all_same && verdict.same;
-    values = {verdict.degrees, verdict.same ? 1.0 : 0.0};
+    if (conv.pose) {
+      values = {verdict.degrees, verdict.distance, verdict.same ? 1.0 : 0.0};
+    } else {
+      values = {verdict.degrees, verdict.same ? 1.0 : 0.0};
+    }
     result = in;
     if (in.layout != nullptr) {
       std::string text;
@@ -192,12 +241,13 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
     out.emit(result, values);
   };
   // Named records: expected_w ... then given_w ...; the result is degrees, same, mistake.
-  for (std::size_t ce : value_counts(o.from)) {
-    for (std::size_t cg : value_counts(o.given)) {
+  for (std::size_t ce : value_counts(o.from, conv)) {
+    for (std::size_t cg : value_counts(o.given, conv)) {
       io::Layout l;
       for (const std::string& f : field_names(o.from, conv, ce)) l.in.push_back("expected_" + f);
       for (const std::string& f : field_names(o.given, conv, cg)) l.in.push_back("given_" + f);
-      l.out = {"degrees", "same"};
+      l.out = conv.pose ? std::vector<std::string>{"degrees", "distance", "same"}
+                        : std::vector<std::string>{"degrees", "same"};
       flow.layouts.push_back(std::move(l));
     }
   }
@@ -208,10 +258,10 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
 int run_identify(const CheckOptions& o, const std::vector<std::string>& args) {
   refuse_pose(o.common, "identify");
   if (args.empty()) throw UsageError("identify takes the input's values, then the answer's");
-  const Args a = parse_args(args, o.from, o.given);
-  const std::span<const double> v = a.rec.values;
-  const std::size_t split = split_point(o.from, o.given, v.size());
   const Convention plain;
+  const Args a = parse_args(args, o.from, o.given, plain);
+  const std::span<const double> v = a.rec.values;
+  const std::size_t split = split_point(o.from, o.given, v.size(), plain);
   const double rounding = rounding_degrees(o.from, a.decimals[0], plain) +
                           rounding_degrees(o.given, a.decimals[1], plain);
   const double tol = o.tolerance >= 0 ? o.tolerance : std::max(kCheckToleranceDegrees, rounding);
@@ -254,6 +304,8 @@ void setup_check(CLI::App& app, int& status) {
       "check", "Is an answer the expected rotation? If not, which convention mix-up explains it");
   cmd->allow_extras();
   CLI::Option* given = add_given(*cmd, *opts);
+  cmd->add_option("--distance-tolerance", opts->distance_tolerance,
+                  "With --pose: how far apart two translations may be (default 0.002: 3 decimals)");
   add_common_options(*cmd, opts->common);
   cmd->footer(
       "Values: the expected rotation (as --from), then the answer (as --given). Status 0 when\n"

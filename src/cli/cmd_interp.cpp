@@ -14,6 +14,7 @@
 #include "cli/errors.hpp"
 #include "core/errors.hpp"
 #include "core/interpolate.hpp"
+#include "core/pose.hpp"
 #include "core/quaternion.hpp"
 #include "io/number.hpp"
 
@@ -39,6 +40,7 @@ struct Key {
   Quat given;    // as decoded, for output at the keyframe itself
   Quat aligned;  // sign chosen for the shorter arc from the previous keyframe
   Vec3 angles;   // Euler angles (radians, --order), for --method euler
+  Vec3 pos;      // --pose: the translation (reference frame); else 0
 };
 
 std::string num(double v) {
@@ -72,14 +74,15 @@ class Interpolator {
   Interpolator(const InterpOptions& o, const Convention& conv, const Convention& to, Times times)
       : o_(o), conv_(conv), to_(to), times_(std::move(times)) {}
 
-  void add(double t, const Quat& q, const Vec3* given_angles, const io::Record& shape,
+  void add(double t, const Pose& p, const Vec3* given_angles, const io::Record& shape,
            Sink& out) {
+    const Quat& q = p.q;
     if (!std::isfinite(t)) throw InvalidValue("not a finite time: " + num(t), 0);
     if (!window_.empty() && !(t > window_.back().t)) {
       throw InvalidValue("times must strictly increase: " + num(t) + " after " +
                          num(window_.back().t), 0);
     }
-    Key k{t, q, q, given_angles != nullptr ? *given_angles : quat_to_euler(conv_.order, q).angles};
+    Key k{t, q, q, given_angles != nullptr ? *given_angles : quat_to_euler(conv_.order, q).angles, p.t};
     if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
     if (window_.empty()) {
       times_.start(t);
@@ -120,13 +123,13 @@ class Interpolator {
     if (o_.steps > 0) {
       for (int m = 0; m < o_.steps; ++m) {
         if (m == 0) {
-          write(a.t, a.given, out);
+          write(a.t, a.given, a.pos, out);
         } else {
           const double t = a.t + (b.t - a.t) * m / o_.steps;
-          write(t, at(a, b, sa, sb, t), out, lerped(a, b, t));
+          write(t, at(a, b, sa, sb, t), position(i, t), out, lerped(a, b, t));
         }
       }
-      if (last) write(b.t, b.given, out);
+      if (last) write(b.t, b.given, b.pos, out);
       return;
     }
     // A --dt that lands within rounding of the last keyframe samples it exactly.
@@ -142,11 +145,11 @@ class Interpolator {
       if (last && t > b.t && t <= b.t + slack) t = b.t;
       times_.pop();
       if (t == a.t) {
-        write(t, a.given, out);
+        write(t, a.given, a.pos, out);
       } else if (t == b.t) {
-        write(t, b.given, out);
+        write(t, b.given, b.pos, out);
       } else {
-        write(t, at(a, b, sa, sb, t), out, lerped(a, b, t));
+        write(t, at(a, b, sa, sb, t), position(i, t), out, lerped(a, b, t));
       }
     }
   }
@@ -162,14 +165,14 @@ class Interpolator {
   void single(Sink& out) {
     const Key& k = window_.front();
     if (o_.steps > 0) {
-      write(k.t, k.given, out);
+      write(k.t, k.given, k.pos, out);
       return;
     }
     while (!times_.empty()) {
       const double t = times_.peek();
       if (t != k.t && !o_.extrapolate) outside(t);
       times_.pop();
-      write(t, k.given, out);
+      write(t, k.given, k.pos, out);
       if (o_.dt != 0) return;
     }
   }
@@ -186,24 +189,48 @@ class Interpolator {
     return a.aligned;
   }
 
+  // The translation at time t in the segment from window_[i] to window_[i + 1]: linear,
+  // or for squad a cubic Hermite whose tangent at each keyframe is the slope of the
+  // parabola through it and its neighbours (uneven spacing allowed), shared by the two
+  // segments that meet there: C1 through the keyframes. At an end, the chord's slope.
+  Vec3 position(std::size_t i, double t) const {
+    const Key& a = window_[i];
+    const Key& b = window_[i + 1];
+    const double h = b.t - a.t, u = (t - a.t) / h;
+    if (o_.method != Method::squad) return a.pos + u * (b.pos - a.pos);
+    const Vec3 chord = (b.pos - a.pos) / h;
+    auto slope = [](const Key& p, const Key& k, const Key& n) {
+      const double h0 = k.t - p.t, h1 = n.t - k.t;
+      return ((k.pos - p.pos) / h0 * h1 + (n.pos - k.pos) / h1 * h0) / (h0 + h1);
+    };
+    const Vec3 ma = i > 0 ? slope(window_[i - 1], a, b) : chord;
+    const Vec3 mb = i + 2 < window_.size() ? slope(a, b, window_[i + 2]) : chord;
+    const double u2 = u * u, u3 = u2 * u;
+    return (2 * u3 - 3 * u2 + 1) * a.pos + (u3 - 2 * u2 + u) * h * ma + (-2 * u3 + 3 * u2) * b.pos +
+           (u3 - u2) * h * mb;
+  }
+
   [[noreturn]] void outside(double t) const {
     throw InvalidValue("time " + num(t) + " is outside the keyframes, " + num(first_t_) +
                        " to " + num(window_.back().t) + " (--extrapolate continues the curve)");
   }
 
-  void write(double t, const Quat& q, Sink& out, std::optional<Vec3> angles = std::nullopt) {
+  void write(double t, const Quat& q, const Vec3& pos, Sink& out, std::optional<Vec3> angles = std::nullopt) {
     values_.clear();
     values_.push_back(t);
-    if (angles && to_.order == conv_.order) {  // the interpolated angles themselves
+    Notes notes;
+    if (to_.pose) {
+      encode_pose(o_.to, Pose{q, pos}, to_, values_, notes);
+    } else {
+      encode(o_.to, q, to_, values_, notes);
+    }
+    if (angles && to_.order == conv_.order) {  // the interpolated angles themselves, last
       const double k = to_.unit == AngleUnit::degrees ? 180 / kPi : 1;
-      values_.resize(4);
+      const std::size_t base = values_.size() - 3;
       for (std::size_t n = 0; n < 3; ++n) {
         const std::size_t at = to_.xyz_angles ? static_cast<std::size_t>(to_.order.axes[n]) : n;
-        values_[1 + at] = (*angles)[static_cast<glm::length_t>(n)] * k;
+        values_[base + at] = (*angles)[static_cast<glm::length_t>(n)] * k;
       }
-    } else {
-      Notes notes;
-      encode(o_.to, q, to_, values_, notes);
     }
     sample_.layout = layout_;
     out.emit(sample_, values_);
@@ -222,13 +249,13 @@ class Interpolator {
 };
 
 int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
-  refuse_pose(o.common, "interp");
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
   const int sampling = (o.at.empty() ? 0 : 1) + (o.dt != 0 ? 1 : 0) + (o.steps != 0 ? 1 : 0);
   if (sampling != 1) throw UsageError("give one of --at, --dt and --steps");
   if (o.dt < 0) throw UsageError("--dt " + num(o.dt) + ": must be positive");
   if (o.steps < 0) throw UsageError("--steps " + std::to_string(o.steps) + ": must be positive");
+  if (conv.pose && o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
   std::vector<double> at = o.at.empty() ? std::vector<double>{} : parse_values("--at", o.at);
   for (double t : at) {
     if (!std::isfinite(t)) throw UsageError("--at: not a finite time: " + num(t));
@@ -237,22 +264,23 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
 
   Flow flow;
   flow.accepts = [&](std::size_t n, bool command_line) {
-    return command_line ? n % 2 == 0 && takes_count(o.from, n / 2)
-                        : n >= 1 && takes_count(o.from, n - 1);
+    return command_line ? n % 2 == 0 && takes_count(o.from, n / 2, conv)
+                        : n >= 1 && takes_count(o.from, n - 1, conv);
   };
   flow.expects = "a time and " + describe_values(o.from, conv) +
                  " per keyframe (on the command line: two rotations)";
   auto decode_at = [&](std::span<const double> v, std::size_t offset, Notes& notes, Vec3& angles) {
     try {
-      const Quat q = decode(o.from, v, conv, notes);
+      const Pose p = conv.pose ? decode_pose(o.from, v, conv, notes) : Pose{decode(o.from, v, conv, notes)};
       if (o.from == Rep::euler) {
         const double k = conv.unit == AngleUnit::degrees ? kPi / 180 : 1;
+        const std::size_t first = conv.pose ? 3 : 0;  // after tx ty tz
         for (std::size_t n = 0; n < 3; ++n) {  // in sequence order, however listed
           const std::size_t from = conv.xyz_angles ? static_cast<std::size_t>(conv.order.axes[n]) : n;
-          angles[static_cast<glm::length_t>(n)] = v[from] * k;
+          angles[static_cast<glm::length_t>(n)] = v[first + from] * k;
         }
       }
-      return q;
+      return p;
     } catch (const InvalidValue& e) {
       throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(offset)
                                                        : static_cast<int>(offset) + e.value_index());
@@ -264,21 +292,21 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     const Vec3* given = o.from == Rep::euler ? &angles : nullptr;
     if (in.line == 0) {  // A B on the command line: keyframes at 0 and 1
       const std::size_t n = v.size() / 2;
-      const Quat a = decode_at(v.first(n), 0, notes, angles);
+      const Pose a = decode_at(v.first(n), 0, notes, angles);
       interp.add(0, a, given, in, out);
-      const Quat b = decode_at(v.subspan(n), n, notes, angles);
+      const Pose b = decode_at(v.subspan(n), n, notes, angles);
       interp.add(1, b, given, in, out);
       return;
     }
-    const Quat q = decode_at(v.subspan(1), 1, notes, angles);
-    interp.add(v[0], q, given, in, out);
+    const Pose p = decode_at(v.subspan(1), 1, notes, angles);
+    interp.add(v[0], p, given, in, out);
   };
   flow.end = [&](Sink& out) { interp.finish(out); };
 
   // Named records: a time field "t" or "time" (kept by name), then the rotation's fields.
   const std::size_t out_count = output_count(o.to, out_conv);
   for (const char* time : {"t", "time"}) {
-    for (std::size_t count : value_counts(o.from)) {
+    for (std::size_t count : value_counts(o.from, conv)) {
       io::Layout l;
       l.in = {time};
       l.out = {time};

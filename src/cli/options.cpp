@@ -111,7 +111,7 @@ Convention CommonOptions::output_convention() const {
 
 void refuse_pose(const CommonOptions& opts, const char* command) {
   if (opts.pose) {
-    throw UsageError(std::string(command) + " does not take --pose yet: convert, inverse, compose and rotate do");
+    throw UsageError(std::string(command) + " does not take --pose yet: convert, inverse, compose, rotate, interp and check do");
   }
 }
 

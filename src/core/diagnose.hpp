@@ -15,6 +15,11 @@ namespace orient {
 /// 0.06, Euler angles in radians 0.09, in degrees 0.002).
 inline constexpr double kCheckToleranceDegrees = 0.15;
 
+/// The default translation tolerance of `check --pose`, in the translation's units: both
+/// translations rounded to 3 decimals are at most sqrt(3) * 0.0005 = 0.00087 off each,
+/// 0.0017 apart.
+inline constexpr double kCheckToleranceDistance = 0.002;
+
 /// One way of reading the given numbers: the mistake that reads them so (empty for the
 /// numbers as given), and the rotation they then are.
 struct Reading {

@@ -443,6 +443,15 @@ Pose decode_pose(Rep rep, std::span<const double> v, const Convention& conv, Not
   return p;
 }
 
+std::vector<double> pose_rotation_values(Rep rep, std::span<const double> v, const Convention& conv) {
+  if (rep != Rep::mat) return {v.begin() + 3, v.end()};
+  std::vector<double> r(9);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[matrix_index(i, j, 3, conv)] = v[pose_index(i, j, v.size(), conv)];
+  }
+  return r;
+}
+
 void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<double>& out, Notes& notes) {
   Convention rotation = conv;
   rotation.pose = false;

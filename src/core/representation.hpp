@@ -118,6 +118,11 @@ void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>&
 /// it comes out as the same doubles.
 Pose decode_pose(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes);
 
+/// The rotation's values of a pose's `values` (conv.pose counts), as `rep` lists a
+/// rotation alone under `conv`: after tx ty tz, or a matrix's 3x3 part as 9 values in the
+/// same layout. For what reads rotations' values (check's readings of mistakes).
+std::vector<double> pose_rotation_values(Rep rep, std::span<const double> values, const Convention& conv);
+
 /// Appends pose p written as `rep` under `conv` (12 or, with --4x4, 16 matrix values).
 void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<double>& out,
                  Notes& notes);

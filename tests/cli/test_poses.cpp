@@ -20,6 +20,7 @@ void check_close(const std::vector<double>& got, const std::vector<double>& want
 
 // Rz(90) with t = (1, 2, 3): H = [[0,-1,0,1],[1,0,0,2],[0,0,1,3],[0,0,0,1]].
 const std::string kRz90T123 = "1 2 3 0.7071067811865476 0 0 0.7071067811865476";
+constexpr double kPiOver16 = 0.19634954084936207;  // 11.25 degrees
 
 }  // namespace
 
@@ -160,6 +161,55 @@ TEST_CASE("poses: bad input is named") {
   const auto count = run_orient(words("quat2mat --pose"), "1,0,0,0\n");
   CHECK(count.status == 3);
   CHECK(has(count.err, "stdin:1:1: expected tx ty tz, then 4 values (w x y z), found 4 values"));
-  CHECK(run_orient(words("interp --pose 0 0 0 1 0 0 0  1 1 1 1 0 0 0 --at 0.5")).status == 2);
   CHECK(run_orient(words("convert --pose --to all 1 2 3 1 0 0 0")).status == 2);
+}
+
+TEST_CASE("poses: interp moves the translation with the rotation") {
+  // Linear for slerp: a quarter of the way from (0,0,0) to (2,4,6); the rotation a quarter
+  // of the way from the identity to Rz(90) is Rz(22.5): (cos 11.25, 0, 0, sin 11.25).
+  const auto q = numbers(run_orient(words("interp --pose 0 0 0 1 0 0 0  2 4 6 0.7071067811865476 0 0 0.7071067811865476 --at 0.25")).out);
+  check_close(q, {0.25, 0.5, 1, 1.5, std::cos(kPiOver16), 0, 0, std::sin(kPiOver16)}, 1e-15);
+  // At the keyframes, the translations given, as the same doubles.
+  CHECK(run_orient(words("interp --pose --at 0,1 0.1 0.2 0.3 1 0 0 0  2.5 4.5 6.5 1 0 0 0")).out ==
+        "0 0.1 0.2 0.3 1 0 0 0\n1 2.5 4.5 6.5 1 0 0 0\n");
+}
+
+TEST_CASE("poses: interp squad's translation is a C1 cubic that keeps a parabola") {
+  // Keyframes on p(t) = (t^2, 2t, 0) at uneven times 0, 1, 3, 4. Each interior tangent is
+  // the slope of the parabola through a keyframe and its neighbours, exact for p, so the
+  // interior segment 1..3 is p itself: p(2) = (4, 4, 0), p(2.5) = (6.25, 5, 0).
+  const std::string keys = "0,0,0,0,1,0,0,0\n1,1,2,0,1,0,0,0\n3,9,6,0,1,0,0,0\n4,16,8,0,1,0,0,0\n";
+  const auto r = run_orient(words("interp --pose --method squad --format csv --at 1,2,2.5,3"), keys);
+  REQUIRE(r.status == 0);
+  check_close(numbers(r.out), {1, 1, 2, 0, 1, 0, 0, 0, 2, 4, 4, 0, 1, 0, 0, 0, 2.5, 6.25, 5, 0, 1, 0, 0, 0,
+                               3, 9, 6, 0, 1, 0, 0, 0});
+  // C1 at the keyframe t = 3, between two segments that are not both the parabola: the
+  // slopes just before and just after agree (one-sided differences over 1e-6).
+  const auto near = numbers(run_orient(words("interp --pose --method squad --format csv --at 2.999999,3,3.000001"), keys).out);
+  REQUIRE(near.size() == 24);
+  const double left = (near[9] - near[1]) / 1e-6, right = (near[17] - near[9]) / 1e-6;
+  CHECK(std::abs(left - 6) < 1e-4);  // p'(3) = 6
+  CHECK(std::abs(right - 6) < 1e-4);
+}
+
+TEST_CASE("poses: check compares rotations in degrees and translations by distance") {
+  // (1.0004, 2, 3) is 0.0004 from (1, 2, 3): within the default 0.002.
+  const auto near = run_orient(words("check --pose 1 2 3 1 0 0 0  1.0004 2 3 1 0 0 0"));
+  CHECK(near.status == 0);
+  CHECK(near.out == "same pose: 0.0000 degrees and 0.0004 apart (tolerances 0.1500 degrees, 0.0020)\n");
+  const auto far = run_orient(words("check --pose 1 2 3 1 0 0 0  1.1 2 3 1 0 0 0"));
+  CHECK(far.status == 1);
+  CHECK(has(far.out, "the rotations agree; the translations differ"));
+  CHECK(run_orient(words("check --pose --distance-tolerance 0.2 1 2 3 1 0 0 0  1.1 2 3 1 0 0 0")).status == 0);
+  // (Rz90, (1,2,3))^-1 = (Rz(-90), (-2,1,-3)), worked out in "compose, inverse and rotate".
+  const auto inv = run_orient(words("check --pose " + kRz90T123 + "  -2 1 -3 0.7071067811865476 0 0 -0.7071067811865476"));
+  CHECK(inv.status == 1);
+  CHECK(has(inv.out, "likely mistake: the inverse pose, (R^T, -R^T t)"));
+  // A KITTI line against its TUM-order answer, rounded to 4 decimals.
+  CHECK(run_orient(words("check --pose --from mat --given quat --scalar-last 0 -1 0 1 1 0 0 2 0 0 1 3  1 2 3 0 0 0.7071 0.7071")).status == 0);
+  // In a stream: degrees, distance, same.
+  const auto stream = run_orient(words("check --pose --format csv"), "1,2,3,1,0,0,0,1,2,3.5,1,0,0,0\n");
+  CHECK(stream.status == 1);
+  CHECK(stream.out == "0,0.5,0\n");
+  CHECK(run_orient(words("identify --pose 1 2 3 1 0 0 0  1 2 3 1 0 0 0")).status == 2);
 }
