@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs the tools whose conventions orient's presets encode, for the oracle tests only:
-# Blender as a Python module (bpy, about 400 MB) and SciPy into a virtual environment,
-# three.js with npm, all under build/oracles/ (never system-wide; orient never needs them).
+# Installs the tools orient's presets and poses are checked against, for the oracle tests
+# only: Blender as a Python module (bpy, about 400 MB) and SciPy into a virtual
+# environment, evo into another, three.js with npm, all under build/oracles/ (never
+# system-wide; orient never needs them).
 #   bash scripts/oracles.sh        then   ctest --preset release -L oracle
 # The versions are pinned so that a run can be repeated; bpy 5.0 needs Python 3.11.
 set -euo pipefail
@@ -14,8 +15,14 @@ if [[ ! -x $dir/venv/bin/python ]]; then
 fi
 "$dir/venv/bin/pip" install --quiet --disable-pip-version-check bpy==5.0.1 scipy==1.17.1
 
+# evo (the trajectory tool) wants numpy 2, which bpy 5.0 does not take: a venv of its own.
+if [[ ! -x $dir/evo/bin/python ]]; then
+  python3 -m venv "$dir/evo"
+fi
+"$dir/evo/bin/pip" install --quiet --disable-pip-version-check evo==1.38.1
+
 mkdir -p "$dir/js"
 if [[ ! -f $dir/js/node_modules/three/package.json ]]; then
   (cd "$dir/js" && npm install --silent --no-audit --no-fund --prefix . three@0.187.0 >/dev/null)
 fi
-echo "oracles installed in $dir: bpy $("$dir/venv/bin/python" -c 'import bpy; print(bpy.app.version_string)' 2>/dev/null), three $(node -p "require('./$dir/js/node_modules/three/package.json').version")"
+echo "oracles installed in $dir: bpy $("$dir/venv/bin/python" -c 'import bpy; print(bpy.app.version_string)' 2>/dev/null), evo $("$dir/evo/bin/python" -c 'import evo; print(evo.__version__)'), three $(node -p "require('./$dir/js/node_modules/three/package.json').version")"

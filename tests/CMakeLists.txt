@@ -45,10 +45,10 @@ catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: ")
 add_test(NAME "docs: man page renders cleanly and names every command"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_SOURCE_DIR}/man/orient.1 $<TARGET_FILE:orient>)
 
-# The presets against the tools themselves (Blender as bpy, three.js, SciPy), installed in
+# The presets and poses against the tools themselves (Blender as bpy, three.js, SciPy, evo), in
 # build/oracles by scripts/oracles.sh; skipped with a message when they are missing.
 set(ORIENT_ORACLES ${PROJECT_SOURCE_DIR}/build/oracles CACHE PATH "Where scripts/oracles.sh installs the oracle tools")
-foreach(oracle blender three scipy_presets)
+foreach(oracle blender three scipy_presets evo_poses)
   add_test(NAME "oracle: ${oracle}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oracles/run.sh ${ORIENT_ORACLES} ${oracle} $<TARGET_FILE:orient>)
   set_tests_properties("oracle: ${oracle}" PROPERTIES LABELS oracle SKIP_RETURN_CODE 77)
