@@ -77,7 +77,6 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   };
   // Named records: factors w1 x1 y1 z1 w2 ... (the most that are present), or, with
   // --left or --right, one factor under the plain names or nested {"quat": [...]}.
-  if (conv.pose && o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
   const std::vector<io::Layout> single = rotation_layouts(o.from, o.to, conv, out_conv);
   constexpr int kMaxNamedFactors = 9;
   for (int k = kMaxNamedFactors; k >= 2; --k) {

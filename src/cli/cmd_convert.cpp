@@ -25,7 +25,6 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   m.accepts = [from = o.from, &conv](std::size_t n) { return takes_count(from, n, conv); };
   m.expects = describe_values(o.from, conv);
   if (conv.pose) {
-    if (o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
     m.map = [&o, &conv, &out_conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
       encode_pose(o.to, decode_pose(o.from, in, conv, notes), out_conv, out, notes);
     };

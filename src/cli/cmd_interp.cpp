@@ -255,7 +255,6 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   if (sampling != 1) throw UsageError("give one of --at, --dt and --steps");
   if (o.dt < 0) throw UsageError("--dt " + num(o.dt) + ": must be positive");
   if (o.steps < 0) throw UsageError("--steps " + std::to_string(o.steps) + ": must be positive");
-  if (conv.pose && o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
   std::vector<double> at = o.at.empty() ? std::vector<double>{} : parse_values("--at", o.at);
   for (double t : at) {
     if (!std::isfinite(t)) throw UsageError("--at: not a finite time: " + num(t));

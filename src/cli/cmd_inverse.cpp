@@ -21,7 +21,6 @@ struct InverseOptions {
 int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
-  if (conv.pose && o.to == Rep::all) throw UsageError("--to all does not take --pose yet");
   Mapping m;
   m.accepts = [&](std::size_t n) { return takes_count(o.from, n, conv); };
   m.expects = describe_values(o.from, conv);

@@ -231,10 +231,13 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
 
 std::vector<io::Part> all_parts(const Convention& conv) {
   std::vector<io::Part> parts;
+  if (conv.pose) parts.push_back({"translation", 3, 0, "translation (tx ty tz)"});
+  Convention rotation = conv;  // each part is the rotation's alone
+  rotation.pose = false;
   for (Rep rep : kAllParts) {
     io::Part p;
     p.name = std::string(rep_name(rep));
-    p.count = output_count(rep, conv);
+    p.count = output_count(rep, rotation);
     p.rows = rep == Rep::mat ? (conv.homogeneous ? 4 : 3) : 0;
     const std::string unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
     switch (rep) {

@@ -90,7 +90,10 @@ std::span<const std::size_t> value_counts(Rep rep, const Convention& conv) {
     case Rep::quat:
     case Rep::axis: return seven;
     case Rep::mat: return mat;
-    case Rep::all: return value_counts(rep);
+    case Rep::all: {  // the translation, then every representation of the rotation
+      static constexpr std::size_t all[] = {26, 33};
+      return all;
+    }
     case Rep::euler:
     case Rep::rotvec: break;
   }
@@ -234,9 +237,15 @@ std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_
     case Rep::rotvec: return {"rx", "ry", "rz"};
     case Rep::all: {  // each part's names; Euler's x y z renamed apart from the quaternion's
       std::vector<std::string> names;
+      Convention rotation = conv;  // a pose's translation first, then the rotation's parts
+      rotation.pose = false;
+      if (conv.pose) {
+        names = {"tx", "ty", "tz"};
+        count -= 3;
+      }
       for (Rep part : kAllParts) {
         const std::size_t n = part == Rep::mat ? (count == 30 ? 16 : 9) : value_counts(part)[0];
-        for (std::string name : field_names(part, conv, n)) {
+        for (std::string name : field_names(part, rotation, n)) {
           names.push_back(part == Rep::euler && conv.xyz_angles ? "euler_" + name : name);
         }
       }

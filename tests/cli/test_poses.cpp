@@ -161,7 +161,6 @@ TEST_CASE("poses: bad input is named") {
   const auto count = run_orient(words("quat2mat --pose"), "1,0,0,0\n");
   CHECK(count.status == 3);
   CHECK(has(count.err, "stdin:1:1: expected tx ty tz, then 4 values (w x y z), found 4 values"));
-  CHECK(run_orient(words("convert --pose --to all 1 2 3 1 0 0 0")).status == 2);
 }
 
 TEST_CASE("poses: interp moves the translation with the rotation") {
@@ -212,4 +211,14 @@ TEST_CASE("poses: check compares rotations in degrees and translations by distan
   CHECK(stream.status == 1);
   CHECK(stream.out == "0,0.5,0\n");
   CHECK(run_orient(words("identify --pose 1 2 3 1 0 0 0  1 2 3 1 0 0 0")).status == 2);
+}
+
+TEST_CASE("poses: --to all writes the translation, then every representation") {
+  CHECK(run_orient(words("convert --pose --to all --output-format jsonl 1 2 3 1 0 0 0")).out ==
+        "{\"translation\":[1,2,3],\"quat\":[1,0,0,0],\"mat\":[[1,0,0],[0,1,0],[0,0,1]],\"euler\":[0,0,0],"
+        "\"axis\":[1,0,0,0],\"rotvec\":[0,0,0]}\n");
+  const auto csv = run_orient(words("convert --pose --to all --4x4 --output-format csv 1 2 3 1 0 0 0"));
+  CHECK(csv.out.rfind("tx,ty,tz,w,x,y,z,m11,", 0) == 0);
+  CHECK(numbers(csv.out.substr(csv.out.find('\n') + 1)).size() == 33);
+  CHECK(has(run_orient(words("convert --pose --to all 1 2 3 1 0 0 0")).out, "translation (tx ty tz): 1 2 3\n"));
 }
