@@ -256,31 +256,35 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
 }
 
 int run_identify(const CheckOptions& o, const std::vector<std::string>& args) {
-  refuse_pose(o.common, "identify");
   if (args.empty()) throw UsageError("identify takes the input's values, then the answer's");
-  const Convention plain;
+  Convention plain;  // every interpretation is tried: only --pose is taken from the flags
+  plain.pose = o.common.pose;
   const Args a = parse_args(args, o.from, o.given, plain);
   const std::span<const double> v = a.rec.values;
   const std::size_t split = split_point(o.from, o.given, v.size(), plain);
   const double rounding = rounding_degrees(o.from, a.decimals[0], plain) +
                           rounding_degrees(o.given, a.decimals[1], plain);
   const double tol = o.tolerance >= 0 ? o.tolerance : std::max(kCheckToleranceDegrees, rounding);
+  const double dtol = o.distance_tolerance;
   const std::vector<Interpretation> found =
-      identify(o.from, v.first(split), o.given, v.subspan(split), tol);
-  auto line = [](const Interpretation& i) {
+      identify(o.from, v.first(split), o.given, v.subspan(split), tol, plain.pose, dtol);
+  auto line = [&](const Interpretation& i) {
     std::string s = i.flags.empty() ? "(the default conventions)" : i.flags;
-    if (i.inverse) s += ", and the answer is the inverse (conjugate)";
-    return s + ": " + fixed(i.degrees, 4) + " degrees apart\n";
+    if (i.inverse) s += plain.pose ? ", and the answer is the inverse pose" : ", and the answer is the inverse (conjugate)";
+    return s + ": " + fixed(i.degrees, 4) + " degrees" + (plain.pose ? " and " + fixed(i.distance, 4) : "") + " apart\n";
   };
   std::string out;
   if (found.empty()) {
-    const std::vector<Interpretation> all = identify(o.from, v.first(split), o.given, v.subspan(split), 180);
-    out = "no interpretation reproduces the answer within " + fixed(tol, 4) + " degrees\n";
+    const std::vector<Interpretation> all =
+        identify(o.from, v.first(split), o.given, v.subspan(split), 180, plain.pose, 1e300);
+    out = "no interpretation reproduces the answer within " + fixed(tol, 4) + " degrees" +
+          (plain.pose ? " and " + fixed(dtol, 4) : "") + "\n";
     if (!all.empty()) out += "closest: " + line(all.front());
     std::fputs(out.c_str(), stdout);
     return kMismatch;
   }
   out = "interpretations that reproduce the answer within " + fixed(tol, 4) + " degrees" +
+        (plain.pose ? " and " + fixed(dtol, 4) : "") +
         (o.tolerance < 0 && rounding > kCheckToleranceDegrees ? " (the rounding of the values given)" : "") +
         ", best first:\n";
   for (const Interpretation& i : found) out += line(i);
@@ -293,6 +297,8 @@ CLI::Option* add_given(CLI::App& cmd, CheckOptions& o) {
   CLI::Option* given = add_rep_option(cmd, "--given", o.given,
                                       "Representation of the answer (default: the --from)");
   cmd.add_option("--tolerance", o.tolerance, "Degrees within which two rotations are the same");
+  cmd.add_option("--distance-tolerance", o.distance_tolerance,
+                 "With --pose: how far apart two translations may be (default 0.002: 3 decimals)");
   return given;
 }
 
@@ -304,8 +310,6 @@ void setup_check(CLI::App& app, int& status) {
       "check", "Is an answer the expected rotation? If not, which convention mix-up explains it");
   cmd->allow_extras();
   CLI::Option* given = add_given(*cmd, *opts);
-  cmd->add_option("--distance-tolerance", opts->distance_tolerance,
-                  "With --pose: how far apart two translations may be (default 0.002: 3 decimals)");
   add_common_options(*cmd, opts->common);
   cmd->footer(
       "Values: the expected rotation (as --from), then the answer (as --given). Status 0 when\n"

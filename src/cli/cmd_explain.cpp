@@ -309,14 +309,16 @@ Explained parse_command(const ExplainOptions& o) {
 }
 
 int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
-  refuse_pose(o.common, "explain");
   const Convention conv = o.common.convention();
   const Explained what = parse_command(o);
+  if (conv.pose && (what.compose || what.rotate)) {
+    throw UsageError("explain " + o.command + " does not take --pose yet: explain a conversion with it");
+  }
   const io::Record rec = command_line_record(args);
   const std::vector<double>& v = rec.values;
   const bool ok = what.rotate    ? v.size() == 7
                   : what.compose ? v.size() >= 8 && v.size() % 4 == 0
-                                 : takes_count(what.from, v.size());
+                                 : takes_count(what.from, v.size(), conv);
   if (!ok) {
     throw UsageError("explain " + o.command + ": expected " +
                      (what.rotate    ? std::string("a quaternion then a point (7 values)")
@@ -324,7 +326,9 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
                                      : describe_values(what.from, conv)) +
                      ", found " + std::to_string(v.size()) + " values");
   }
-  Explainer ex(conv);
+  Convention rotation = conv;  // the Explainer speaks of rotations; a pose's t is said here
+  rotation.pose = false;
+  Explainer ex(rotation);
   try {
     for (double x : v) {
       if (!std::isfinite(x)) throw InvalidValue("not a finite number: " + n(x));
@@ -356,6 +360,18 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
       ex.line("  (s^2 - u.u) v = " + v3((s * s - glm::dot(u, u)) * p) + ", 2u (u.v) = " +
               v3(2 * glm::dot(u, p) * u) + ", 2s (u x v) = " + v3(2 * s * glm::cross(u, p)));
       ex.line("v' = " + v3(rotate(q, p)));
+    } else if (conv.pose) {
+      Notes notes;
+      const Pose p = decode_pose(what.from, v, conv, notes);  // (checks the last row, a scale)
+      const std::vector<double> r = pose_rotation_values(what.from, v, conv);
+      ex.line("pose p' = R p + t: translation t = " + v3(p.t) + ", carried unchanged; the rotation:");
+      const Quat q = ex.read(what.from, r);
+      ex.write(what.to, q);
+      std::vector<double> out;
+      encode_pose(what.to, Pose{q, p.t}, conv, out, notes);
+      std::string all;
+      for (double x : out) all += (all.empty() ? "" : " ") + n(x);
+      ex.line("pose = " + all);
     } else {
       const Quat q = ex.read(what.from, v);
       ex.write(what.to, q);

@@ -109,12 +109,6 @@ Convention CommonOptions::output_convention() const {
   return c;
 }
 
-void refuse_pose(const CommonOptions& opts, const char* command) {
-  if (opts.pose) {
-    throw UsageError(std::string(command) + " does not take --pose yet: convert, inverse, compose, rotate, interp and check do");
-  }
-}
-
 void add_common_options(CLI::App& cmd, CommonOptions& o) {
   const std::string conventions = "Conventions";
   cmd.add_option("--preset", o.preset,

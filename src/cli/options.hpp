@@ -51,9 +51,6 @@ struct CommonOptions {
   Convention output_convention() const;
 };
 
-/// Throws UsageError when --pose is given to a command that does not take poses yet.
-void refuse_pose(const CommonOptions& opts, const char* command);
-
 /// Adds the shared options to a command; `opts` must outlive the parse.
 void add_common_options(CLI::App& cmd, CommonOptions& opts);
 

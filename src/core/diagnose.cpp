@@ -5,6 +5,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/pose.hpp"
 #include "core/quaternion.hpp"
 
 namespace orient {
@@ -15,6 +16,16 @@ bool try_decode(Rep rep, std::span<const double> v, const Convention& c, Quat& q
   Notes notes;
   try {
     q = decode(rep, v, c, notes);
+    return true;
+  } catch (const InvalidValue&) {
+    return false;
+  }
+}
+
+bool try_decode_pose(Rep rep, std::span<const double> v, const Convention& c, Pose& p) {
+  Notes notes;
+  try {
+    p = c.pose ? decode_pose(rep, v, c, notes) : Pose{decode(rep, v, c, notes)};
     return true;
   } catch (const InvalidValue&) {
     return false;
@@ -116,23 +127,26 @@ double rounding_degrees(Rep rep, int decimals, const Convention& conv) {
 
 std::vector<Interpretation> identify(Rep input_rep, std::span<const double> input,
                                      Rep answer_rep, std::span<const double> answer,
-                                     double tolerance) {
+                                     double tolerance, bool pose, double distance_tolerance) {
   const bool euler = input_rep == Rep::euler || answer_rep == Rep::euler;
   const bool angles = euler || input_rep == Rep::axis || answer_rep == Rep::axis;
   const bool quat = input_rep == Rep::quat || answer_rep == Rep::quat;
   const bool mat = input_rep == Rep::mat || answer_rep == Rep::mat;
   std::vector<Interpretation> found;
-  auto consider = [&](const Convention& c) {
-    Quat a, b;
-    if (!try_decode(input_rep, input, c, a) || !try_decode(answer_rep, answer, c, b)) return;
+  auto consider = [&](Convention c) {
+    c.pose = pose;
+    Pose a, b;
+    if (!try_decode_pose(input_rep, input, c, a) || !try_decode_pose(answer_rep, answer, c, b)) return;
     const std::string flags = flags_of(c, euler, angles, quat, mat);
     for (bool inverse : {false, true}) {
-      const double d = degrees_apart(inverse ? conjugate(a) : a, b);
-      if (d > tolerance) continue;
+      const Pose x = inverse ? orient::inverse(a) : a;
+      const double d = degrees_apart(x.q, b.q);
+      const double distance = pose ? length(x.t - b.t) : 0;
+      if (d > tolerance || distance > distance_tolerance) continue;
       const bool seen = std::any_of(found.begin(), found.end(), [&](const Interpretation& i) {
         return i.flags == flags && i.inverse == inverse;
       });
-      if (!seen) found.push_back({flags, inverse, d});
+      if (!seen) found.push_back({flags, inverse, d, distance});
     }
   };
   const std::vector<EulerOrder> orders =
@@ -176,11 +190,11 @@ std::vector<Interpretation> identify(Rep input_rep, std::span<const double> inpu
   for (const Interpretation& i : found) {
     const bool column_major = i.flags.find("--column-major") != std::string::npos;
     const bool transposed = column_major || i.flags.find("--row-vectors") != std::string::npos;
-    if (column_major &&
-        listed(strip(i.flags, "--column-major") + " --row-vectors", i.inverse)) {
+    const std::string others = strip(i.flags, "--column-major");
+    if (column_major && listed(others.empty() ? "--row-vectors" : others + " --row-vectors", i.inverse)) {
       continue;
     }
-    if (transposed && i.inverse && one_matrix &&
+    if (transposed && i.inverse && one_matrix && !pose &&  // (a pose's t moves with the layout)
         listed(strip(strip(i.flags, "--column-major"), "--row-vectors"), false)) {
       continue;
     }

@@ -48,14 +48,18 @@ struct Interpretation {
   std::string flags;  // "--scalar-last --order ZYX", or "" for the defaults
   bool inverse = false;
   double degrees = 0;  // how far the two sides then are apart
+  double distance = 0;  // and, for poses, their translations
 };
 
 /// Every interpretation of the flags that matter for `input_rep` and `answer_rep` (all 24
 /// Euler orders, degrees and radians, both quaternion orders, transposed and column-major
 /// matrices), with and without the inverse, under which the input's rotation is the
-/// answer's within `tolerance_degrees`; best first (closest, then fewest flags).
+/// answer's within `tolerance_degrees`; best first (closest, then fewest flags). With
+/// `pose`, both sides are poses (--pose), read under each interpretation with their
+/// translations, which must be within `distance_tolerance` too (the inverse: T^-1).
 std::vector<Interpretation> identify(Rep input_rep, std::span<const double> input,
                                      Rep answer_rep, std::span<const double> answer,
-                                     double tolerance_degrees);
+                                     double tolerance_degrees, bool pose = false,
+                                     double distance_tolerance = 0);
 
 }  // namespace orient

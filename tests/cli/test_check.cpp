@@ -103,3 +103,11 @@ TEST_CASE("check and identify: usage and invalid values") {
   CHECK(run_orient(words("identify")).status == 2);
   CHECK(run_orient(words("check 0 0 0 0  1 0 0 0")).status == 3);
 }
+
+TEST_CASE("identify: a transposed matrix is named once, as --row-vectors (or --column-major)") {
+  // Rz(90) listed column by column against its quaternion: one reading, one line.
+  const auto r = run_orient(words("identify --from mat --given quat 0 1 0 -1 0 0 0 0 1  0.7071 0 0 0.7071"));
+  CHECK(r.status == 0);
+  CHECK(has(r.out, "--row-vectors (or --column-major): 0.0000 degrees apart\n"));
+  CHECK_FALSE(has(r.out, "\n--column-major:"));
+}

@@ -210,7 +210,22 @@ TEST_CASE("poses: check compares rotations in degrees and translations by distan
   const auto stream = run_orient(words("check --pose --format csv"), "1,2,3,1,0,0,0,1,2,3.5,1,0,0,0\n");
   CHECK(stream.status == 1);
   CHECK(stream.out == "0,0.5,0\n");
-  CHECK(run_orient(words("identify --pose 1 2 3 1 0 0 0  1 2 3 1 0 0 0")).status == 2);
+}
+
+TEST_CASE("poses: identify reads both sides' translations under each interpretation") {
+  // (Rz90, (1,2,3)) listed column by column: the columns of [R|t] are (0,1,0), (-1,0,0),
+  // (0,0,1) and t.
+  const auto columns = run_orient(words("identify --pose --from mat --given quat 0 1 0 -1 0 0 0 0 1 1 2 3  1 2 3 0.7071 0 0 0.7071"));
+  CHECK(columns.status == 0);
+  CHECK(columns.out ==
+        "interpretations that reproduce the answer within 0.1500 degrees and 0.0020, best first:\n"
+        "--row-vectors (or --column-major): 0.0000 degrees and 0.0000 apart\n");
+  // The inverse pose, (Rz(-90), (-2,1,-3)).
+  CHECK(has(run_orient(words("identify --pose " + kRz90T123 + "  -2 1 -3 0.7071067811865476 0 0 -0.7071067811865476")).out,
+            "(the default conventions), and the answer is the inverse pose: 0.0000 degrees and 0.0000 apart"));
+  const auto far = run_orient(words("identify --pose 1 2 3 1 0 0 0  5 5 5 1 0 0 0"));
+  CHECK(far.status == 1);
+  CHECK(has(far.out, "closest: (the default conventions): 0.0000 degrees and 5.3852 apart"));  // |(4,3,2)|
 }
 
 TEST_CASE("poses: --to all writes the translation, then every representation") {
@@ -221,4 +236,13 @@ TEST_CASE("poses: --to all writes the translation, then every representation") {
   CHECK(csv.out.rfind("tx,ty,tz,w,x,y,z,m11,", 0) == 0);
   CHECK(numbers(csv.out.substr(csv.out.find('\n') + 1)).size() == 33);
   CHECK(has(run_orient(words("convert --pose --to all 1 2 3 1 0 0 0")).out, "translation (tx ty tz): 1 2 3\n"));
+}
+
+TEST_CASE("poses: explain says where the translation goes, then explains the rotation") {
+  const auto r = run_orient(words("explain mat2quat --pose 0 -1 0 1 1 0 0 2 0 0 1 3"));
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("pose p' = R p + t: translation t = (1, 2, 3), carried unchanged; the rotation:\n", 0) == 0);
+  CHECK(has(r.out, "z = (m21 - m12)/4w = (1 - (-1))/2.828427 = 0.707107\n"));
+  CHECK(has(r.out, "\npose = 1 2 3 0.707107 0 0 0.707107\n"));
+  CHECK(run_orient(words("explain rotate --pose 1 2 3 1 0 0 0 1 1 1")).status == 2);
 }
