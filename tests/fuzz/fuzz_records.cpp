@@ -129,6 +129,33 @@ Run convert(std::string_view data, std::size_t chunk) {
         }
       }
       encode(rep, q, conv, values, notes);
+      // The same values as a pose (--pose), where their count is one: a unit rotation, a
+      // finite translation, every representation finite, the translation copied exactly.
+      Convention pose = conv;
+      pose.pose = true;
+      const std::span<const double> pv = std::span<const double>(rec.values).subspan(first, count);
+      for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
+        if (!takes_count(r, count, pose)) continue;
+        Pose p;
+        try {
+          p = decode_pose(r, pv, pose, notes);
+        } catch (const InvalidValue&) {
+          continue;
+        }
+        if (!(std::abs(norm(p.q) - 1) < 1e-12) || !std::isfinite(p.t.x) || !std::isfinite(p.t.y) || !std::isfinite(p.t.z)) {
+          broken("decode_pose gave a pose that is not a unit rotation and a finite translation", std::string(data));
+        }
+        for (Rep w : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec, Rep::all}) {
+          other.clear();
+          encode_pose(w, p, pose, other, notes);
+          for (double v : other) {
+            if (!std::isfinite(v)) broken("encode_pose wrote a number that is not finite", std::string(data));
+          }
+          if (w != Rep::mat && !(other[0] == p.t.x && other[1] == p.t.y && other[2] == p.t.z)) {
+            broken("encode_pose changed the translation", std::string(data));
+          }
+        }
+      }
     }
     if (!ok) continue;
     for (int k = 0; k < 4; ++k) {
