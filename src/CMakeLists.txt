@@ -8,6 +8,7 @@ add_library(orient_core STATIC
   core/frame.cpp
   core/preset.cpp
   core/pose.cpp
+  core/continuity.cpp
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)

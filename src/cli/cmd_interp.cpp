@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "core/continuity.hpp"
 #include "core/errors.hpp"
 #include "core/interpolate.hpp"
 #include "core/pose.hpp"
@@ -72,7 +73,9 @@ class Times {
 class Interpolator {
  public:
   Interpolator(const InterpOptions& o, const Convention& conv, const Convention& to, Times times)
-      : o_(o), conv_(conv), to_(to), times_(std::move(times)) {}
+      : o_(o), conv_(conv), to_(to), times_(std::move(times)) {
+    if (o.common.continuous) continuity_.emplace(o.to, to);
+  }
 
   void add(double t, const Pose& p, const Vec3* given_angles, const io::Record& shape,
            Sink& out) {
@@ -232,6 +235,7 @@ class Interpolator {
         values_[base + at] = (*angles)[static_cast<glm::length_t>(n)] * k;
       }
     }
+    if (continuity_) continuity_->apply(std::span<double>(values_).subspan(1));
     sample_.layout = layout_;
     out.emit(sample_, values_);
   }
@@ -246,6 +250,7 @@ class Interpolator {
   const io::Layout* layout_ = nullptr;
   io::Record sample_;  // output records: the time and the rotation, no pass-through
   std::vector<double> values_;
+  std::optional<Continuity> continuity_;  // --continuous
 };
 
 int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {

@@ -406,18 +406,27 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.layouts = mapping.layouts;
   flow.groups = true;
   io::Record shaped;  // a positional record given the mapping's positional layout
+  std::vector<Continuity> continuity;  // one for each group of a record
+  auto continuous = [&](std::size_t group, std::size_t from) {
+    while (continuity.size() <= group) continuity.push_back(*mapping.continuity);
+    continuity[group].apply(std::span<double>(out).subspan(from));
+  };
   flow.record = [&](const io::Record& in, Sink& sink, Notes& notes) {
     out.clear();
     if (in.groups.empty()) {
       mapping.map(in.values, out, notes);
+      if (mapping.continuity) continuous(0, 0);
     } else {  // --columns: each rotation of the record on its own, its output in its place
       const std::span<const double> all(in.values);
-      for (const io::Group& g : in.groups) {
+      for (std::size_t k = 0; k < in.groups.size(); ++k) {
+        const io::Group& g = in.groups[k];
+        const std::size_t from = out.size();
         try {
           mapping.map(all.subspan(g.first, g.count), out, notes);
         } catch (const InvalidValue& e) {
           throw InvalidValue(e.what(), static_cast<int>(g.first) + std::max(e.value_index(), 0));
         }
+        if (mapping.continuity) continuous(k, from);
       }
     }
     if (mapping.positional && in.layout == nullptr && in.groups.empty()) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/options.hpp"
+#include "core/continuity.hpp"
 #include "core/representation.hpp"
 #include "io/record.hpp"
 
@@ -26,6 +27,8 @@ struct Mapping {
   std::vector<io::Layout> layouts;
   /// How positional records are written, when not as positional (--to all: labelled).
   std::optional<io::Layout> positional;
+  /// --continuous: how the output is kept continuous; a copy per --columns group.
+  std::optional<Continuity> continuity;
 };
 
 /// Where a flow writes its output records.

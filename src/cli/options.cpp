@@ -106,6 +106,7 @@ Convention CommonOptions::output_convention() const {
   c.column_major = either(to_column_major, to_row_major, "--to-column-major", "--to-row-major")
                        .value_or(c.column_major);
   check_listing(c, listing_source(*this, true));
+  if (continuous && c.canonical) throw UsageError("--continuous and --canonical contradict each other");
   return c;
 }
 
@@ -210,6 +211,10 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
                  "1-based positions or ranges (5-8); once per rotation of a record")
       ->allow_extra_args(false)
       ->type_name("LIST")
+      ->group(output);
+  cmd.add_flag("--continuous", o.continuous,
+               "Keep written streams continuous: each quaternion the sign, each Euler triple "
+               "the angles (whole turns, second solution) nearest the previous record's")
       ->group(output);
   cmd.add_flag("--unbuffered", o.unbuffered,
                "Write each record as soon as it is converted (always so on a terminal)")

@@ -23,6 +23,7 @@ struct CommonOptions {
   bool canonical = false;
   bool xyz_angles = false;
   bool pose = false;  // --pose: rotations with translations
+  bool continuous = false;  // --continuous: each record's values nearest the previous's
   // The output's own conventions (--to-...), overriding the flags above for the output.
   std::string to_order;  // empty: --order
   bool to_radians = false, to_degrees = false;

@@ -89,4 +89,34 @@ got = orient(ORIENT, ["convert", "--from", "quat", "--to", "quat", "--preset", "
 for x, g, want in zip(exported, got, imported):
     check_rotation(f"gltf {x} to blender", g, want, TOL)
 
+# --continuous against Blender's Quaternion.to_euler(order, compatible): long random walks
+# from near the identity (where both start on the same branch), and walks through gimbal
+# lock, whose middle angle passes 90 degrees between two samples.
+for order in ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"]:
+    seq = order.lower()
+    args = ["--preset", "blender", "--radians", "--continuous"] + ([] if seq == "xyz" else ["--order", seq])
+    walks = []
+    q = mathutils.Quaternion((1, 0, 0, 0))
+    walk = []
+    for _ in range(2000):
+        step = mathutils.Quaternion((1, rng.gauss(0, 0.08), rng.gauss(0, 0.08), rng.gauss(0, 0.08))).normalized()
+        q = q @ step
+        walk.append(list(q))
+    walks.append(walk)
+    through = []
+    for k in range(300):  # the middle angle from 60 to about 118 degrees, the others turning
+        angles_in_order = [0.02 * k - 1, math.radians(60) + 0.0033 * k, 1.5 - 0.015 * k]
+        through.append(list(mathutils.Euler(by_axis(seq, angles_in_order), order).to_quaternion()))
+    walks.append(through)
+    for w, walk in enumerate(walks):
+        got = orient(ORIENT, ["quat2euler", *args], walk)
+        previous = None
+        for k, (q, e) in enumerate(zip(walk, got)):
+            quat = mathutils.Quaternion(q)
+            theirs = quat.to_euler(order) if previous is None else quat.to_euler(order, previous)
+            previous = theirs
+            # float32 angles that may have wandered several turns: 1e-6 relative, and near
+            # gimbal lock amplified by up to 1 / cos(middle)
+            check(f"--continuous {order} walk {w} record {k + 1}", e, list(theirs), 2e-4)
+
 done("blender")

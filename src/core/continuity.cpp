@@ -1,0 +1,76 @@
+#include "core/continuity.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace orient {
+
+Continuity::Continuity(Rep rep, const Convention& conv) : conv_(conv) {
+  const std::ptrdiff_t base = conv.pose ? 3 : 0;  // after tx ty tz
+  switch (rep) {
+    case Rep::quat: quat_at_ = base; break;
+    case Rep::euler: euler_at_ = base; break;
+    case Rep::all: {  // quat, mat, euler, ...
+      Convention rotation = conv;
+      rotation.pose = false;
+      quat_at_ = base;
+      euler_at_ = base + 4 + static_cast<std::ptrdiff_t>(output_count(Rep::mat, rotation));
+      break;
+    }
+    case Rep::mat:
+    case Rep::axis:
+    case Rep::rotvec: break;
+  }
+}
+
+void Continuity::apply(std::span<double> values) {
+  if (previous_.size() == values.size()) {
+    if (quat_at_ >= 0) quaternion(values.subspan(static_cast<std::size_t>(quat_at_), 4), std::span<const double>(previous_).subspan(static_cast<std::size_t>(quat_at_), 4));
+    if (euler_at_ >= 0) euler(values.subspan(static_cast<std::size_t>(euler_at_), 3), std::span<const double>(previous_).subspan(static_cast<std::size_t>(euler_at_), 3));
+  }
+  previous_.assign(values.begin(), values.end());
+}
+
+void Continuity::quaternion(std::span<double> q, std::span<const double> before) const {
+  double dot = 0;
+  for (std::size_t k = 0; k < 4; ++k) dot += q[k] * before[k];
+  if (dot < 0) {
+    for (double& v : q) v = -v;
+  }
+}
+
+void Continuity::euler(std::span<double> a, std::span<const double> before) const {
+  const double half = conv_.unit == AngleUnit::degrees ? 180 : kPi, full = 2 * half;
+  // The angles in sequence order (listed x y z with --xyz-angles).
+  auto at = [&](std::size_t n) {
+    return conv_.xyz_angles ? static_cast<std::size_t>(conv_.order.axes[n]) : n;
+  };
+  std::array<double, 3> first{}, old{};
+  for (std::size_t n = 0; n < 3; ++n) {
+    first[n] = a[at(n)];
+    old[n] = before[at(n)];
+  }
+  const std::array<double, 3> second = {first[0] + half, conv_.order.proper() ? -first[1] : half - first[1],
+                                        first[2] + half};
+  // Each angle by whole turns to within a half turn of the previous (Blender's
+  // compatible_eul), and the distance of the triple from the previous.
+  auto near = [&](std::array<double, 3> e, double& distance) {
+    distance = 0;
+    for (std::size_t n = 0; n < 3; ++n) {
+      const double d = e[n] - old[n];
+      if (d > half) {
+        e[n] -= std::floor(d / full + 0.5) * full;
+      } else if (d < -half) {
+        e[n] += std::floor(-d / full + 0.5) * full;
+      }
+      distance += std::abs(e[n] - old[n]);
+    }
+    return e;
+  };
+  double d1 = 0, d2 = 0;
+  const std::array<double, 3> e1 = near(first, d1), e2 = near(second, d2);
+  const std::array<double, 3>& best = d1 > d2 ? e2 : e1;
+  for (std::size_t n = 0; n < 3; ++n) a[at(n)] = best[n];
+}
+
+}  // namespace orient
