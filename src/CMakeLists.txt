@@ -9,6 +9,7 @@ add_library(orient_core STATIC
   core/preset.cpp
   core/pose.cpp
   core/continuity.cpp
+  core/rational.cpp
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)

@@ -17,6 +17,7 @@
 #include "core/interpolate.hpp"
 #include "core/pose.hpp"
 #include "core/quaternion.hpp"
+#include "core/rational.hpp"
 #include "io/number.hpp"
 
 namespace orient::cli {
@@ -30,7 +31,8 @@ struct InterpOptions {
   Rep from = Rep::quat;
   Rep to = Rep::quat;  // default: the --from
   std::string at;
-  double dt = 0;
+  std::string dt, fps;        // --dt, --fps: decimals or fractions p/q
+  std::string start, end;     // --start, --end: the grid's (default: the keyframes')
   int steps = 0;
   Method method = Method::slerp;
   bool extrapolate = false;
@@ -50,23 +52,50 @@ std::string num(double v) {
   return s;
 }
 
-// The times to sample: a sorted --at list, or t0, t0 + dt, ... (t0: the first keyframe).
+// The times to sample: the --at list in its order (never decreasing), or a grid: sample
+// k at start + k dt, exactly (rational) and rounded once, from --start (default the first
+// keyframe) to --end (default the last keyframe).
 class Times {
  public:
-  Times(std::vector<double> at, double dt) : at_(std::move(at)), dt_(dt) {
-    std::sort(at_.begin(), at_.end());
+  explicit Times(std::vector<double> at) : at_(std::move(at)) {}
+  Times(Rational dt, double rounding, std::optional<Rational> start, std::optional<Rational> end)
+      : grid_(true), dt_(dt), rounding_(rounding), start_(start), end_(end) {}
+
+  bool grid() const { return grid_; }
+  bool bounded() const { return end_.has_value(); }  // a grid with --end
+  /// The first keyframe's time: the grid's start unless --start gave one.
+  void first_keyframe(double t0) {
+    if (grid_ && !start_) start_ = rational_of(t0).value_or(Rational{});
+    next_ = 0;
+    cache();
   }
-  void start(double t0) { t0_ = t0; }
-  bool empty() const { return dt_ == 0 && next_ >= at_.size(); }
-  double peek() const {
-    return dt_ != 0 ? t0_ + static_cast<double>(next_) * dt_ : at_[next_];
+  bool empty() const { return grid_ ? (end_ && less(*end_, now_exact_)) : next_ >= at_.size(); }
+  double peek() const { return grid_ ? now_ : at_[next_]; }
+  void pop() {
+    ++next_;
+    if (grid_) cache();
   }
-  void pop() { ++next_; }
+  /// How far sample `peek()` may be from a keyframe and still be it: the rounding of a
+  /// --dt given as a decimal times the number of steps (0 for fractions and --fps), and
+  /// less than half a step, so that only the grid's nearest sample can be the keyframe.
+  double slack() const { return std::min(static_cast<double>(next_) * rounding_, 0.499 * to_double(dt_)); }
 
  private:
+  void cache() {
+    if (!grid_ || !start_) return;
+    const std::optional<Rational> t = add_multiple(*start_, static_cast<long long>(next_), dt_);
+    if (!t) throw InvalidValue("the sampling grid runs past exact arithmetic at sample " + std::to_string(next_));
+    now_exact_ = *t;
+    now_ = to_double(*t);
+  }
+
   std::vector<double> at_;
-  double dt_;
-  double t0_ = 0;
+  bool grid_ = false;
+  Rational dt_;
+  double rounding_ = 0;
+  std::optional<Rational> start_, end_;
+  Rational now_exact_;
+  double now_ = 0;
   std::size_t next_ = 0;
 };
 
@@ -88,7 +117,7 @@ class Interpolator {
     Key k{t, q, q, given_angles != nullptr ? *given_angles : quat_to_euler(conv_.order, q).angles, p.t};
     if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
     if (window_.empty()) {
-      times_.start(t);
+      times_.first_keyframe(t);
       first_t_ = t;
     }
     layout_ = shape.layout;
@@ -135,17 +164,17 @@ class Interpolator {
       if (last) write(b.t, b.given, b.pos, out);
       return;
     }
-    // A --dt that lands within rounding of the last keyframe samples it exactly.
-    const double slack = last ? std::abs(o_.dt) * 1e-9 : 0;
     while (!times_.empty()) {
       double t = times_.peek();
+      // A grid sample within the rounding of --dt of the last keyframe is that keyframe.
+      const double slack = last && times_.grid() ? times_.slack() : 0;
+      if (last && std::abs(t - b.t) <= slack) t = b.t;
       if (t < a.t && !(first && o_.extrapolate)) outside(t);
       if (!last && t >= b.t) return;
-      if (last && t > b.t + slack) {
-        if (o_.dt != 0) return;  // the frame times end with the keyframes
+      if (last && t > b.t) {
+        if (times_.grid() && !times_.bounded()) return;  // the frame times end with the keyframes
         if (!o_.extrapolate) outside(t);
       }
-      if (last && t > b.t && t <= b.t + slack) t = b.t;
       times_.pop();
       if (t == a.t) {
         write(t, a.given, a.pos, out);
@@ -176,7 +205,7 @@ class Interpolator {
       if (t != k.t && !o_.extrapolate) outside(t);
       times_.pop();
       write(t, k.given, k.pos, out);
-      if (o_.dt != 0) return;
+      if (times_.grid() && !times_.bounded()) return;
     }
   }
 
@@ -253,18 +282,69 @@ class Interpolator {
   std::optional<Continuity> continuity_;  // --continuous
 };
 
+// A time option's value: a decimal or a fraction p/q, exactly.
+Rational time_value(const std::string& flag, const std::string& text) {
+  const std::optional<Rational> r = parse_rational(text);
+  if (!r) throw UsageError(flag + " " + text + ": give a decimal (0.04) or a fraction (1/25)");
+  return *r;
+}
+
+Times sampling_times(const InterpOptions& o) {
+  if (!o.at.empty()) {  // in the order given
+    std::vector<double> at;
+    std::string item;
+    std::string list = o.at;
+    for (char& c : list) {
+      if (c == ' ' || c == '\t') c = ',';
+    }
+    for (std::size_t from = 0; from <= list.size();) {
+      const std::size_t comma = std::min(list.find(',', from), list.size());
+      item = list.substr(from, comma - from);
+      from = comma + 1;
+      if (item.empty()) continue;
+      at.push_back(to_double(time_value("--at", item)));
+      if (at.size() > 1 && at.back() < at[at.size() - 2]) {
+        throw UsageError("--at times are sampled in the order given, which must not decrease: " + item +
+                         " after " + num(at[at.size() - 2]));
+      }
+    }
+    if (at.empty()) throw UsageError("--at: give one or more times");
+    return Times(std::move(at));
+  }
+  if (o.steps > 0) return Times({});
+  Rational dt;
+  double rounding = 0;  // of a decimal --dt: half a unit of its last digit
+  if (!o.fps.empty()) {
+    const Rational fps = time_value("--fps", o.fps);
+    if (fps.num <= 0) throw UsageError("--fps " + o.fps + ": must be positive");
+    dt = Rational{fps.den, fps.num};
+  } else {
+    dt = time_value("--dt", o.dt);
+    if (dt.num <= 0) throw UsageError("--dt " + o.dt + ": must be positive");
+    const std::size_t point = o.dt.find('.');
+    if (o.dt.find('/') == std::string::npos && point != std::string::npos &&
+        o.dt.find_first_of("eE") == std::string::npos) {
+      rounding = 0.5 * std::pow(10.0, -static_cast<double>(o.dt.size() - point - 1));
+    }
+  }
+  std::optional<Rational> start, end;
+  if (!o.start.empty()) start = time_value("--start", o.start);
+  if (!o.end.empty()) end = time_value("--end", o.end);
+  if (start && end && less(*end, *start)) throw UsageError("--end " + o.end + " is before --start " + o.start);
+  return Times(dt, rounding, start, end);
+}
+
 int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
-  const int sampling = (o.at.empty() ? 0 : 1) + (o.dt != 0 ? 1 : 0) + (o.steps != 0 ? 1 : 0);
-  if (sampling != 1) throw UsageError("give one of --at, --dt and --steps");
-  if (o.dt < 0) throw UsageError("--dt " + num(o.dt) + ": must be positive");
+  const int sampling = (o.at.empty() ? 0 : 1) + (o.dt.empty() ? 0 : 1) + (o.fps.empty() ? 0 : 1) +
+                       (o.steps != 0 ? 1 : 0);
+  if (sampling != 1) throw UsageError("give one of --at, --dt, --fps and --steps");
   if (o.steps < 0) throw UsageError("--steps " + std::to_string(o.steps) + ": must be positive");
-  std::vector<double> at = o.at.empty() ? std::vector<double>{} : parse_values("--at", o.at);
-  for (double t : at) {
-    if (!std::isfinite(t)) throw UsageError("--at: not a finite time: " + num(t));
+  if ((!o.start.empty() || !o.end.empty()) && o.dt.empty() && o.fps.empty()) {
+    throw UsageError("--start and --end set the grid of --dt or --fps");
   }
-  Interpolator interp(o, conv, out_conv, Times(std::move(at), o.dt));
+  Interpolator interp(o, conv, out_conv, sampling_times(o));
 
   Flow flow;
   flow.accepts = [&](std::size_t n, bool command_line) {
@@ -333,9 +413,21 @@ void setup_interp(CLI::App& app, int& status) {
   CLI::Option* to =
       add_rep_option(*cmd, "--to", opts->to, "Representation written, or all (default: the --from)", true);
   const std::string sampling = "Sampling (give one)";
-  cmd->add_option("--at", opts->at, "Sample at these times (T,T,...; between A and B: 0 to 1)")
+  cmd->add_option("--at", opts->at,
+                  "Sample at these times, in this order (T,T,...; decimals or fractions; between A "
+                  "and B: 0 to 1)")
       ->group(sampling);
-  cmd->add_option("--dt", opts->dt, "Sample every DT from the first keyframe to the last")
+  cmd->add_option("--dt", opts->dt,
+                  "Sample every DT (a decimal or a fraction p/q), from the first keyframe to the last")
+      ->group(sampling);
+  cmd->add_option("--fps", opts->fps, "Sample N times a second: --dt 1/N (N may be 30000/1001)")
+      ->type_name("N")
+      ->group(sampling);
+  cmd->add_option("--start", opts->start, "The grid of --dt or --fps starts here (default: the first keyframe)")
+      ->type_name("T")
+      ->group(sampling);
+  cmd->add_option("--end", opts->end, "... and ends here (default: the last keyframe)")
+      ->type_name("T")
       ->group(sampling);
   cmd->add_option("--steps", opts->steps,
                   "N equal steps per segment: (K-1)N+1 samples, each keyframe once")

@@ -64,3 +64,61 @@ TEST_CASE("continuous: each --columns group on its own, and --to all, and poses"
   CHECK(v[23 + 15] == 190);  // the Euler part's gamma: after w x y z (4) and the matrix (9)
   CHECK(v[23] * v[0] + v[23 + 3] * v[3] > 0);  // the quaternion part kept its sign
 }
+
+namespace {
+const std::string kTwoKeys = "t,w,x,y,z\n0,1,0,0,0\n1,0,0,0,1\n";
+
+std::string times_of(const std::string& csv) {  // the first column after the header
+  std::string out;
+  std::size_t at = csv.find('\n') + 1;
+  while (at < csv.size()) {
+    const std::size_t comma = csv.find(',', at), eol = csv.find('\n', at);
+    out += csv.substr(at, comma - at) + " ";
+    at = eol + 1;
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("times: grid samples are start + k dt rounded once, never accumulated") {
+  // 0.1 * 3 accumulated is 0.30000000000000004; the grid writes 0.3.
+  CHECK(times_of(run_orient(words("interp --dt 0.1"), kTwoKeys).out) == "0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 ");
+  // --fps 30: frame 3 is 1/10, frame 30 the last keyframe.
+  const std::string fps = times_of(run_orient(words("interp --fps 30"), kTwoKeys).out);
+  CHECK(has(fps, " 0.1 "));
+  CHECK(has(fps, " 0.03333333333333333 "));  // the double nearest 1/30
+  CHECK(has(fps, " 0.9666666666666667 1 "));
+  // A fraction is the same grid.
+  CHECK(run_orient(words("interp --dt 1/30"), kTwoKeys).out == run_orient(words("interp --fps 30"), kTwoKeys).out);
+  CHECK(times_of(run_orient(words("interp --fps 30000/1001 --end 0.1"), kTwoKeys).out) ==
+        "0 0.03336666666666667 0.06673333333333334 ");  // 1001/30000 = 0.0333666...: 3 steps pass --end 0.1
+}
+
+TEST_CASE("times: the last keyframe is written when it lies on the grid within the rounding of --dt") {
+  // 0.0333333 (rounding 5e-8): 30 steps reach 0.999999, within 30 * 5e-8 of 1.
+  const std::string t = times_of(run_orient(words("interp --dt 0.0333333"), kTwoKeys).out);
+  CHECK(has(t, " 0.9666657 1 "));
+  // 0.3 may be 1/3 rounded: 0.9 is within 3 * 0.05 of 1 (--dt 3/10 is exactly 0.3).
+  CHECK(times_of(run_orient(words("interp --dt 0.3"), kTwoKeys).out) == "0 0.3 0.6 1 ");
+  CHECK(times_of(run_orient(words("interp --dt 3/10"), kTwoKeys).out) == "0 0.3 0.6 0.9 ");
+}
+
+TEST_CASE("times: --start and --end set one grid for every channel") {
+  CHECK(times_of(run_orient(words("interp --fps 10 --start 0.5"), kTwoKeys).out) == "0.5 0.6 0.7 0.8 0.9 1 ");
+  CHECK(times_of(run_orient(words("interp --fps 4 --start -0.5 --end 1.5 --extrapolate"), kTwoKeys).out) ==
+        "-0.5 -0.25 0 0.25 0.5 0.75 1 1.25 1.5 ");
+  const auto outside = run_orient(words("interp --fps 10 --end 2"), kTwoKeys);
+  CHECK(outside.status == 3);
+  CHECK(has(outside.err, "time 1.1 is outside the keyframes, 0 to 1"));
+  CHECK(run_orient(words("interp --start 0 --at 0.5"), kTwoKeys).status == 2);
+  CHECK(run_orient(words("interp --fps 10 --start 1 --end 0"), kTwoKeys).status == 2);
+}
+
+TEST_CASE("times: --at in the order given, decimals or fractions") {
+  CHECK(times_of(run_orient(words("interp --at 1/3,0.5,2/3"), kTwoKeys).out) ==
+        "0.3333333333333333 0.5 0.6666666666666666 ");
+  const auto unsorted = run_orient(words("interp --at 0.5,0.25"), kTwoKeys);
+  CHECK(unsorted.status == 2);
+  CHECK(has(unsorted.err, "must not decrease: 0.25 after 0.5"));
+  CHECK(run_orient(words("interp --at 1/0"), kTwoKeys).status == 2);
+}

@@ -124,7 +124,7 @@ TEST_CASE("interp: times outside the keyframes are invalid unless --extrapolate"
   const auto r = run_orient(words("interp 1 0 0 0  0 0 0 1 --at 1.5"));
   CHECK(r.status == 3);
   CHECK(r.err.find("time 1.5 is outside the keyframes, 0 to 1") != std::string::npos);
-  const auto e = run_orient(words("interp 1 0 0 0  0 0 0 1 --at 1.5,-0.5 --extrapolate"));
+  const auto e = run_orient(words("interp 1 0 0 0  0 0 0 1 --at -0.5,1.5 --extrapolate"));
   CHECK(e.status == 0);
   const std::vector<double> v = numbers(e.out);  // 270 and -90 degrees about z
   REQUIRE(v.size() == 10);
