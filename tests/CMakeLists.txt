@@ -16,6 +16,7 @@ add_executable(orient_core_tests
   core/test_properties.cpp
   core/test_diagnose.cpp
   core/test_preset.cpp
+  core/test_rational.cpp
   io/test_number.cpp
   io/test_formats.cpp
   io/test_argument.cpp
