@@ -3,6 +3,7 @@
 // times, every --dt, or in --steps per segment, by slerp, nlerp, the lecture's Euler
 // method, or a squad spline. Holds a window of four keyframes, never the stream.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -24,7 +25,7 @@ namespace orient::cli {
 
 namespace {
 
-enum class Method { slerp, nlerp, euler, squad };
+enum class Method { slerp, nlerp, euler, squad, step };
 
 struct InterpOptions {
   CommonOptions common;
@@ -33,6 +34,8 @@ struct InterpOptions {
   std::string at;
   std::string dt, fps;        // --dt, --fps: decimals or fractions p/q
   std::string start, end;     // --start, --end: the grid's (default: the keyframes')
+  std::string time_column;    // --time-column: the time's name or 1-based position
+  std::vector<std::string> lerp;  // --lerp: other fields interpolated with the rotation
   int steps = 0;
   Method method = Method::slerp;
   bool extrapolate = false;
@@ -42,8 +45,9 @@ struct Key {
   double t;
   Quat given;    // as decoded, for output at the keyframe itself
   Quat aligned;  // sign chosen for the shorter arc from the previous keyframe
-  Vec3 angles;   // Euler angles (radians, --order), for --method euler
+  Vec3 angles;   // Euler angles in sequence order, in the input's unit: as given, or of q
   Vec3 pos;      // --pose: the translation (reference frame); else 0
+  std::vector<double> extra;  // --lerp's fields (empty without it)
 };
 
 std::string num(double v) {
@@ -106,21 +110,23 @@ class Interpolator {
     if (o.common.continuous) continuity_.emplace(o.to, to);
   }
 
-  void add(double t, const Pose& p, const Vec3* given_angles, const io::Record& shape,
-           Sink& out) {
+  void add(double t, const Pose& p, const Vec3* given_angles, std::span<const double> extra,
+           const io::Record& shape, Sink& out) {
     const Quat& q = p.q;
     if (!std::isfinite(t)) throw InvalidValue("not a finite time: " + num(t), 0);
     if (!window_.empty() && !(t > window_.back().t)) {
       throw InvalidValue("times must strictly increase: " + num(t) + " after " +
                          num(window_.back().t), 0);
     }
-    Key k{t, q, q, given_angles != nullptr ? *given_angles : quat_to_euler(conv_.order, q).angles, p.t};
+    Key k{t, q, q, given_angles != nullptr ? *given_angles : in_unit(quat_to_euler(conv_.order, q).angles), p.t,
+          std::vector<double>(extra.begin(), extra.end())};
     if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
     if (window_.empty()) {
       times_.first_keyframe(t);
       first_t_ = t;
     }
-    layout_ = shape.layout;
+    // (A --columns group names its fields in its own layout.)
+    layout_ = shape.layout != nullptr ? shape.layout : shape.groups.empty() ? nullptr : shape.groups.front().layout;
     window_.push_back(k);
     const std::size_t n = window_.size();
     if (n >= 3) segment(n - 3, /*last=*/false, out);  // its far tangent needs the next key
@@ -155,13 +161,13 @@ class Interpolator {
     if (o_.steps > 0) {
       for (int m = 0; m < o_.steps; ++m) {
         if (m == 0) {
-          write(a.t, a.given, a.pos, out);
+          write(a.t, a.given, a.pos, a.extra, out, given(a));
         } else {
           const double t = a.t + (b.t - a.t) * m / o_.steps;
-          write(t, at(a, b, sa, sb, t), position(i, t), out, lerped(a, b, t));
+          write(t, at(a, b, sa, sb, t), position(i, t), extras(i, t), out, lerped(a, b, t));
         }
       }
-      if (last) write(b.t, b.given, b.pos, out);
+      if (last) write(b.t, b.given, b.pos, b.extra, out, given(b));
       return;
     }
     while (!times_.empty()) {
@@ -177,34 +183,45 @@ class Interpolator {
       }
       times_.pop();
       if (t == a.t) {
-        write(t, a.given, a.pos, out);
+        write(t, a.given, a.pos, a.extra, out, given(a));
       } else if (t == b.t) {
-        write(t, b.given, b.pos, out);
+        write(t, b.given, b.pos, b.extra, out, given(b));
       } else {
-        write(t, at(a, b, sa, sb, t), position(i, t), out, lerped(a, b, t));
+        write(t, at(a, b, sa, sb, t), position(i, t), extras(i, t), out, lerped(a, b, t));
       }
     }
   }
 
-  // --method euler written as Euler angles: the interpolated angles themselves (the
-  // lecture's numbers, (45, 45, 0) halfway), not their round trip through a rotation.
+  // Euler keyframes written as Euler angles are written as given (190 stays 190), and
+  // --method euler's samples are the interpolated angles themselves (the lecture's
+  // (45, 45, 0) halfway; 190 to 350 passes 270), --method step's the held keyframe's:
+  // never their round trip through a rotation, which would wrap them.
   std::optional<Vec3> lerped(const Key& a, const Key& b, double t) const {
-    if (o_.method != Method::euler || o_.to != Rep::euler) return std::nullopt;
+    if (o_.to != Rep::euler) return std::nullopt;
+    if (o_.method == Method::step) return given(t < b.t ? a : b);
+    if (o_.method != Method::euler) return std::nullopt;
     return a.angles + ((t - a.t) / (b.t - a.t)) * (b.angles - a.angles);
+  }
+  std::optional<Vec3> given(const Key& k) const {
+    if (o_.from != Rep::euler || o_.to != Rep::euler) return std::nullopt;
+    return k.angles;
+  }
+  Vec3 in_unit(const Vec3& radians) const {
+    return conv_.unit == AngleUnit::degrees ? radians * (180 / kPi) : radians;
   }
 
   // One keyframe only: every sample is that rotation, at its time or extrapolated.
   void single(Sink& out) {
     const Key& k = window_.front();
     if (o_.steps > 0) {
-      write(k.t, k.given, k.pos, out);
+      write(k.t, k.given, k.pos, k.extra, out, given(k));
       return;
     }
     while (!times_.empty()) {
       const double t = times_.peek();
       if (t != k.t && !o_.extrapolate) outside(t);
       times_.pop();
-      write(t, k.given, k.pos, out);
+      write(t, k.given, k.pos, k.extra, out, given(k));
       if (times_.grid() && !times_.bounded()) return;
     }
   }
@@ -214,8 +231,8 @@ class Interpolator {
     switch (o_.method) {
       case Method::slerp: return slerp(a.aligned, b.aligned, u);
       case Method::nlerp: return nlerp(a.aligned, b.aligned, u);
-      case Method::euler:
-        return euler_to_quat(conv_.order, a.angles + u * (b.angles - a.angles), AngleUnit::radians);
+      case Method::euler: return euler_to_quat(conv_.order, a.angles + u * (b.angles - a.angles), conv_.unit);
+      case Method::step: return u < 1 ? a.given : b.given;  // (u = 1 is b itself)
       case Method::squad: return squad(a.aligned, b.aligned, sa, sb, u);
     }
     return a.aligned;
@@ -225,21 +242,34 @@ class Interpolator {
   // or for squad a cubic Hermite whose tangent at each keyframe is the slope of the
   // parabola through it and its neighbours (uneven spacing allowed), shared by the two
   // segments that meet there: C1 through the keyframes. At an end, the chord's slope.
-  Vec3 position(std::size_t i, double t) const {
+  // (--lerp's fields move along the same curves.)
+  template <class T, class Get>
+  T curve(std::size_t i, double t, Get get) const {
     const Key& a = window_[i];
     const Key& b = window_[i + 1];
     const double h = b.t - a.t, u = (t - a.t) / h;
-    if (o_.method != Method::squad) return a.pos + u * (b.pos - a.pos);
-    const Vec3 chord = (b.pos - a.pos) / h;
-    auto slope = [](const Key& p, const Key& k, const Key& n) {
+    if (o_.method == Method::step) return t < b.t ? get(a) : get(b);
+    if (o_.method != Method::squad) return get(a) + u * (get(b) - get(a));
+    const T chord = (get(b) - get(a)) / h;
+    auto slope = [&](const Key& p, const Key& k, const Key& n) {
       const double h0 = k.t - p.t, h1 = n.t - k.t;
-      return ((k.pos - p.pos) / h0 * h1 + (n.pos - k.pos) / h1 * h0) / (h0 + h1);
+      return ((get(k) - get(p)) / h0 * h1 + (get(n) - get(k)) / h1 * h0) / (h0 + h1);
     };
-    const Vec3 ma = i > 0 ? slope(window_[i - 1], a, b) : chord;
-    const Vec3 mb = i + 2 < window_.size() ? slope(a, b, window_[i + 2]) : chord;
+    const T ma = i > 0 ? slope(window_[i - 1], a, b) : chord;
+    const T mb = i + 2 < window_.size() ? slope(a, b, window_[i + 2]) : chord;
     const double u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * a.pos + (u3 - 2 * u2 + u) * h * ma + (-2 * u3 + 3 * u2) * b.pos +
+    return (2 * u3 - 3 * u2 + 1) * get(a) + (u3 - 2 * u2 + u) * h * ma + (-2 * u3 + 3 * u2) * get(b) +
            (u3 - u2) * h * mb;
+  }
+  Vec3 position(std::size_t i, double t) const {
+    return curve<Vec3>(i, t, [](const Key& k) { return k.pos; });
+  }
+  const std::vector<double>& extras(std::size_t i, double t) {
+    extra_.clear();
+    for (std::size_t j = 0; j < window_[i].extra.size(); ++j) {
+      extra_.push_back(curve<double>(i, t, [j](const Key& k) { return k.extra[j]; }));
+    }
+    return extra_;
   }
 
   [[noreturn]] void outside(double t) const {
@@ -247,7 +277,8 @@ class Interpolator {
                        " to " + num(window_.back().t) + " (--extrapolate continues the curve)");
   }
 
-  void write(double t, const Quat& q, const Vec3& pos, Sink& out, std::optional<Vec3> angles = std::nullopt) {
+  void write(double t, const Quat& q, const Vec3& pos, const std::vector<double>& extra, Sink& out,
+             std::optional<Vec3> angles = std::nullopt) {
     values_.clear();
     values_.push_back(t);
     Notes notes;
@@ -256,8 +287,8 @@ class Interpolator {
     } else {
       encode(o_.to, q, to_, values_, notes);
     }
-    if (angles && to_.order == conv_.order) {  // the interpolated angles themselves, last
-      const double k = to_.unit == AngleUnit::degrees ? 180 / kPi : 1;
+    if (angles && to_.order == conv_.order) {  // the angles themselves (input unit), last
+      const double k = to_.unit == conv_.unit ? 1 : to_.unit == AngleUnit::degrees ? 180 / kPi : kPi / 180;
       const std::size_t base = values_.size() - 3;
       for (std::size_t n = 0; n < 3; ++n) {
         const std::size_t at = to_.xyz_angles ? static_cast<std::size_t>(to_.order.axes[n]) : n;
@@ -265,6 +296,7 @@ class Interpolator {
       }
     }
     if (continuity_) continuity_->apply(std::span<double>(values_).subspan(1));
+    values_.insert(values_.end(), extra.begin(), extra.end());
     sample_.layout = layout_;
     out.emit(sample_, values_);
   }
@@ -280,6 +312,7 @@ class Interpolator {
   io::Record sample_;  // output records: the time and the rotation, no pass-through
   std::vector<double> values_;
   std::optional<Continuity> continuity_;  // --continuous
+  std::vector<double> extra_;             // --lerp's fields of a sample
 };
 
 // A time option's value: a decimal or a fraction p/q, exactly.
@@ -347,21 +380,21 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   Interpolator interp(o, conv, out_conv, sampling_times(o));
 
   Flow flow;
+  const std::size_t n_extra = o.lerp.size();
   flow.accepts = [&](std::size_t n, bool command_line) {
     return command_line ? n % 2 == 0 && takes_count(o.from, n / 2, conv)
-                        : n >= 1 && takes_count(o.from, n - 1, conv);
+                        : n >= 1 + n_extra && takes_count(o.from, n - 1 - n_extra, conv);
   };
   flow.expects = "a time and " + describe_values(o.from, conv) +
                  " per keyframe (on the command line: two rotations)";
   auto decode_at = [&](std::span<const double> v, std::size_t offset, Notes& notes, Vec3& angles) {
     try {
       const Pose p = conv.pose ? decode_pose(o.from, v, conv, notes) : Pose{decode(o.from, v, conv, notes)};
-      if (o.from == Rep::euler) {
-        const double k = conv.unit == AngleUnit::degrees ? kPi / 180 : 1;
+      if (o.from == Rep::euler) {  // as given: in sequence order, however listed
         const std::size_t first = conv.pose ? 3 : 0;  // after tx ty tz
-        for (std::size_t n = 0; n < 3; ++n) {  // in sequence order, however listed
+        for (std::size_t n = 0; n < 3; ++n) {
           const std::size_t from = conv.xyz_angles ? static_cast<std::size_t>(conv.order.axes[n]) : n;
-          angles[static_cast<glm::length_t>(n)] = v[first + from] * k;
+          angles[static_cast<glm::length_t>(n)] = v[first + from];
         }
       }
       return p;
@@ -370,36 +403,105 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
                                                        : static_cast<int>(offset) + e.value_index());
     }
   };
+  // --time-column N: in positional records, the time is value N, the rotation the rest.
+  std::size_t time_position = 0;
+  std::optional<std::string> time_name;
+  if (!o.time_column.empty()) {
+    std::size_t n = 0;
+    const auto [end, ec] = std::from_chars(o.time_column.data(), o.time_column.data() + o.time_column.size(), n);
+    if (ec == std::errc() && end == o.time_column.data() + o.time_column.size()) {
+      if (n == 0) throw UsageError("--time-column 0: positions count from 1");
+      time_position = n;
+    } else {
+      time_name = o.time_column;
+    }
+  }
+  // --columns listing the time first, by name: that name is the time's.
+  if (!time_name && time_position == 0 && !o.common.columns.empty()) {
+    const std::string& g = o.common.columns.front();
+    const std::string first = g.substr(0, g.find(','));
+    if (!first.empty() && first.find_first_not_of("0123456789-") != std::string::npos) time_name = first;
+  }
+  std::vector<double> reordered;
   flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
-    const std::span<const double> v = in.values;
+    std::span<const double> v = in.values;
+    if (time_position > 1 && in.line != 0 && in.layout == nullptr && in.groups.empty()) {
+      if (time_position > v.size()) {
+        throw InvalidValue("--time-column " + std::to_string(time_position) + ": the record has " +
+                           std::to_string(v.size()) + " values");
+      }
+      reordered.assign(1, v[time_position - 1]);
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (k != time_position - 1) reordered.push_back(v[k]);
+      }
+      v = reordered;
+    }
     Vec3 angles(0.0);
     const Vec3* given = o.from == Rep::euler ? &angles : nullptr;
     if (in.line == 0) {  // A B on the command line: keyframes at 0 and 1
       const std::size_t n = v.size() / 2;
+      if (n_extra != 0) throw UsageError("--lerp takes keyframe records with named fields");
       const Pose a = decode_at(v.first(n), 0, notes, angles);
-      interp.add(0, a, given, in, out);
+      interp.add(0, a, given, {}, in, out);
       const Pose b = decode_at(v.subspan(n), n, notes, angles);
-      interp.add(1, b, given, in, out);
+      interp.add(1, b, given, {}, in, out);
       return;
     }
-    const Pose p = decode_at(v.subspan(1), 1, notes, angles);
-    interp.add(v[0], p, given, in, out);
+    if (n_extra != 0 && in.layout == nullptr) {
+      throw InvalidValue("--lerp names fields: give the keyframes a header or named members");
+    }
+    const Pose p = decode_at(v.subspan(1, v.size() - 1 - n_extra), 1, notes, angles);
+    interp.add(v[0], p, given, v.last(n_extra), in, out);
   };
   flow.end = [&](Sink& out) { interp.finish(out); };
 
-  // Named records: a time field "t" or "time" (kept by name), then the rotation's fields.
+  // Named records: a time field (t, time, timestamp, or --time-column's name), kept by
+  // name, then the rotation's fields as convert reads them: flat names and their families,
+  // or one member holding them ({"t": 0, "quat": [...]}, written back so).
+  std::vector<std::string> times = {"t", "time", "timestamp"};
+  if (time_name) times.insert(times.begin(), *time_name);
   const std::size_t out_count = output_count(o.to, out_conv);
-  for (const char* time : {"t", "time"}) {
+  const std::vector<std::string> out_names = field_names(o.to, out_conv, out_count);
+  std::vector<std::vector<std::string>> aliases;  // none for the time, then the rotation's
+  for (std::vector<std::string>& a : field_aliases(o.from, conv)) {
+    if (aliases.empty()) aliases.emplace_back();
+    aliases.push_back(std::move(a));
+  }
+  for (const std::string& time : times) {
     for (std::size_t count : value_counts(o.from, conv)) {
       io::Layout l;
       l.in = {time};
       l.out = {time};
       for (const std::string& f : field_names(o.from, conv, count)) l.in.push_back(f);
-      for (const std::string& f : field_names(o.to, out_conv, out_count)) l.out.push_back(f);
+      l.out.insert(l.out.end(), out_names.begin(), out_names.end());
+      l.in.insert(l.in.end(), o.lerp.begin(), o.lerp.end());
+      l.out.insert(l.out.end(), o.lerp.begin(), o.lerp.end());
+      l.aliases = aliases;
       flow.layouts.push_back(std::move(l));
     }
   }
-  return run_flow(o.common, args, flow);
+  for (const std::string& time : times) {
+    io::Layout l;
+    l.in = {time, std::string(rep_name(o.from))};
+    l.out = {time};
+    l.out.insert(l.out.end(), out_names.begin(), out_names.end());
+    l.in.insert(l.in.end(), o.lerp.begin(), o.lerp.end());
+    l.out.insert(l.out.end(), o.lerp.begin(), o.lerp.end());
+    l.trailing = n_extra;
+    l.nested = true;
+    l.nested_out = std::string(rep_name(o.to));
+    l.group = nested_rows(o.to, out_conv);
+    l.leading = 1;
+    flow.layouts.push_back(std::move(l));
+  }
+  // --columns with --time-column: the time first, then the rotation's fields.
+  CommonOptions common = o.common;
+  if (!o.time_column.empty() && !common.columns.empty()) {
+    std::string& g = common.columns.front();
+    const std::string first = g.substr(0, g.find(','));
+    if (first != o.time_column) g.insert(0, o.time_column + ",");
+  }
+  return run_flow(common, args, flow);
 }
 
 }  // namespace
@@ -435,11 +537,22 @@ void setup_interp(CLI::App& app, int& status) {
   const std::map<std::string, Method> methods = {{"slerp", Method::slerp},
                                                  {"nlerp", Method::nlerp},
                                                  {"euler", Method::euler},
-                                                 {"squad", Method::squad}};
+                                                 {"squad", Method::squad},
+                                                 {"step", Method::step}};
   cmd->add_option("--method", opts->method,
                   "slerp (default: constant angular velocity, shorter arc), nlerp, euler (each "
-                  "angle linearly, in --order), squad (a spline, smooth in time)")
+                  "angle linearly, in --order), squad (a spline, smooth in time), step (each keyframe held "
+                  "until the next: glTF STEP)")
       ->transform(CLI::CheckedTransformer(methods));
+  cmd->add_option("--lerp", opts->lerp,
+                  "Other fields interpolated with the rotation (a position, a field of view): "
+                  "linearly, or on squad's C1 cubic; others are not written into samples")
+      ->delimiter(',')
+      ->type_name("NAME,...");
+  cmd->add_option("--time-column", opts->time_column,
+                  "The time's field: a name, or a 1-based position (default: t, time or timestamp; "
+                  "the first value)")
+      ->type_name("NAME|N");
   cmd->add_flag("--extrapolate", opts->extrapolate,
                 "Allow times outside the keyframes: the first or last segment's curve continues");
   add_common_options(*cmd, opts->common);

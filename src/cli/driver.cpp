@@ -218,15 +218,17 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
   for (auto it = counts.rbegin(); it != counts.rend(); ++it) {
     layouts.push_back({field_names(from, conv, *it), out, false, "", 0, field_aliases(from, conv)});
   }
-  // A matrix nested in JSON is written as its rows: 3 or 4 (4x3 for a pose's row vectors).
-  const std::size_t group =
-      to != Rep::mat ? 0 : (out_conv.homogeneous || (out_conv.pose && out_conv.row_vectors)) ? 4 : 3;
-  layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), group});
+  layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), nested_rows(to, out_conv)});
   if (to == Rep::all) {  // in JSON one member a representation, in text a labelled line
     const std::vector<io::Part> parts = all_parts(out_conv);
     for (io::Layout& l : layouts) l.parts = parts;
   }
   return layouts;
+}
+
+std::size_t nested_rows(Rep rep, const Convention& conv) {
+  if (rep != Rep::mat) return 0;
+  return conv.homogeneous || (conv.pose && conv.row_vectors) ? 4 : 3;
 }
 
 std::vector<io::Part> all_parts(const Convention& conv) {

@@ -77,6 +77,10 @@ io::Record command_line_record(const std::vector<std::string>& args);
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
 
+/// The rows a matrix written as `rep` under `conv` is nested in JSON as: 3 or 4 (4x3 for
+/// a pose's row vectors); 0 for other representations.
+std::size_t nested_rows(Rep rep, const Convention& conv);
+
 /// The parts of Rep::all written under `conv`: each representation's name, values, label.
 std::vector<io::Part> all_parts(const Convention& conv);
 

@@ -7,7 +7,11 @@
 namespace orient {
 
 Quat slerp(const Quat& a, const Quat& b, double t) {
-  const Quat d = canonical(product(conjugate(a), b));  // w >= 0: the shorter arc
+  // The shorter arc: b is negated only when the two are more than 90 degrees apart in 4D
+  // (w < 0). At exactly 90 (two rotations 180 degrees apart) neither arc is shorter, and
+  // the path is the one three.js, Eigen and the glTF specification take: b as given.
+  Quat d = product(conjugate(a), b);
+  if (d.w < 0) d = -d;
   const Vec3 u(d.x, d.y, d.z);
   const double s = glm::length(u);
   if (s == 0) return a;

@@ -7,7 +7,8 @@ namespace orient {
 
 /// Constant angular velocity from a (t = 0) to b (t = 1): a (a^-1 b)^t, computed from the
 /// half-angle by atan2 so that nearly equal rotations interpolate exactly (no division by
-/// sin of a tiny angle). Precondition: a and b are unit quaternions.
+/// sin of a tiny angle), along the shorter arc: b is taken as -b when a.b < 0, and as
+/// given when a.b = 0 (three.js, Eigen, glTF). Precondition: a and b are unit quaternions.
 Quat slerp(const Quat& a, const Quat& b, double t);
 
 /// log of a unit quaternion with w >= 0: the vector (theta/2) u of q = (cos theta/2,

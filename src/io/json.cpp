@@ -1032,8 +1032,18 @@ class JsonWriter : public Writer {
               at += p.count;
             }
           } else if (l->nested && !l->flat_out) {
+            const std::size_t lead = std::min(l->leading, count);
+            const std::size_t trail = std::min(l->trailing, count - lead);
+            for (std::size_t n = 0; n < lead; ++n) {
+              key(l->out[n]);
+              append_number(b, values[from + n], precision_);
+            }
             key(l->nested_out);
-            array(values.subspan(from, count), l->group);
+            array(values.subspan(from + lead, count - lead - trail), l->group);
+            for (std::size_t n = count - trail; n < count; ++n) {
+              key(l->out[l->out.size() - (count - n)]);
+              append_number(b, values[from + n], precision_);
+            }
           } else {
             for (std::size_t n = 0; n < count && n < l->out.size(); ++n) {
               key(l->out[n]);

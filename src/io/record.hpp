@@ -39,6 +39,12 @@ struct Layout {
   std::vector<std::vector<std::string>> aliases = {};
   /// A nested layout written flat under the `out` names (--to-columns).
   bool flat_out = false;
+  /// A nested layout's first `leading` values are members of their own, named out[0...],
+  /// before the nested member ({"t": 0.5, "quat": [...]}: interp's time).
+  std::size_t leading = 0;
+  /// ... and its last `trailing` values members after it, named by the last of `out`
+  /// (interp --lerp's fields).
+  std::size_t trailing = 0;
   /// Several representations (--to all): JSON writes one member each, text one labelled
   /// line each (a matrix as its rows), CSV the `out` names.
   std::vector<Part> parts = {};

@@ -122,3 +122,83 @@ TEST_CASE("times: --at in the order given, decimals or fractions") {
   CHECK(has(unsorted.err, "must not decrease: 0.25 after 0.5"));
   CHECK(run_orient(words("interp --at 1/0"), kTwoKeys).status == 2);
 }
+
+TEST_CASE("slerp: three.js's own slerp tests (test/unit/src/math/Quaternion.tests.js)") {
+  // slerpTestSkeleton, with its tolerance Number.EPSILON; quaternions x y z w.
+  constexpr double kEps = 2.220446049250313e-16, kD = 0.7071067811865476;  // Math.SQRT1_2
+  auto close = [&](const std::vector<double>& got, std::vector<double> want) {
+    REQUIRE(got.size() == 5);
+    for (std::size_t k = 0; k < 4; ++k) CHECK(std::abs(got[k + 1] - want[k]) <= kEps);
+  };
+  // Two half turns 90 degrees apart in 4D (a.b = 0): "X/Z diagonal from axes".
+  close(numbers(run_orient(words("interp --scalar-last 1 0 0 0  0 0 1 0 --at 0.5")).out), {kD, 0, kD, 0});
+  // a.b = 0 again: "W-Unit from diagonals"; negating b here would give (0, 1, 0, 0).
+  close(numbers(run_orient(words("interp --scalar-last 0 0.7071067811865476 0 0.7071067811865476  "
+                                 "0 -0.7071067811865476 0 0.7071067811865476 --at 0.5")).out),
+        {0, 0, 0, 1});
+  const std::string a = "0.6753410084407496 0.4087830051091744 0.32856700410659473 0.5185120064806223";
+  const std::string b = "0.6602792107657797 0.43647413932562285 0.35119011210236006 0.5001871596632682";
+  const auto v = numbers(run_orient(words("interp --scalar-last " + a + "  " + b + " --at 0,0.25,0.5,0.75,1")).out);
+  REQUIRE(v.size() == 25);
+  const std::vector<double> qa = numbers(a), qb = numbers(b);
+  auto dot = [&](std::size_t row, const std::vector<double>& q) {
+    double d = 0;
+    for (std::size_t k = 0; k < 4; ++k) d += v[row * 5 + 1 + k] * q[k];
+    return d;
+  };
+  auto norm = [&](std::size_t row) { return std::sqrt(dot(row, {v[row * 5 + 1], v[row * 5 + 2], v[row * 5 + 3], v[row * 5 + 4]})); };
+  CHECK(std::vector<double>(v.begin() + 1, v.begin() + 5) == qa);  // exactly A at 0
+  CHECK(std::vector<double>(v.begin() + 21, v.end()) == qb);       // exactly B at 1
+  CHECK(std::abs(dot(2, qa) - dot(2, qb)) <= kEps);                // symmetry at 0.5
+  CHECK(std::abs(1 - norm(2)) <= kEps);
+  CHECK(dot(1, qa) > dot(1, qb));
+  CHECK(std::abs(1 - norm(1)) <= kEps);
+  CHECK(dot(3, qa) < dot(3, qb));
+  CHECK(std::abs(1 - norm(3)) <= kEps);
+}
+
+TEST_CASE("keyframes: interp reads the records convert reads") {
+  // A nested member, written back nested, with the time first.
+  CHECK(run_orient(words("interp --at 0.5"), "{\"t\":0,\"quat\":[1,0,0,0]}\n{\"t\":1,\"quat\":[0,0,0,1]}\n").out ==
+        "{\"t\":0.5,\"quat\":[0.7071067811865476,0,0,0.7071067811865475]}\n");
+  // timestamp, and the quaternion's qw qx qy qz family.
+  CHECK(run_orient(words("interp --at 0.5"), "timestamp,qw,qx,qy,qz\n0,1,0,0,0\n1,0,0,0,1\n").out ==
+        "timestamp,w,x,y,z\n0.5,0.7071067811865476,0,0,0.7071067811865475\n");
+  // --time-column by name with --columns for the rotation, and by position.
+  CHECK(run_orient(words("interp --at 0.5 --time-column stamp --columns w,x,y,z"),
+                   "a,stamp,w,x,y,z\n9,0,1,0,0,0\n9,1,0,0,0,1\n").out ==
+        "stamp,w,x,y,z\n0.5,0.7071067811865476,0,0,0.7071067811865475\n");
+  CHECK(run_orient(words("interp --at 0.5 --time-column 5"), "1 0 0 0 0\n0 0 0 1 1\n").out ==
+        "0.5 0.7071067811865476 0 0 0.7071067811865475\n");
+}
+
+TEST_CASE("keyframes: --method step holds each keyframe until the next") {
+  CHECK(run_orient(words("interp --method step --dt 0.5"), "t,w,x,y,z\n0,1,0,0,0\n1,0,0,0,1\n2,0,1,0,0\n").out ==
+        "t,w,x,y,z\n0,1,0,0,0\n0.5,1,0,0,0\n1,0,0,0,1\n1.5,0,0,0,1\n2,0,1,0,0\n");
+  // Euler keyframes held as given.
+  CHECK(run_orient(words("interp --from euler --method step --at 0.5"), "t,alpha,beta,gamma\n0,0,0,190\n1,0,0,350\n").out ==
+        "t,alpha,beta,gamma\n0.5,0,0,190\n");
+}
+
+TEST_CASE("keyframes: Euler keyframes come out as given; --method euler's samples are not wrapped") {
+  // 190 to 350 about z: halfway 270, each keyframe as given (not -170 and -10).
+  CHECK(run_orient(words("interp --from euler --method euler --steps 2"), "t,alpha,beta,gamma\n0,0,0,190\n1,0,0,350\n").out ==
+        "t,alpha,beta,gamma\n0,0,0,190\n0.5,0,0,270\n1,0,0,350\n");
+  // slerp goes through the rotation: its sample is written in the usual range (270 is -90);
+  // the keyframes are still as given.
+  CHECK(run_orient(words("interp --from euler --steps 2"), "t,alpha,beta,gamma\n0,0,0,190\n1,0,0,350\n").out ==
+        "t,alpha,beta,gamma\n0,0,0,190\n0.5,0,0,-90\n1,0,0,350\n");
+}
+
+TEST_CASE("keyframes: --lerp carries other fields along the rotation's curve") {
+  // fov 40 to 60: a quarter of the way is 45; the note field is not written.
+  CHECK(run_orient(words("interp --lerp fov --at 0.25"), "t,w,x,y,z,fov,note\n0,1,0,0,0,40,a\n1,0,0,0,1,60,b\n").out ==
+        "t,w,x,y,z,fov\n0.25,0.9238795325112867,0,0,0.3826834323650898,45\n");
+  CHECK(run_orient(words("interp --lerp fov --at 0.5"), "{\"t\":0,\"quat\":[1,0,0,0],\"fov\":40}\n{\"t\":1,\"quat\":[0,0,0,1],\"fov\":60}\n").out ==
+        "{\"t\":0.5,\"quat\":[0.7071067811865476,0,0,0.7071067811865475],\"fov\":50}\n");
+  // Under squad, the C1 cubic, which keeps a parabola on an interior segment: fov = t^2.
+  CHECK(run_orient(words("interp --lerp fov --method squad --at 2"),
+                   "t,w,x,y,z,fov\n0,1,0,0,0,0\n1,1,0,0,0,1\n3,1,0,0,0,9\n4,1,0,0,0,16\n").out ==
+        "t,w,x,y,z,fov\n2,1,0,0,0,4\n");
+  CHECK(run_orient(words("interp --lerp fov --at 0.5"), "0,1,0,0,0,40\n1,0,0,0,1,60\n").status == 3);
+}
