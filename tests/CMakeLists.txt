@@ -57,7 +57,7 @@ foreach(oracle blender three scipy_presets evo_poses)
 endforeach()
 
 # Every example in examples/ is run and compared with its expected output.
-foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames blender-to-three kitti-to-tum)
+foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames blender-to-three kitti-to-tum gltf-channel continuous-euler)
   add_test(NAME "example: ${example}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_example.sh
             ${PROJECT_SOURCE_DIR}/examples/${example}.sh $<TARGET_FILE:orient>)
