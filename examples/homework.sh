@@ -9,6 +9,12 @@ run check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191
 run check --from euler --given quat --order XYZ 45 45 45  0.845 0.191 0.462 0.191
 # The slide's matrix written as the row-vector form, checked as column vectors.
 run check --from euler --given mat 45 45 45  0.5 0.5 -0.7071 -0.1464 0.8536 0.5 0.8536 -0.1464 0.5
+# An answer that is no rotation is a wrong answer: a quaternion of norm 2, and a matrix
+# with one sign slipped (a reflection), with the slip named.
+run check --given quat 1 0 0 0  2 0 0 0
+run check --from euler --given mat 0 0 90  0 -1 0 -1 0 0 0 0 1
+# One angle wrong, named.
+run check --from euler --given euler 10 20 30  10 25 30
 # Which flags make the printed quaternion out of the printed matrix?
 run identify --from mat --given quat 0.55 0.82 0.06 -0.43 0.22 0.87 0.71 -0.51 0.48  -0.46, -0.21, -0.41, 0.75
 # Why matrix to quaternion by the trace fails at 180 degrees.

@@ -1,5 +1,6 @@
 // check and identify: is an answer the expected rotation, and if not, which convention
 // mix-up explains it; which flags make an answer out of an input.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -105,6 +106,8 @@ struct Verdict {
 };
 
 // The mistake may be in reading the answer's numbers, or the question's: both are tried.
+// Then the slips no convention explains, when exactly one of them does: a sign, a swap,
+// one value wrong.
 Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
               std::span<const double> given, const Convention& conv, double tolerance) {
   const std::vector<Reading> answer = readings(given_rep, given, conv);
@@ -112,7 +115,7 @@ Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
   const Quat want = question.at(0).q;
   Verdict v{answer.empty() ? 180 : degrees_apart(want, answer[0].q), false, "", 0};
   v.same = v.degrees <= tolerance;
-  if (v.same || answer.empty()) return v;
+  if (v.same) return v;
   auto note = [&](const std::string& mistake, double d) {
     if (v.mistake.empty()) {
       v.mistake = mistake;
@@ -125,11 +128,49 @@ Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
     const double d = degrees_apart(want, answer[k].q);
     if (d <= tolerance) note(answer[k].mistake, d);
   }
-  for (std::size_t k = 1; k + 1 < question.size(); ++k) {  // (the inverse is already tried)
+  for (std::size_t k = 1; !answer.empty() && k + 1 < question.size(); ++k) {  // (the inverse is tried)
     const double d = degrees_apart(question[k].q, answer[0].q);
     if (d <= tolerance) note("in the question's values, " + question[k].mistake, d);
   }
+  if (!v.mistake.empty()) return v;
+  std::vector<Reading> explains;  // (slips that make the same numbers count once)
+  for (const Reading& r : slips(given_rep, given, conv)) {
+    const bool seen = std::any_of(explains.begin(), explains.end(),
+                                  [&](const Reading& e) { return degrees_apart(e.q, r.q) < 1e-9; });
+    if (degrees_apart(want, r.q) <= tolerance && !seen) explains.push_back(r);
+  }
+  if (explains.size() == 1) {
+    note("a slip: " + explains.front().mistake, degrees_apart(want, explains.front().q));
+  } else if (explains.empty()) {
+    // In the values' own unit: degrees or radians for angles, else about radians.
+    const bool angles = given_rep == Rep::euler;
+    const double value_tolerance =
+        angles && conv.unit == AngleUnit::degrees ? tolerance : tolerance * kPi / 180;
+    if (const auto wrong = one_value_wrong(given_rep, given, want, conv, value_tolerance)) {
+      v.mistake = "a slip: " + *wrong;
+      v.mistake_degrees = -1;  // (not a reading: no distance)
+    }
+  }
   return v;
+}
+
+// What the answer should have been, in its representation and conventions.
+std::string expected_line(Rep given_rep, std::span<const double> expected, Rep expected_rep, const Convention& conv) {
+  Notes notes;
+  const Quat want = decode(expected_rep, expected, conv, notes);
+  std::vector<double> v;
+  encode(given_rep, want, conv, v, notes);
+  const std::string as = given_rep != Rep::mat ? describe_values(given_rep, conv)
+                        : conv.column_major ? "the matrix column by column"
+                                            : "the matrix row by row";
+  std::string s = "expected, as " + as + ":";
+  for (double x : v) {
+    std::string n = fixed(x, 4);
+    while (n.find('.') != std::string::npos && (n.back() == '0' || n.back() == '.')) n.pop_back();
+    if (n == "-0") n = "0";
+    s += " " + n;
+  }
+  return s + "\n";
 }
 
 // Poses: the rotations judged as rotations, and the translations by their distance. An
@@ -168,34 +209,49 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
     const Args a = parse_args(args, o.from, o.given, conv);
     const std::span<const double> v = a.rec.values;
     const std::size_t split = split_point(o.from, o.given, v.size(), conv);
-    decode_or_throw(o.from, v.first(split), conv, 0);  // values that are no rotation
-    decode_or_throw(o.given, v.subspan(split), conv, split);
-    const Verdict verdict = verdict_of(v.first(split), v.subspan(split));
+    decode_or_throw(o.from, v.first(split), conv, 0);  // a question that is no rotation
+    // An answer that is no rotation is a wrong answer, not invalid input.
+    const double rounding = a.decimals[1] > 0 ? 0.5 * std::pow(10.0, -a.decimals[1]) : 0;
+    const std::optional<std::string> not_rotation =
+        conv.pose ? std::nullopt : not_a_rotation(o.given, v.subspan(split), conv, rounding);
+    if (!not_rotation) decode_or_throw(o.given, v.subspan(split), conv, split);
+    Verdict verdict = verdict_of(v.first(split), v.subspan(split));
     const std::string what = conv.pose ? "pose" : "rotation";
     const std::string apart = conv.pose ? fixed(verdict.degrees, 4) + " degrees and " + fixed(verdict.distance, 4) +
                                               " apart (tolerances " + fixed(tol, 4) + " degrees, " + fixed(dtol, 4) + ")\n"
                                         : fixed(verdict.degrees, 4) + " degrees apart (tolerance " + fixed(tol, 4) + ")\n";
     std::string out;
-    if (verdict.same) {
+    if (not_rotation) {
+      out = "wrong answer: " + *not_rotation + "\n";
+      if (verdict.degrees < 180 || verdict.same) {  // (a reflection has no nearest rotation)
+        out += std::string(o.given == Rep::quat ? "normalised" : "replaced by the nearest rotation") +
+               ", it would be " + (verdict.same ? "the expected rotation (" : "") + fixed(verdict.degrees, 4) +
+               (verdict.same ? " degrees apart)\n" : " degrees from the expected\n");
+      }
+      verdict.same = false;
+      if (!verdict.mistake.empty()) out += "likely mistake: " + verdict.mistake + "\n";
+    } else if (verdict.same) {
       out = "same " + what + ": " + apart;
     } else {
       out = "different " + what + "s: " + apart;
       if (conv.pose && verdict.mistake.empty() && verdict.degrees <= tol) {
         out += "the rotations agree; the translations differ\n";
       } else if (!verdict.mistake.empty()) {
-        out += "likely mistake: " + verdict.mistake + " (read so, " +
-               fixed(verdict.mistake_degrees, 4) + " degrees apart)\n";
+        out += "likely mistake: " + verdict.mistake +
+               (verdict.mistake_degrees >= 0 ? " (read so, " + fixed(verdict.mistake_degrees, 4) + " degrees apart)" : "") +
+               "\n";
       } else {
-        const double rounding = rounding_degrees(o.given, a.decimals[1], conv) +
-                                rounding_degrees(o.from, a.decimals[0], conv);
-        if (verdict.degrees <= rounding) {
-          out += "consistent with the rounding of the values given (up to " + fixed(rounding, 4) +
-                 " degrees): try --tolerance " + fixed(rounding, 2) + "\n";
+        const double bound = rounding_degrees(o.given, a.decimals[1], conv) +
+                             rounding_degrees(o.from, a.decimals[0], conv);
+        if (verdict.degrees <= bound) {
+          out += "consistent with the rounding of the values given (up to " + fixed(bound, 4) +
+                 " degrees): try --tolerance " + fixed(bound, 2) + "\n";
         } else {
           out += "no single convention mistake explains it\n";
         }
       }
     }
+    if (!conv.pose) out += expected_line(o.given, v.first(split), o.from, conv);
     std::fputs(out.c_str(), stdout);
     return verdict.same ? kSuccess : kMismatch;
   }
@@ -215,17 +271,24 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
     } else {
       decode(o.from, v.first(split), conv, notes);
     }
+    // An answer that is no rotation (within 3-decimal rounding) is a wrong answer.
+    const std::optional<std::string> not_rotation =
+        conv.pose ? std::nullopt : not_a_rotation(o.given, v.subspan(split), conv, 0.0005);
     try {
       Notes given_notes;
       if (conv.pose) {
         decode_pose(o.given, v.subspan(split), conv, given_notes);
-      } else {
+      } else if (!not_rotation) {
         decode(o.given, v.subspan(split), conv, given_notes);
       }
     } catch (const InvalidValue& e) {
       throw InvalidValue(e.what(), static_cast<int>(split) + std::max(0, e.value_index()));
     }
-    const Verdict verdict = verdict_of(v.first(split), v.subspan(split));
+    Verdict verdict = verdict_of(v.first(split), v.subspan(split));
+    if (not_rotation) {
+      verdict.same = false;
+      verdict.mistake = "wrong answer: " + *not_rotation + (verdict.mistake.empty() ? "" : "; " + verdict.mistake);
+    }
     all_same = all_same && verdict.same;
     if (conv.pose) {
       values = {verdict.degrees, verdict.distance, verdict.same ? 1.0 : 0.0};
@@ -316,7 +379,10 @@ void setup_check(CLI::App& app, int& status) {
       "they are the same rotation within --tolerance degrees (default 0.15: answers rounded\n"
       "to 3 decimals pass), 1 when not, with the likely mistake: a transposed matrix, the\n"
       "inverse, scalar-last read as scalar-first, degrees read as radians, another Euler\n"
-      "sequence, intrinsic and extrinsic swapped, angles in reverse order. In a stream, each\n"
+      "sequence, intrinsic and extrinsic swapped, angles in reverse order; or a slip: one\n"
+      "value's sign, two values swapped, a row's or column's signs, one value wrong. An\n"
+      "answer that is no rotation (|q| = 2, a reflection) is wrong (1), and every verdict\n"
+      "shows the expected value in the answer's representation. In a stream, each\n"
       "record holds both and gets a result record: degrees apart, same (1 or 0), and for\n"
       "named records the mistake (fields expected_w ... then given_w ...).\n\n"
       "Example (the answer is the transposed matrix):\n"
@@ -324,7 +390,8 @@ void setup_check(CLI::App& app, int& status) {
       "  different rotations: 180.0000 degrees apart (tolerance 0.1500)\n"
       "  likely mistake: the matrix transposed: row-vector (P' = P M) versus column-vector "
       "(p' = M p) convention, or column-major (OpenGL) memory order; or the inverse "
-      "(conjugate) of the rotation (read so, 0.0000 degrees apart)\n");
+      "(conjugate) of the rotation (read so, 0.0000 degrees apart)\n"
+      "  expected, as the matrix row by row: 0 -1 0 1 0 0 0 0 1\n");
   cmd->callback([cmd, opts, given, &status] {
     if (given->count() == 0) opts->given = opts->from;
     status = run_check(*opts, cmd->remaining());

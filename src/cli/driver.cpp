@@ -49,14 +49,19 @@ std::string measure(double v) {
 
 // Turns what the core noticed into warnings, or under --strict into errors.
 void report(const Notes& notes, const io::Position& where, bool strict, Diagnostics& diag) {
-  auto issue = [&](const std::string& what) {
-    if (strict) throw io::InputError(where, what + " (--strict)");
-    diag.warn(where, what);
-  };
-  if (notes.renormalised()) issue("quaternion normalised: its norm was " + measure(notes.quat_norm));
+  // Under --strict the record is refused, so the message says what it is, not what was
+  // done to it.
+  if (notes.renormalised()) {
+    if (strict) throw io::InputError(where, "not a unit quaternion: its norm is " + measure(notes.quat_norm) + " (--strict)");
+    diag.warn(where, "quaternion normalised: its norm was " + measure(notes.quat_norm));
+  }
   if (notes.projected()) {
-    issue("matrix replaced by the nearest rotation: max |M^T M - I| was " +
-          measure(notes.orthogonality_error));
+    if (strict) {
+      throw io::InputError(where, "not a rotation matrix: max |M^T M - I| is " + measure(notes.orthogonality_error) +
+                                      " (--strict)");
+    }
+    diag.warn(where, "matrix replaced by the nearest rotation: max |M^T M - I| was " +
+                         measure(notes.orthogonality_error));
   }
   if (notes.gimbal_lock) {
     diag.warn(where, "gimbal lock: only the sum or difference of the first and third angles "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
@@ -45,6 +46,115 @@ std::string flags_of(const Convention& c, bool euler, bool angles, bool quat, bo
 }
 
 }  // namespace
+
+std::optional<std::string> not_a_rotation(Rep rep, std::span<const double> v, const Convention& conv,
+                                          double rounding) {
+  auto text = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", x);
+    return std::string(buf);
+  };
+  if (rep == Rep::quat && v.size() == 4) {
+    double n2 = 0;
+    for (double x : v) n2 += x * x;
+    const double n = std::sqrt(n2);
+    // Four components each off by `rounding`: |q| by at most 2 rounding.
+    if (std::abs(n - 1) > 2 * rounding + kOrthogonalEpsilon) return "not a unit quaternion (|q| = " + text(n) + ")";
+    return std::nullopt;
+  }
+  if (rep != Rep::mat) return std::nullopt;
+  Mat3 m;
+  try {
+    m = matrix_from_values(v, conv);
+  } catch (const InvalidValue& e) {
+    return std::string(e.what());
+  }
+  const double det = glm::determinant(m);
+  // Entries each off by `rounding`: a column's dot products by at most 2 sqrt(3) rounding.
+  const double tol = 2 * std::sqrt(3.0) * rounding + kOrthogonalEpsilon;
+  double worst = 0;
+  std::string what;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      const double d = glm::dot(m[i], m[j]) - (i == j ? 1.0 : 0.0);  // GLM: m[i] is column i
+      if (std::abs(d) > tol && std::abs(d) > worst) {
+        worst = std::abs(d);
+        what = i == j ? "column " + std::to_string(i + 1) + " has length " + text(std::sqrt(d + 1))
+                      : "columns " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                            " are not orthogonal: dot " + text(d);
+      }
+    }
+  }
+  if (!what.empty()) return "not a rotation matrix (" + what + ")";
+  if (det < 0) return "a reflection, not a rotation: determinant " + text(det);  // (orthogonal)
+  return std::nullopt;
+}
+
+std::vector<Reading> slips(Rep rep, std::span<const double> v, const Convention& conv) {
+  std::vector<Reading> out;
+  const std::vector<std::string> names = field_names(rep, conv, v.size());
+  auto add = [&](const std::string& slip, const std::vector<double>& values) {
+    Quat q;
+    if (try_decode(rep, values, conv, q)) out.push_back({slip, q});
+  };
+  std::vector<double> w(v.begin(), v.end());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (v[k] == 0) continue;
+    w[k] = -v[k];
+    add(names[k] + " with the wrong sign", w);
+    w[k] = v[k];
+  }
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    for (std::size_t l = k + 1; l < v.size(); ++l) {
+      if (v[k] == v[l]) continue;
+      std::swap(w[k], w[l]);
+      add(names[k] + " and " + names[l] + " swapped", w);
+      std::swap(w[k], w[l]);
+    }
+  }
+  if (rep == Rep::mat && v.size() == 9) {  // a row or a column of the matrix as written
+    for (int line = 0; line < 6; ++line) {
+      const bool row = line < 3;
+      const int at = line % 3;
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t index = static_cast<std::size_t>(row ? at * 3 + k : k * 3 + at);
+        w[index] = -v[index];
+      }
+      add(std::string(row ? "row " : "column ") + std::to_string(at + 1) + " with its signs changed", w);
+      w.assign(v.begin(), v.end());
+    }
+  }
+  return out;
+}
+
+std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> v, const Quat& want,
+                                           const Convention& conv, double value_tolerance) {
+  std::vector<double> e;
+  Notes notes;
+  encode(rep, want, conv, e, notes);
+  if (e.size() != v.size()) return std::nullopt;
+  if (rep == Rep::quat) {  // the sign of the expected quaternion nearer the answer's
+    double dot = 0;
+    for (std::size_t k = 0; k < 4; ++k) dot += e[k] * v[k];
+    if (dot < 0) {
+      for (double& x : e) x = -x;
+    }
+  }
+  const double turn = conv.unit == AngleUnit::degrees ? 360 : 2 * kPi;
+  std::size_t wrong = v.size();
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    double d = v[k] - e[k];
+    if (rep == Rep::euler) d = std::remainder(d, turn);
+    if (std::abs(d) > value_tolerance) {
+      if (wrong != v.size()) return std::nullopt;  // two or more
+      wrong = k;
+    }
+  }
+  if (wrong == v.size()) return std::nullopt;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", e[wrong]);
+  return field_names(rep, conv, v.size())[wrong] + " is wrong: expected " + buf;
+}
 
 double degrees_apart(const Quat& a, const Quat& b) {
   return angle_between(a, b) * 180 / kPi;

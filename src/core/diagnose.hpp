@@ -2,6 +2,7 @@
 // same numbers under other conventions.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -34,6 +35,25 @@ struct Reading {
 /// swapped, the angles in reverse order, and every other sequence. Readings that are not
 /// rotations (a zero quaternion, say) are left out.
 std::vector<Reading> readings(Rep rep, std::span<const double> values, const Convention& conv);
+
+/// What a wrong answer is when it is no rotation at all, or nullopt when it is one within
+/// `rounding` (half a unit of the last digit given; 0 for exact values): "not a unit
+/// quaternion (|q| = 2)", "a reflection, not a rotation: determinant -1", "not a rotation
+/// matrix (columns 1 and 2 are not orthogonal: dot 0.31)". Euler angles, axis-angle and
+/// rotation vectors are rotations whatever their values.
+std::optional<std::string> not_a_rotation(Rep rep, std::span<const double> values, const Convention& conv,
+                                          double rounding);
+
+/// The slips no convention explains, each as a reading of the numbers with it undone: one
+/// value with the wrong sign, two values swapped, and for a matrix one row or one column
+/// with its signs changed ("value 3 (y) with the wrong sign", "m12 and m21 swapped").
+std::vector<Reading> slips(Rep rep, std::span<const double> values, const Convention& conv);
+
+/// When exactly one of the answer's values is off from `want` written as `rep` under
+/// `conv` (by more than `value_tolerance`; a quaternion compared with the sign nearer the
+/// answer's, Euler angles up to whole turns): "beta is wrong: expected 30".
+std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> values, const Quat& want,
+                                           const Convention& conv, double value_tolerance);
 
 /// How many degrees apart two rotations are (q == -q).
 double degrees_apart(const Quat& a, const Quat& b);

@@ -100,3 +100,49 @@ TEST_CASE("lecture via orient, Smooth Interpolation: the two endpoints as quater
                 {0.8535533905932737, 0.3535533905932738, 0.3535533905932738, -0.14644660940672624},
                 kExact);
 }
+
+// Homework verdicts on the lecture's R(45, 45, 45): q = (0.8446, 0.1913, 0.4619, 0.1913),
+// M = [0.5 -0.1464 0.8536; 0.5 0.8536 -0.1464; -0.7071 0.5 0.5] (LECTURE.md).
+namespace {
+orient::test::Result check(const std::string& args) { return run_orient(words("check --from euler " + args)); }
+bool has_line(const std::string& out, const std::string& line) { return out.find(line + "\n") != std::string::npos; }
+}  // namespace
+
+TEST_CASE("lecture homework: the answer twice too long is not a unit quaternion") {
+  const auto r = check("--given quat 45 45 45  1.689 0.383 0.924 0.383");
+  CHECK(r.status == 1);
+  CHECK(r.out.rfind("wrong answer: not a unit quaternion (|q| = 2)\n", 0) == 0);
+  CHECK(has_line(r.out, "expected, as 4 values (w x y z): 0.8446 0.1913 0.4619 0.1913"));
+}
+
+TEST_CASE("lecture homework: the matrix with its last row negated is a reflection, the slip named") {
+  const auto r = check("--given mat 45 45 45  0.5 -0.1464 0.8536  0.5 0.8536 -0.1464  0.7071 -0.5 -0.5");
+  CHECK(r.status == 1);
+  CHECK(r.out.rfind("wrong answer: a reflection, not a rotation: determinant -1", 0) == 0);
+  CHECK(has_line(r.out, "likely mistake: a slip: row 3 with its signs changed"));
+  CHECK(has_line(r.out, "expected, as the matrix row by row: 0.5 -0.1464 0.8536 0.5 0.8536 -0.1464 -0.7071 0.5 0.5"));
+}
+
+TEST_CASE("lecture homework: one entry's sign slipped makes the matrix not orthogonal") {
+  // m13 = -0.8536: columns 1 and 3 then have dot 0.5 (-0.8536) + 0.5 (-0.1464) ... off by
+  // 2 (0.5)(0.8536) = 0.8536 from 0.
+  const auto r = check("--given mat 45 45 45  0.5 -0.1464 -0.8536  0.5 0.8536 -0.1464  -0.7071 0.5 0.5");
+  CHECK(r.status == 1);
+  CHECK(r.out.rfind("wrong answer: not a rotation matrix (columns 1 and 3 are not orthogonal: dot -0.8536)", 0) == 0);
+  CHECK(has_line(r.out, "likely mistake: a slip: m13 with the wrong sign"));
+}
+
+TEST_CASE("lecture homework: two quaternion components swapped, and one angle wrong") {
+  // (x and y swapped is also another Euler sequence's answer, which is named instead; w
+  // and y swapped is no convention's.)
+  const auto swapped = check("--given quat 45 45 45  0.462 0.191 0.845 0.191");
+  CHECK(swapped.status == 1);
+  CHECK(has_line(swapped.out, "likely mistake: a slip: w and y swapped (read so, 0.0661 degrees apart)"));
+  const auto angle = check("--given euler 45 45 45  45 40 45");
+  CHECK(angle.status == 1);
+  CHECK(has_line(angle.out, "likely mistake: a slip: beta is wrong: expected 45"));
+  // A right answer still passes, and says what was expected.
+  const auto right = check("--given quat 45 45 45  0.845 0.191 0.462 0.191");
+  CHECK(right.status == 0);
+  CHECK(has_line(right.out, "expected, as 4 values (w x y z): 0.8446 0.1913 0.4619 0.1913"));
+}
