@@ -54,22 +54,7 @@ Args parse_args(const std::vector<std::string>& args, Rep a, Rep b, const Conven
   std::vector<int> decimals;
   for (const std::string& arg : args) {
     if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
-    const std::size_t before = out.rec.values.size();
-    io::append_argument(out.rec, arg, value_number);
-    // Digits after the point of each value this argument held.
-    std::size_t at = 0;
-    for (std::size_t k = before; k < out.rec.values.size(); ++k) {
-      const std::size_t end = std::min(arg.find(',', at), arg.size());
-      const std::string piece = arg.substr(at, end - at);
-      const std::size_t point = piece.find('.');
-      const std::size_t exp = piece.find_first_of("eE");
-      int d = 0;
-      if (point != std::string::npos) {
-        d = static_cast<int>((exp == std::string::npos ? piece.size() : exp) - point - 1);
-      }
-      decimals.push_back(d);
-      at = end + 1;
-    }
+    io::append_argument(out.rec, arg, value_number, conv.unit, &decimals);
   }
   const std::size_t n = out.rec.values.size();
   const std::size_t split = split_point(a, b, n, conv);
@@ -77,7 +62,8 @@ Args parse_args(const std::vector<std::string>& args, Rep a, Rep b, const Conven
     Convention shown;  // the default conventions, with --pose if given
     shown.pose = conv.pose;
     throw UsageError("expected " + describe_values(a, shown) + " then " +
-                     describe_values(b, shown) + ", found " + std::to_string(n) + " values");
+                     describe_values(b, shown) + ", found " + std::to_string(n) + " values" +
+                     decimal_comma_hint(args));
   }
   for (std::size_t k = 0; k < decimals.size(); ++k) {
     int& side = out.decimals[k < split ? 0 : 1];

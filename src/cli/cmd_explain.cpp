@@ -314,7 +314,7 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
   if (conv.pose && (what.compose || what.rotate)) {
     throw UsageError("explain " + o.command + " does not take --pose yet: explain a conversion with it");
   }
-  const io::Record rec = command_line_record(args);
+  const io::Record rec = command_line_record(args, conv.unit);
   const std::vector<double>& v = rec.values;
   const bool ok = what.rotate    ? v.size() == 7
                   : what.compose ? v.size() >= 8 && v.size() % 4 == 0

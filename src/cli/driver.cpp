@@ -175,7 +175,7 @@ void flow_record(const Flow& flow, const io::Record& rec, const std::string& sou
 }  // namespace
 
 bool looks_like_option(const std::string& arg) {
-  return arg.size() >= 2 && arg[0] == '-' && !io::parse_number(arg) &&
+  return arg.size() >= 2 && arg[0] == '-' && !io::parse_number(arg) && !arg.starts_with("-pi") &&
          (std::isalpha(static_cast<unsigned char>(arg[1])) != 0 || arg[1] == '-');
 }
 
@@ -183,10 +183,10 @@ namespace {
 
 int run_command_line(const CommonOptions& opts, const std::vector<std::string>& args,
                      const Flow& flow, Diagnostics& diag) {
-  const io::Record rec = command_line_record(args);
+  const io::Record rec = command_line_record(args, opts.radians ? AngleUnit::radians : AngleUnit::degrees);
   if (!flow.accepts(rec.values.size(), true)) {
     throw UsageError("expected " + flow.expects + ", found " + std::to_string(rec.values.size()) +
-                     " values");
+                     " values" + decimal_comma_hint(args));
   }
   Fd out_fd(STDOUT_FILENO);
   if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
@@ -264,14 +264,27 @@ std::vector<io::Part> all_parts(const Convention& conv) {
   return parts;
 }
 
-io::Record command_line_record(const std::vector<std::string>& args) {
+io::Record command_line_record(const std::vector<std::string>& args, AngleUnit unit) {
   io::Record rec;
   std::size_t value_number = 0;
   for (const std::string& arg : args) {
     if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
-    io::append_argument(rec, arg, value_number);
+    io::append_argument(rec, arg, value_number, unit);
   }
   return rec;
+}
+
+std::string decimal_comma_hint(const std::vector<std::string>& args) {
+  for (const std::string& arg : args) {
+    for (std::size_t k = 1; k + 1 < arg.size(); ++k) {
+      const auto digit = [&](std::size_t i) { return arg[i] >= '0' && arg[i] <= '9'; };
+      if (arg[k] == ',' && digit(k - 1) && digit(k + 1) && arg.find(' ') == std::string::npos) {
+        return "; is " + arg + " one value with a decimal comma? orient reads a comma as a "
+               "separator: write " + std::string(arg).replace(k, 1, ".");
+      }
+    }
+  }
+  return {};
 }
 
 std::vector<double> parse_values(const std::string& flag, const std::string& text) {

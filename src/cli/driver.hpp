@@ -67,12 +67,18 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
 int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
                 const Mapping& mapping);
 
-/// An argument that is an option, not a value: "-x", "--bogus" (but not "-0.5", "-inf").
+/// An argument that is an option, not a value: "-x", "--bogus" (but not "-0.5", "-inf",
+/// "-pi/2").
 bool looks_like_option(const std::string& arg);
 
-/// The values given on the command line as one record (columns: value numbers). Throws
-/// UsageError for an option among them, io::InputError for a non-number.
-io::Record command_line_record(const std::vector<std::string>& args);
+/// The values given on the command line as one record (columns: value numbers), angles
+/// such as pi/4 or 45° in `unit`. Throws UsageError for an option among them,
+/// io::InputError for a non-number.
+io::Record command_line_record(const std::vector<std::string>& args, AngleUnit unit = AngleUnit::degrees);
+
+/// For a wrong count of command-line values: a hint when an argument such as 0,966 looks
+/// like one value written with a decimal comma (never guessed); empty otherwise.
+std::string decimal_comma_hint(const std::vector<std::string>& args);
 
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);

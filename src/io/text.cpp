@@ -1,5 +1,10 @@
 #include "io/text.hpp"
 
+#include <charconv>
+#include <optional>
+#include <string_view>
+
+#include "core/constants.hpp"
 #include "io/fields.hpp"
 #include "io/number.hpp"
 
@@ -235,22 +240,105 @@ std::string Position::text() const {
   return s;
 }
 
-void append_argument(Record& record, const std::string& arg, std::size_t& value_number) {
-  std::size_t at = 0;
-  while (at <= arg.size()) {
-    std::size_t end = arg.find(',', at);
-    if (end == std::string::npos) end = arg.size();
-    std::string_view field(arg.data() + at, end - at);
-    while (!field.empty() && is_space(field.front())) field.remove_prefix(1);
-    while (!field.empty() && is_space(field.back())) field.remove_suffix(1);
-    if (!field.empty()) {  // "0.75," pasted from a slide leaves an empty piece
-      ++value_number;
-      const std::optional<double> v = parse_number(field);
-      if (!v) throw InputError({"command line", 0, value_number}, "not a number: " + shown(field));
-      record.values.push_back(*v);
-      record.columns.push_back(value_number);
+namespace {
+
+// A value of the command line: a number, or degrees (45°, 45deg), or a multiple of pi
+// (radians): a sign, then factors joined by * and /, each a number, a number followed by
+// pi, or pi. nullopt when it is none of these.
+std::optional<double> typed_value(std::string_view t, AngleUnit unit) {
+  if (std::optional<double> v = parse_number(t)) return v;
+  constexpr std::string_view kDegree = "\xC2\xB0", kPiLetter = "\xCF\x80", kMinus = "\xE2\x88\x92";
+  bool degrees = false;
+  if (t.ends_with(kDegree)) {
+    t.remove_suffix(kDegree.size());
+    degrees = true;
+  } else if (t.size() > 3 && (t.ends_with("deg") || t.ends_with("DEG"))) {
+    t.remove_suffix(3);
+    degrees = true;
+  }
+  if (degrees) {
+    const std::optional<double> d = typed_value(t, AngleUnit::degrees);
+    if (!d) return std::nullopt;
+    return unit == AngleUnit::degrees ? *d : *d * (kPi / 180);
+  }
+  double sign = 1;
+  if (t.starts_with('-')) {
+    sign = -1;
+    t.remove_prefix(1);
+  } else if (t.starts_with('+')) {
+    t.remove_prefix(1);
+  } else if (t.starts_with(kMinus)) {
+    sign = -1;
+    t.remove_prefix(kMinus.size());
+  }
+  double coefficient = sign;
+  int pi_power = 0;
+  char op = '*';
+  while (true) {
+    double factor = 1;
+    int pis = 0;
+    if (!t.empty() && (t[0] == '.' || (t[0] >= '0' && t[0] <= '9'))) {
+      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), factor);
+      if (ec != std::errc()) return std::nullopt;
+      t.remove_prefix(static_cast<std::size_t>(end - t.data()));
+    } else if (!t.starts_with("pi") && !t.starts_with(kPiLetter)) {
+      return std::nullopt;
     }
-    at = end + 1;
+    if (t.starts_with("pi")) {
+      t.remove_prefix(2);
+      pis = 1;
+    } else if (t.starts_with(kPiLetter)) {
+      t.remove_prefix(kPiLetter.size());
+      pis = 1;
+    }
+    if (op == '*') {
+      coefficient *= factor;
+      pi_power += pis;
+    } else {
+      if (factor == 0) return std::nullopt;
+      coefficient /= factor;
+      pi_power -= pis;
+    }
+    if (t.empty()) break;
+    if (t[0] != '*' && t[0] != '/') return std::nullopt;
+    op = t[0];
+    t.remove_prefix(1);
+  }
+  if (pi_power == 0) return coefficient;
+  if (pi_power != 1) return std::nullopt;
+  // c pi radians: c 180 degrees, exactly for the round fractions students write.
+  return unit == AngleUnit::degrees ? coefficient * 180 : coefficient * kPi;
+}
+
+int decimals_of(std::string_view t) {
+  const std::size_t point = t.find('.');
+  if (point == std::string_view::npos) return 0;
+  std::size_t end = point + 1;
+  while (end < t.size() && t[end] >= '0' && t[end] <= '9') ++end;
+  return static_cast<int>(end - point - 1);
+}
+
+}  // namespace
+
+void append_argument(Record& record, const std::string& arg, std::size_t& value_number, AngleUnit unit,
+                     std::vector<int>* decimals) {
+  auto separator = [](char c) {
+    return c == ',' || c == '[' || c == ']' || c == '(' || c == ')' || c == '\n' || c == '\r' || is_space(c);
+  };
+  std::size_t at = 0;
+  while (at < arg.size()) {
+    while (at < arg.size() && separator(arg[at])) ++at;  // "0.75," leaves an empty piece
+    std::size_t end = at;
+    while (end < arg.size() && !separator(arg[end])) ++end;
+    if (end == at) break;
+    const std::string_view field(arg.data() + at, end - at);
+    ++value_number;
+    const std::optional<double> v = typed_value(field, unit);
+    if (!v) throw InputError({"command line", 0, value_number}, "not a number: " + shown(field));
+    record.values.push_back(*v);
+    record.columns.push_back(value_number);
+    if (decimals != nullptr) decimals->push_back(parse_number(field) ? decimals_of(field) : 0);
+    at = end;
   }
 }
 

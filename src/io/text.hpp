@@ -2,7 +2,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "core/types.hpp"
 #include "io/format.hpp"
 
 namespace orient::io {
@@ -13,9 +15,15 @@ std::unique_ptr<Reader> make_text_reader(LineInput& in, const InputSpec& spec);
 /// Numbers separated by single spaces; pass-through fields are not written.
 std::unique_ptr<Writer> make_text_writer(Output& out, int precision);
 
-/// Splits a command-line argument that may hold several values ("45,45,45", "0.75,") into
-/// numbers, appending them to `record` with their value numbers as columns.
-void append_argument(Record& record, const std::string& arg, std::size_t& value_number);
+/// Splits a command-line argument that may hold several values ("45,45,45", "0.75,",
+/// "0 0 45", "[0.5, 0.5, 0.5, 0.5]", "[[0,-1,0],[1,0,0],[0,0,1]]": commas, spaces and
+/// brackets separate) into numbers, appending them to `record` with their value numbers
+/// as columns. A value is a number, or an angle as students write it, turned into `unit`
+/// (the command's): degrees 45°, 45deg; multiples of pi, radians: pi/4, π/4, -pi/2,
+/// 2*pi/3, 0.25pi (a number, a factor of pi, * and /, a sign: nothing else is evaluated).
+/// `decimals`, when given, gets each value's digits after the point (0 for an expression).
+void append_argument(Record& record, const std::string& arg, std::size_t& value_number,
+                     AngleUnit unit = AngleUnit::degrees, std::vector<int>* decimals = nullptr);
 
 /// "\"abc\"", shortened past 40 bytes: how a bad field is quoted in a message.
 std::string shown(std::string_view field);

@@ -111,3 +111,12 @@ TEST_CASE("identify: a transposed matrix is named once, as --row-vectors (or --c
   CHECK(has(r.out, "--row-vectors (or --column-major): 0.0000 degrees apart\n"));
   CHECK_FALSE(has(r.out, "\n--column-major:"));
 }
+
+TEST_CASE("values as students type them: -pi/2 is a value, a decimal comma is named") {
+  CHECK(run_orient(words("euler2quat 0 -pi/2 0")).out == "0.7071067811865476 0 -0.7071067811865476 0\n");
+  const auto comma = run_orient(words("euler2quat 0,5 0 0"));
+  CHECK(comma.status == 2);
+  CHECK(has(comma.err, "found 4 values; is 0,5 one value with a decimal comma? orient reads a comma as a separator: write 0.5"));
+  // check: digits after the point still set the rounding, whatever the brackets.
+  CHECK(run_orient({"check", "--from", "euler", "--given", "quat", "45 45 45", "[0.845, 0.191, 0.462, 0.191]"}).status == 0);
+}
