@@ -2,6 +2,7 @@
 // the numbers substituted. The steps are computed here with the lecture's formulas; the
 // results are the core's, so what is explained is what orient computes.
 #include <cmath>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <memory>
@@ -62,6 +63,74 @@ class Explainer {
   std::string deg(double radians) const {
     return c_.unit == AngleUnit::degrees ? n(radians * 180 / kPi) + " degrees"
                                          : n(radians) + " rad";
+  }
+
+  // euler -> matrix the lecture's way: the turn about each axis written out, then their
+  // product in the sequence's order.
+  void euler_matrix(std::span<const double> v) {
+    const EulerOrder& o = c_.order;
+    using M3 = std::array<std::array<double, 3>, 3>;
+    auto factor = [&](int axis, double angle) {
+      const SinCos t = sincos(angle, c_.unit);
+      const double c = t.cos, s = t.sin;
+      const M3 m = axis == 0   ? M3{{{1, 0, 0}, {0, c, -s}, {0, s, c}}}
+                   : axis == 1 ? M3{{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}}
+                               : M3{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+      line("  R" + std::string(kAxis[axis]) + "(" + n(angle) + "): cos = " + n(c) + ", sin = " + n(s));
+      rows(m);
+      return m;
+    };
+    auto mul = [](const M3& a, const M3& b) {
+      M3 r{};
+      for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j)
+          for (std::size_t k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
+      return r;
+    };
+    // The factors left to right: extrinsic R = R3 R2 R1 (the first turn rightmost, about
+    // the fixed axes); intrinsic R = R1 R2 R3 (each turn about the axes the previous moved).
+    std::array<std::size_t, 3> at = o.intrinsic ? std::array<std::size_t, 3>{0, 1, 2} : std::array<std::size_t, 3>{2, 1, 0};
+    std::string product = "R =";
+    for (std::size_t k : at) product += " R" + std::string(kAxis[o.axes[k]]) + "(" + n(v[k]) + ")";
+    line("Euler angles, --order " + o.name() + ": " + product +
+         (o.intrinsic ? " (intrinsic: about the moving axes, the first turn leftmost)"
+                      : " (extrinsic: about the fixed axes, the first turn rightmost)"));
+    line("each factor is the turn about its axis:");
+    std::array<M3, 3> f;
+    for (std::size_t k : at) f[k] = factor(o.axes[k], v[k]);
+    const M3 right = mul(f[at[1]], f[at[2]]);
+    line("R" + std::string(kAxis[o.axes[at[1]]]) + " R" + kAxis[o.axes[at[2]]] + " =");
+    rows(right);
+    line("R = R" + std::string(kAxis[o.axes[at[0]]]) + " (R" + kAxis[o.axes[at[1]]] + " R" + kAxis[o.axes[at[2]]] + ") =");
+    rows(mul(f[at[0]], right));
+    if (c_.row_vectors) line("--row-vectors writes the transpose (P' = P M^T)");
+  }
+
+  // The textbook extraction of Tait-Bryan angles from matrix entries: for the extrinsic
+  // axes i j k (R = Rk(c) Rj(b) Ri(a)) and e the sign of that permutation,
+  // b = asin(-e r_ki), a = atan2(e r_kj, r_kk), c = atan2(e r_ji, r_ii).
+  void extraction(const Mat3& m) {
+    const EulerOrder& o = c_.order;
+    const std::array<int, 3> ext = o.intrinsic ? std::array<int, 3>{o.axes[2], o.axes[1], o.axes[0]} : o.axes;
+    const int i = ext[0], j = ext[1], k = ext[2];
+    const double e = ((j - i + 3) % 3 == 1) ? 1 : -1;
+    auto r = [&](int row, int col) { return element(m, row, col); };
+    auto name = [](int row, int col) { return "r" + std::to_string(row + 1) + std::to_string(col + 1); };
+    const std::string es = e > 0 ? "" : "-";
+    line("the textbook extraction from the matrix entries, R = R" + std::string(kAxis[k]) + "(c) R" + kAxis[j] +
+         "(b) R" + kAxis[i] + "(a)" + (o.intrinsic ? " (intrinsic " + o.name() + " written in reverse)" : "") + ":");
+    const double sb = -e * r(k, i);
+    line("  b = asin(" + std::string(e > 0 ? "-" : "") + name(k, i) + ") = asin(" + n(sb) + ") = " +
+         deg(std::asin(std::clamp(sb, -1.0, 1.0))));
+    if (std::abs(sb) > 1 - 1e-12) {
+      line("  cos b = 0: gimbal lock; a and c are not determined apart (only their " +
+           std::string(sb > 0 ? "difference" : "sum") + "): the quaternion route below sets the third to 0");
+      return;
+    }
+    line("  a = atan2(" + es + name(k, j) + ", " + name(k, k) + ") = atan2(" + n(e * r(k, j)) + ", " + n(r(k, k)) +
+         ") = " + deg(std::atan2(e * r(k, j), r(k, k))));
+    line("  c = atan2(" + es + name(j, i) + ", " + name(i, i) + ") = atan2(" + n(e * r(j, i)) + ", " + n(r(i, i)) +
+         ") = " + deg(std::atan2(e * r(j, i), r(i, i))));
   }
 
   // euler -> quaternion, the product of the factor quaternions.
@@ -260,10 +329,22 @@ class Explainer {
     line("  = " + deg(e.angles.x) + ", " + deg(e.angles.y) + ", " + deg(e.angles.z));
   }
 
-  void write(Rep rep, const Quat& q) {
+  void rows(const std::array<std::array<double, 3>, 3>& m) {
+    for (const auto& row : m) line("    [" + n(row[0]) + ", " + n(row[1]) + ", " + n(row[2]) + "]");
+  }
+
+  // The values of q written as `rep`: the last line of every explanation.
+  void result(Rep rep, const Quat& q) {
     std::vector<double> out;
     Notes notes;
     encode(rep, q, c_, out, notes);
+    std::string s(rep_name(rep));  // (appended: GCC 12 warns falsely, -Wrestrict, on " " + string)
+    s += " =";
+    for (double v : out) s.append(" ").append(n(v));
+    line(s);
+  }
+
+  void write(Rep rep, const Quat& q) {
     switch (rep) {
       case Rep::mat: write_matrix(q); break;
       case Rep::euler: write_euler(q); break;
@@ -279,9 +360,7 @@ class Explainer {
       case Rep::quat:
       case Rep::all: break;
     }
-    std::string s = std::string(rep_name(rep)) + " =";
-    for (double v : out) s += " " + n(v);
-    line(s);
+    result(rep, q);
   }
 
  private:
@@ -372,6 +451,26 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
       std::string all;
       for (double x : out) all += (all.empty() ? "" : " ") + n(x);
       ex.line("pose = " + all);
+    } else if (what.from == Rep::euler && what.to == Rep::mat) {  // the lecture's matrix route
+      ex.euler_matrix(v);
+      Notes notes;
+      ex.result(Rep::mat, decode(Rep::euler, v, rotation, notes));
+    } else if (what.to == Rep::euler && !rotation.order.proper() && (what.from == Rep::mat || what.from == Rep::quat)) {
+      // Tait-Bryan angles from the matrix entries the textbook way, then orient's own route.
+      Notes notes;
+      const Quat q = decode(what.from, v, rotation, notes);
+      if (what.from == Rep::quat) {
+        ex.line("the matrix of q (the lecture's formula) has the entries:");
+        const Mat3 m = quat_to_mat(q);
+        for (int i = 0; i < 3; ++i) {
+          ex.line("  [" + n(element(m, i, 0)) + ", " + n(element(m, i, 1)) + ", " + n(element(m, i, 2)) + "]");
+        }
+        ex.extraction(m);
+      } else {
+        ex.extraction(matrix_from_values(v, rotation));
+      }
+      ex.line("the quaternion route, as orient computes it:");
+      ex.write(what.to, ex.read(what.from, v));
     } else {
       const Quat q = ex.read(what.from, v);
       ex.write(what.to, q);

@@ -1,9 +1,14 @@
 // check and identify through the binary: verdicts, diagnoses, tolerance edges, streams.
 #include <catch2/catch.hpp>
 
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
 #include "support/process.hpp"
 
 using orient::test::has;
+using orient::test::numbers;
 using orient::test::run_orient;
 using orient::test::words;
 
@@ -119,4 +124,78 @@ TEST_CASE("values as students type them: -pi/2 is a value, a decimal comma is na
   CHECK(has(comma.err, "found 4 values; is 0,5 one value with a decimal comma? orient reads a comma as a separator: write 0.5"));
   // check: digits after the point still set the rounding, whatever the brackets.
   CHECK(run_orient({"check", "--from", "euler", "--given", "quat", "45 45 45", "[0.845, 0.191, 0.462, 0.191]"}).status == 0);
+}
+
+namespace {
+// The words of `text` that are numbers, in order.
+std::vector<double> only_numbers(std::string text) {
+  for (char& c : text) {
+    if (c == '[' || c == ']' || c == ',' || c == '(' || c == ')' || c == '=') c = ' ';
+  }
+  std::vector<double> out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at])) != 0) ++at;
+    std::size_t end = at;
+    while (end < text.size() && std::isspace(static_cast<unsigned char>(text[end])) == 0) ++end;
+    const std::string word = text.substr(at, end - at);
+    char* stop = nullptr;
+    const double v = std::strtod(word.c_str(), &stop);
+    if (!word.empty() && stop == word.c_str() + word.size()) out.push_back(v);
+    at = end;
+  }
+  return out;
+}
+// The numbers of the line of `text` that starts with `start`.
+std::vector<double> numbers_of_line(const std::string& text, const std::string& start) {
+  const std::size_t at = text.find(start);
+  if (at == std::string::npos) return {};
+  std::string line = text.substr(at + start.size(), text.find('\n', at) - at - start.size());
+  for (char& c : line) {
+    if (c == '[' || c == ']' || c == ',' || c == '(' || c == ')' || c == '=') c = ' ';
+  }
+  return only_numbers(line);
+}
+void near6(const std::vector<double>& got, const std::vector<double>& want) {  // 6 decimals shown
+  REQUIRE(got.size() == want.size());
+  for (std::size_t k = 0; k < got.size(); ++k) CHECK(std::abs(got[k] - want[k]) <= 5e-7);
+}
+}  // namespace
+
+TEST_CASE("explain euler2mat: the factors and their product, each evaluated again here") {
+  const auto r = run_orient(words("explain euler2mat 30 45 60"));
+  REQUIRE(r.status == 0);
+  CHECK(r.out.rfind("Euler angles, --order xyz: R = Rz(60) Ry(45) Rx(30) (extrinsic", 0) == 0);
+  const double d = 3.14159265358979323846 / 180, c30 = std::cos(30 * d), s30 = std::sin(30 * d),
+               c45 = std::cos(45 * d), s45 = std::sin(45 * d), c60 = std::cos(60 * d), s60 = std::sin(60 * d);
+  // Rz(60) rows, Ry Rx, and R = Rz Ry Rx multiplied out by hand.
+  near6(numbers_of_line(r.out, "  Rz(60): cos"), {c60, s60});
+  const std::vector<double> ryrx = {c45, s45 * s30, s45 * c30, 0, c30, -s30, -s45, c45 * s30, c45 * c30};
+  const std::size_t at = r.out.find("Ry Rx =\n");
+  REQUIRE(at != std::string::npos);
+  const std::string after = r.out.substr(at + 8);
+  near6(only_numbers(after.substr(0, after.find("R = "))), ryrx);
+  const std::vector<double> R = {c60 * c45, c60 * s45 * s30 - s60 * c30, c60 * s45 * c30 + s60 * s30,
+                                 s60 * c45, s60 * s45 * s30 + c60 * c30, s60 * s45 * c30 - c60 * s30,
+                                 -s45,      c45 * s30,                   c45 * c30};
+  near6(numbers_of_line(r.out, "mat ="), R);
+  const std::string product = after.substr(after.find("R = Rz (Ry Rx) =\n") + 18);
+  near6(only_numbers(product.substr(0, product.find("mat ="))), R);
+}
+
+TEST_CASE("explain mat2euler: the textbook extraction, each formula evaluated again here") {
+  // Rz(60) Ry(45) Rx(30) from the test above, entries to 6 decimals.
+  const auto r = run_orient(words("explain mat2euler 0.353553 -0.573223 0.739199 0.612372 0.739199 0.28033 -0.707107 0.353553 0.612372"));
+  REQUIRE(r.status == 0);
+  const double deg = 180 / 3.14159265358979323846;
+  // b = asin(-r31), a = atan2(r32, r33), c = atan2(r21, r11), evaluated on the entries given.
+  near6(numbers_of_line(r.out, "  b = asin(-r31) "), {0.707107, std::asin(0.707107) * deg});
+  near6(numbers_of_line(r.out, "  a = atan2(r32, r33) "), {0.353553, 0.612372, std::atan2(0.353553, 0.612372) * deg});
+  near6(numbers_of_line(r.out, "  c = atan2(r21, r11) "), {0.612372, 0.353553, std::atan2(0.612372, 0.353553) * deg});
+  // And both routes agree with the angles put in, to the rounding of the entries.
+  const std::vector<double> e = numbers_of_line(r.out, "euler =");
+  REQUIRE(e.size() == 3);
+  CHECK(std::abs(e[0] - 30) < 1e-3);
+  CHECK(std::abs(e[1] - 45) < 1e-3);
+  CHECK(std::abs(e[2] - 60) < 1e-3);
 }
