@@ -14,6 +14,7 @@
 #include "core/axis_angle.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/interpolate.hpp"
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
 #include "io/number.hpp"
@@ -369,7 +370,7 @@ class Explainer {
 
 struct Explained {
   Rep from, to;
-  bool compose = false, rotate = false;
+  bool compose = false, rotate = false, interp = false;
 };
 
 Explained parse_command(const ExplainOptions& o) {
@@ -377,30 +378,33 @@ Explained parse_command(const ExplainOptions& o) {
   if (c == "convert") return {o.from, o.to};
   if (c == "compose") return {Rep::quat, Rep::quat, true, false};
   if (c == "rotate") return {Rep::quat, Rep::quat, false, true};
+  if (c == "interp") return {Rep::quat, Rep::quat, false, false, true};
   const std::size_t two = c.find('2');
   if (two != std::string::npos) {
     const auto a = parse_rep(c.substr(0, two)), b = parse_rep(c.substr(two + 1));
     if (a && b) return {*a, *b};
   }
   throw UsageError("explain: no such conversion '" + c +
-                   "': give convert, compose, rotate or one of euler2quat quat2mat mat2quat "
+                   "': give convert, compose, rotate, interp or one of euler2quat quat2mat mat2quat "
                    "euler2mat quat2euler mat2euler axis2quat quat2axis");
 }
 
 int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Explained what = parse_command(o);
-  if (conv.pose && (what.compose || what.rotate)) {
+  if (conv.pose && (what.compose || what.rotate || what.interp)) {
     throw UsageError("explain " + o.command + " does not take --pose yet: explain a conversion with it");
   }
   const io::Record rec = command_line_record(args, conv.unit);
   const std::vector<double>& v = rec.values;
   const bool ok = what.rotate    ? v.size() == 7
+                  : what.interp  ? v.size() == 9
                   : what.compose ? v.size() >= 8 && v.size() % 4 == 0
                                  : takes_count(what.from, v.size(), conv);
   if (!ok) {
     throw UsageError("explain " + o.command + ": expected " +
                      (what.rotate    ? std::string("a quaternion then a point (7 values)")
+                      : what.interp  ? std::string("two quaternions, then t (9 values)")
                       : what.compose ? std::string("two or more quaternions")
                                      : describe_values(what.from, conv)) +
                      ", found " + std::to_string(v.size()) + " values");
@@ -427,6 +431,31 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
         ex.line("  = " + q4(q) + " (the rightmost rotation is applied first)");
       }
       ex.write(Rep::quat, normalize(q));
+    } else if (what.interp) {  // slerp, the lecture's formula
+      const Quat a = ex.quat(std::span<const double>(v).first(4));
+      Quat b = ex.quat(std::span<const double>(v).subspan(4, 4));
+      const double t = v[8];
+      double dot = glm::dot(a, b);
+      ex.line("q1.q2 = w1 w2 + x1 x2 + y1 y2 + z1 z2 = " + n(dot));
+      if (dot < 0) {
+        b = -b;
+        dot = -dot;
+        ex.line("q1.q2 < 0: q2 and -q2 are the same rotation, and -q2 is the shorter arc: q2 = " + q4(b) +
+                ", q1.q2 = " + n(dot));
+      } else if (dot == 0) {
+        ex.line("q1.q2 = 0: the two are 180 degrees apart and neither arc is shorter; q2 is kept (three.js, glTF)");
+      }
+      const double omega = std::acos(std::min(1.0, dot));
+      ex.line("Omega = acos(q1.q2) = " + ex.deg(omega) + " (half the angle between the rotations)");
+      if (std::sin(omega) < 1e-9) {
+        ex.line("sin Omega = 0: the rotations are the same, and so is every point between them");
+      } else {
+        const double w1 = std::sin((1 - t) * omega) / std::sin(omega), w2 = std::sin(t * omega) / std::sin(omega);
+        ex.line("slerp(q1, q2, t) = sin((1 - t) Omega)/sin Omega q1 + sin(t Omega)/sin Omega q2 with t = " + n(t) + ":");
+        ex.line("  weights " + n(w1) + " and " + n(w2));
+        ex.line("  = " + q4(w1 * a + w2 * b));
+      }
+      ex.result(Rep::quat, slerp(a, b, t));
     } else if (what.rotate) {
       const Quat q = ex.quat(std::span<const double>(v).first(4));
       const Vec3 p(v[4], v[5], v[6]);
@@ -490,8 +519,8 @@ void setup_explain(CLI::App& app, int& status) {
       "explain", "Show the worked steps of a conversion, the lecture's formulas with the numbers");
   cmd->allow_extras();
   cmd->add_option("command", opts->command,
-                  "convert, compose, rotate, or euler2quat quat2mat mat2quat euler2mat quat2euler "
-                  "mat2euler axis2quat quat2axis")
+                  "convert, compose, rotate, interp (two quaternions, then t), or euler2quat "
+                  "quat2mat mat2quat euler2mat quat2euler mat2euler axis2quat quat2axis")
       ->required();
   add_rep_option(*cmd, "--from", opts->from, "convert: representation read (default quat)");
   add_rep_option(*cmd, "--to", opts->to, "convert: representation written (default quat)");

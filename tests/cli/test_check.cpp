@@ -199,3 +199,15 @@ TEST_CASE("explain mat2euler: the textbook extraction, each formula evaluated ag
   CHECK(std::abs(e[1] - 45) < 1e-3);
   CHECK(std::abs(e[2] - 60) < 1e-3);
 }
+
+TEST_CASE("explain interp: slerp's dot product, Omega and weights, evaluated again here") {
+  // From the identity to 90 degrees about z given as its negative: the sign is flipped,
+  // Omega = 45 degrees, and at t = 1/4 the weights are sin(33.75)/sin(45), sin(11.25)/sin(45).
+  const auto r = run_orient(words("explain interp 1 0 0 0  -0.7071067811865476 0 0 -0.7071067811865476  0.25"));
+  REQUIRE(r.status == 0);
+  CHECK(has(r.out, "q1.q2 < 0: q2 and -q2 are the same rotation"));
+  const double d = 3.14159265358979323846 / 180;
+  near6(numbers_of_line(r.out, "Omega = acos(q1.q2) "), {45});
+  near6(numbers_of_line(r.out, "  weights "), {std::sin(33.75 * d) / std::sin(45 * d), std::sin(11.25 * d) / std::sin(45 * d)});
+  near6(numbers_of_line(r.out, "quat ="), {std::cos(11.25 * d), 0, 0, std::sin(11.25 * d)});
+}
