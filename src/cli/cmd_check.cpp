@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/check.hpp"
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
@@ -182,16 +183,16 @@ Verdict judge_pose(Rep expected_rep, std::span<const double> expected, Rep given
   return v;
 }
 
-int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
+// The verdict on values given on the command line, as text; `status` gets the exit status.
+std::string command_line_verdict(const CheckOptions& o, const std::vector<std::string>& args, int& status) {
   const Convention conv = o.common.convention();
   const double tol = o.tolerance >= 0 ? o.tolerance : kCheckToleranceDegrees;
   const double dtol = o.distance_tolerance;
-  if (dtol < 0) throw UsageError("--distance-tolerance " + fixed(dtol, 6) + ": must be 0 or more");
   auto verdict_of = [&](std::span<const double> expected, std::span<const double> given) {
     return conv.pose ? judge_pose(o.from, expected, o.given, given, conv, tol, dtol)
                      : judge(o.from, expected, o.given, given, conv, tol);
   };
-  if (!args.empty()) {
+  {
     const Args a = parse_args(args, o.from, o.given, conv);
     const std::span<const double> v = a.rec.values;
     const std::size_t split = split_point(o.from, o.given, v.size(), conv);
@@ -238,8 +239,24 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
       }
     }
     if (!conv.pose) out += expected_line(o.given, v.first(split), o.from, conv);
-    std::fputs(out.c_str(), stdout);
-    return verdict.same ? kSuccess : kMismatch;
+    status = verdict.same ? kSuccess : kMismatch;
+    return out;
+  }
+}
+
+int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  const double tol = o.tolerance >= 0 ? o.tolerance : kCheckToleranceDegrees;
+  const double dtol = o.distance_tolerance;
+  if (dtol < 0) throw UsageError("--distance-tolerance " + fixed(dtol, 6) + ": must be 0 or more");
+  auto verdict_of = [&](std::span<const double> expected, std::span<const double> given) {
+    return conv.pose ? judge_pose(o.from, expected, o.given, given, conv, tol, dtol)
+                     : judge(o.from, expected, o.given, given, conv, tol);
+  };
+  if (!args.empty()) {
+    int status = kSuccess;
+    std::fputs(command_line_verdict(o, args, status).c_str(), stdout);
+    return status;
   }
 
   // A stream: each record holds the expected rotation, then the given one.
@@ -352,6 +369,15 @@ CLI::Option* add_given(CLI::App& cmd, CheckOptions& o) {
 }
 
 }  // namespace
+
+std::string check_verdict(Rep from, Rep given, const CommonOptions& common, const std::vector<std::string>& args,
+                          int& status) {
+  CheckOptions o;
+  o.common = common;
+  o.from = from;
+  o.given = given;
+  return command_line_verdict(o, args, status);
+}
 
 void setup_check(CLI::App& app, int& status) {
   auto opts = std::make_shared<CheckOptions>();

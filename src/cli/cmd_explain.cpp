@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/check.hpp"
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
@@ -27,8 +28,9 @@ namespace {
 struct ExplainOptions {
   CommonOptions common;
   std::string command;
-  Rep from = Rep::quat;  // convert only
+  Rep from = Rep::quat;  // convert and check
   Rep to = Rep::quat;
+  Rep given = Rep::quat;  // check: the answer's (default: the --from)
 };
 
 // A number for reading: at most 6 decimals, trailing zeros dropped, never -0.
@@ -370,7 +372,7 @@ class Explainer {
 
 struct Explained {
   Rep from, to;
-  bool compose = false, rotate = false, interp = false;
+  bool compose = false, rotate = false, interp = false, check = false;
 };
 
 Explained parse_command(const ExplainOptions& o) {
@@ -379,14 +381,49 @@ Explained parse_command(const ExplainOptions& o) {
   if (c == "compose") return {Rep::quat, Rep::quat, true, false};
   if (c == "rotate") return {Rep::quat, Rep::quat, false, true};
   if (c == "interp") return {Rep::quat, Rep::quat, false, false, true};
+  if (c == "check") return {o.from, o.given, false, false, false, true};
   const std::size_t two = c.find('2');
   if (two != std::string::npos) {
     const auto a = parse_rep(c.substr(0, two)), b = parse_rep(c.substr(two + 1));
     if (a && b) return {*a, *b};
   }
   throw UsageError("explain: no such conversion '" + c +
-                   "': give convert, compose, rotate, interp or one of euler2quat quat2mat mat2quat "
+                   "': give convert, compose, rotate, interp, check or one of euler2quat quat2mat mat2quat "
                    "euler2mat quat2euler mat2euler axis2quat quat2axis");
+}
+
+// explain check: both rotations as quaternions, the angle between them, then the verdict.
+int explain_check(const ExplainOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  int status = kSuccess;
+  const std::string verdict = check_verdict(o.from, o.given, o.common, args, status);  // (validates)
+  const io::Record rec = command_line_record(args, conv.unit);
+  std::size_t split = 0;
+  for (std::size_t c : value_counts(o.from, conv)) {
+    if (c < rec.values.size() && takes_count(o.given, rec.values.size() - c, conv)) split = c;
+  }
+  const std::span<const double> v = rec.values;
+  Notes notes;
+  const Quat a = decode(o.from, v.first(split), conv, notes);
+  std::string text = "the expected rotation (" + std::string(rep_name(o.from)) + ") as a quaternion: q1 = " + q4(a) + "\n";
+  Quat b;
+  bool rotation = true;
+  try {
+    b = decode(o.given, v.subspan(split), conv, notes);
+  } catch (const InvalidValue& e) {
+    rotation = false;
+    text += std::string("the answer (") + std::string(rep_name(o.given)) + ") is no rotation: " + e.what() + "\n";
+  }
+  if (rotation) {
+    const double dot = glm::dot(a, b);
+    text += "the answer (" + std::string(rep_name(o.given)) + ") as a quaternion: q2 = " + q4(b) + "\n";
+    text += "<q1, q2> = " + n(dot) + "; q and -q are the same rotation, so the angle between them is\n";
+    text += "angle = 2 acos |<q1, q2>| = " + n(2 * std::acos(std::min(1.0, std::abs(dot))) * 180 / kPi) +
+            " degrees\n";
+  }
+  text += "the verdict:\n" + verdict;
+  std::fputs(text.c_str(), stdout);
+  return status;
 }
 
 int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
@@ -395,6 +432,7 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
   if (conv.pose && (what.compose || what.rotate || what.interp)) {
     throw UsageError("explain " + o.command + " does not take --pose yet: explain a conversion with it");
   }
+  if (what.check) return explain_check(o, args);
   const io::Record rec = command_line_record(args, conv.unit);
   const std::vector<double>& v = rec.values;
   const bool ok = what.rotate    ? v.size() == 7
@@ -519,10 +557,11 @@ void setup_explain(CLI::App& app, int& status) {
       "explain", "Show the worked steps of a conversion, the lecture's formulas with the numbers");
   cmd->allow_extras();
   cmd->add_option("command", opts->command,
-                  "convert, compose, rotate, interp (two quaternions, then t), or euler2quat "
+                  "convert, compose, rotate, interp (two quaternions, then t), check, or euler2quat "
                   "quat2mat mat2quat euler2mat quat2euler mat2euler axis2quat quat2axis")
       ->required();
-  add_rep_option(*cmd, "--from", opts->from, "convert: representation read (default quat)");
+  add_rep_option(*cmd, "--from", opts->from, "convert, check: representation read (default quat)");
+  CLI::Option* given = add_rep_option(*cmd, "--given", opts->given, "check: the answer's representation (default: the --from)");
   add_rep_option(*cmd, "--to", opts->to, "convert: representation written (default quat)");
   add_common_options(*cmd, opts->common);
   cmd->footer(
@@ -533,7 +572,10 @@ void setup_explain(CLI::App& app, int& status) {
       "  unit axis u = axis / |axis| = (1, 0, 0); theta/2: cos = 0.92388, sin = 0.382683\n"
       "  q = (cos(theta/2), sin(theta/2) u)\n"
       "  quat = 0.92388 0.382683 0 0\n");
-  cmd->callback([cmd, opts, &status] { status = run_explain(*opts, cmd->remaining()); });
+  cmd->callback([cmd, opts, given, &status] {
+    if (given->count() == 0) opts->given = opts->from;
+    status = run_explain(*opts, cmd->remaining());
+  });
 }
 
 }  // namespace orient::cli

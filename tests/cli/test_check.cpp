@@ -211,3 +211,20 @@ TEST_CASE("explain interp: slerp's dot product, Omega and weights, evaluated aga
   near6(numbers_of_line(r.out, "  weights "), {std::sin(33.75 * d) / std::sin(45 * d), std::sin(11.25 * d) / std::sin(45 * d)});
   near6(numbers_of_line(r.out, "quat ="), {std::cos(11.25 * d), 0, 0, std::sin(11.25 * d)});
 }
+
+TEST_CASE("explain check: both as quaternions, the angle 2 acos|<q1, q2>|, then check's verdict") {
+  const auto r = run_orient(words("explain check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191"));
+  CHECK(r.status == 0);
+  // q1 of R(45, 45, 45) = qz(45) qy(45) qx(45), closed form: c = cos 22.5, s = sin 22.5.
+  const double c = std::cos(3.14159265358979323846 / 8), s = std::sin(3.14159265358979323846 / 8);
+  const double q1[4] = {c * c * c + s * s * s, c * c * s - s * s * c, c * s * c + s * c * s, s * c * c - c * s * s};
+  near6(numbers_of_line(r.out, "the expected rotation (euler) as a quaternion: q1 "), {q1[0], q1[1], q1[2], q1[3]});
+  const double n2 = std::sqrt(0.845 * 0.845 + 0.191 * 0.191 + 0.462 * 0.462 + 0.191 * 0.191);
+  const double q2[4] = {0.845 / n2, 0.191 / n2, 0.462 / n2, 0.191 / n2};
+  double dot = 0;
+  for (int k = 0; k < 4; ++k) dot += q1[k] * q2[k];
+  const std::vector<double> angle = numbers_of_line(r.out, "angle = 2 acos |<q1, q2>| ");
+  REQUIRE(angle.size() == 1);
+  CHECK(std::abs(angle[0] - 2 * std::acos(dot) * 180 / 3.14159265358979323846) < 1e-4);  // acos near 1: 1e-4 degrees
+  CHECK(has(r.out, "the verdict:\nsame rotation: 0.0661 degrees apart (tolerance 0.1500)\n"));
+}
