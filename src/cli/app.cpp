@@ -32,7 +32,11 @@ constexpr const char* kFooter =
     "  orient compose 0 1 0 0  0 0 1 0\n"
     "  orient interp --from euler 0 0 0  90 90 0 --at 0.5\n"
     "  orient check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191\n\n"
-    "Run 'orient COMMAND --help' for the values and options of a command.\n"
+    "Conversions, each convert --from A --to B, for A and B of euler quat mat axis rotvec:\n"
+    "  euler2quat euler2mat euler2axis euler2rotvec quat2euler quat2mat quat2axis\n"
+    "  quat2rotvec mat2euler mat2quat mat2axis mat2rotvec axis2euler axis2quat axis2mat\n"
+    "  axis2rotvec rotvec2euler rotvec2quat rotvec2mat rotvec2axis\n\n"
+    "Run 'orient COMMAND --help' (or 'orient help COMMAND') for the values and options of a command.\n"
     "Exit status: 0 success, 1 check mismatch, 2 usage, 3 invalid input, 4 I/O failure,\n"
     "5 internal error.";
 

@@ -72,6 +72,42 @@ constexpr Alias kAliases[] = {
     {"quat2axis", Rep::quat, Rep::axis,
      "  $ orient quat2axis 0 0 0 1\n"
      "  0 0 1 180\n"},
+    {"quat2rotvec", Rep::quat, Rep::rotvec,
+     "  $ orient quat2rotvec 0.7071067811865476 0 0 0.7071067811865476\n"
+     "  0 0 1.5707963267948966\n"},
+    {"euler2axis", Rep::euler, Rep::axis,
+     "  $ orient euler2axis 0 0 90\n"
+     "  0 0 1 90\n"},
+    {"euler2rotvec", Rep::euler, Rep::rotvec,
+     "  $ orient euler2rotvec 0 0 90\n"
+     "  0 0 1.5707963267948966\n"},
+    {"mat2axis", Rep::mat, Rep::axis,
+     "  $ orient mat2axis 0 -1 0  1 0 0  0 0 1\n"
+     "  0 0 1 90\n"},
+    {"mat2rotvec", Rep::mat, Rep::rotvec,
+     "  $ orient mat2rotvec 0 -1 0  1 0 0  0 0 1\n"
+     "  0 0 1.5707963267948966\n"},
+    {"axis2euler", Rep::axis, Rep::euler,
+     "  $ orient axis2euler 0 0 1 90\n"
+     "  0 0 90\n"},
+    {"axis2mat", Rep::axis, Rep::mat,
+     "  $ orient axis2mat 0 0 1 90\n"
+     "  0 -1 0 1 0 0 0 0 1\n"},
+    {"axis2rotvec", Rep::axis, Rep::rotvec,
+     "  $ orient axis2rotvec 0 0 1 90\n"
+     "  0 0 1.5707963267948966\n"},
+    {"rotvec2quat", Rep::rotvec, Rep::quat,
+     "  $ orient rotvec2quat 0 0 1.5707963267948966\n"
+     "  0.7071067811865476 0 0 0.7071067811865475\n"},
+    {"rotvec2euler", Rep::rotvec, Rep::euler,
+     "  $ orient rotvec2euler 0 0 1.5707963267948966\n"
+     "  0 0 90\n"},
+    {"rotvec2mat", Rep::rotvec, Rep::mat,
+     "  $ orient rotvec2mat --precision 3 0 0 1.5707963267948966\n"
+     "  0.000 -1.000 0.000 1.000 0.000 0.000 0.000 0.000 1.000\n"},
+    {"rotvec2axis", Rep::rotvec, Rep::axis,
+     "  $ orient rotvec2axis 0 0 1.5707963267948966\n"
+     "  0 0 1 90\n"},
 };
 
 std::string values_help(Rep from) {
@@ -114,6 +150,7 @@ void setup_convert(CLI::App& app, int& status) {
                                 std::string(rep_name(a.to)) + ")";
     add(a.name, summary, a.from, a.to, false,
         values_help(a.from) + "\nExample:\n" + a.example);
+    app.get_subcommand(a.name)->group("");  // listed together in orient --help's footer
   }
 }
 
