@@ -362,9 +362,10 @@ CLI::Option* add_given(CLI::App& cmd, CheckOptions& o) {
   add_rep_option(cmd, "--from", o.from, "Representation of the first rotation (default quat)");
   CLI::Option* given = add_rep_option(cmd, "--given", o.given,
                                       "Representation of the answer (default: the --from)");
-  cmd.add_option("--tolerance", o.tolerance, "Degrees within which two rotations are the same");
+  cmd.add_option("--tolerance", o.tolerance, "Degrees within which two rotations are the same")->type_name("DEG");
   cmd.add_option("--distance-tolerance", o.distance_tolerance,
-                 "With --pose: how far apart two translations may be (default 0.002: 3 decimals)");
+                 "With --pose: how far apart two translations may be (default 0.002: 3 decimals)")
+      ->type_name("D");
   return given;
 }
 

@@ -106,9 +106,9 @@ void setup_compose(CLI::App& app, int& status) {
   add_rep_option(*cmd, "--from", opts->from, "Representation of the factors (default quat)");
   CLI::Option* to = add_rep_option(*cmd, "--to", opts->to,
                                    "Representation written, or all (default: the --from)", true);
-  cmd->add_option("--left", opts->left, "A factor applied last, on the left of every product");
-  cmd->add_option("--right", opts->right,
-                  "A factor applied first, on the right of every product");
+  cmd->add_option("--left", opts->left, "A factor applied last, on the left of every product")->type_name("VALUES");
+  cmd->add_option("--right", opts->right, "A factor applied first, on the right of every product")
+      ->type_name("VALUES");
   add_common_options(*cmd, opts->common);
   cmd->footer(
       "Values: the factors one after another (two quaternions = 8 values). A rotation by q\n"

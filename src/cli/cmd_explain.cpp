@@ -558,7 +558,8 @@ void setup_explain(CLI::App& app, int& status) {
   cmd->allow_extras();
   cmd->add_option("command", opts->command,
                   "convert, compose, rotate, interp (two quaternions, then t), check, or euler2quat "
-                  "quat2mat mat2quat euler2mat quat2euler mat2euler axis2quat quat2axis")
+                  "quat2mat ... (any A2B)")
+      ->type_name("COMMAND")
       ->required();
   add_rep_option(*cmd, "--from", opts->from, "convert, check: representation read (default quat)");
   CLI::Option* given = add_rep_option(*cmd, "--given", opts->given, "check: the answer's representation (default: the --from)");

@@ -518,9 +518,11 @@ void setup_interp(CLI::App& app, int& status) {
   cmd->add_option("--at", opts->at,
                   "Sample at these times, in this order (T,T,...; decimals or fractions; between A "
                   "and B: 0 to 1)")
+      ->type_name("T,...")
       ->group(sampling);
   cmd->add_option("--dt", opts->dt,
                   "Sample every DT (a decimal or a fraction p/q), from the first keyframe to the last")
+      ->type_name("DT")
       ->group(sampling);
   cmd->add_option("--fps", opts->fps, "Sample N times a second: --dt 1/N (N may be 30000/1001)")
       ->type_name("N")
@@ -533,6 +535,7 @@ void setup_interp(CLI::App& app, int& status) {
       ->group(sampling);
   cmd->add_option("--steps", opts->steps,
                   "N equal steps per segment: (K-1)N+1 samples, each keyframe once")
+      ->type_name("N")
       ->group(sampling);
   const std::map<std::string, Method> methods = {{"slerp", Method::slerp},
                                                  {"nlerp", Method::nlerp},
@@ -543,7 +546,19 @@ void setup_interp(CLI::App& app, int& status) {
                   "slerp (default: constant angular velocity, shorter arc), nlerp, euler (each "
                   "angle linearly, in --order), squad (a spline, smooth in time), step (each keyframe held "
                   "until the next: glTF STEP)")
-      ->transform(CLI::CheckedTransformer(methods));
+      ->type_name("METHOD")
+      ->transform(CLI::Validator(
+          [methods](std::string& v) -> std::string {
+            const auto m = methods.find(v);
+            if (m != methods.end()) {
+              v = std::to_string(static_cast<int>(m->second));
+              return {};
+            }
+            std::vector<std::string> names;
+            for (const auto& [name, method] : methods) names.push_back(name);
+            return "unknown method '" + v + "'; one of slerp, nlerp, euler, squad, step" + did_you_mean(v, names);
+          },
+          "", ""));
   cmd->add_option("--lerp", opts->lerp,
                   "Other fields interpolated with the rotation (a position, a field of view): "
                   "linearly, or on squad's C1 cubic; others are not written into samples")

@@ -26,7 +26,7 @@ void print(const Preset& p) {
 void setup_presets(CLI::App& app, int& status) {
   auto name = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("presets", "List the tool conventions of --preset and --to-preset");
-  cmd->add_option("name", *name, "Show only this preset");
+  cmd->add_option("name", *name, "Show only this preset")->type_name("NAME");
   cmd->footer(
       "A preset sets what its tool has: the Euler sequence and how the angles are listed and\n"
       "named, the quaternion order, the matrix layout, the coordinate frame. Any flag given\n"

@@ -75,7 +75,7 @@ void setup_rotate(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand("rotate", "Rotate points: p' = q p q^-1");
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the rotation (default quat)");
-  cmd->add_option("--by", opts->by, "A rotation fixed for every record; records are points");
+  cmd->add_option("--by", opts->by, "A rotation fixed for every record; records are points")->type_name("VALUES");
   add_common_options(*cmd, opts->common);
   cmd->footer(
       "Values: the rotation's values, then the point's x y z.\n\n"

@@ -1,5 +1,8 @@
 #include "cli/errors.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include <new>
 
 namespace orient::cli {
@@ -15,6 +18,42 @@ int unexpected_failure(std::exception_ptr error, std::string& message) {
     message = "internal error: an unknown exception (a bug: please report it)";
   }
   return kInternal;
+}
+
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
+  // Levenshtein distance, case-insensitive.
+  auto lower = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  const std::string w = lower(word);
+  std::string best;
+  std::size_t best_distance = w.size() / 3 + 1;
+  for (const std::string& candidate : candidates) {
+    const std::string c = lower(candidate);
+    if (c.size() >= 2 && w.size() > c.size() && w.compare(0, c.size(), c) == 0) return candidate;  // quaternion: quat
+    std::vector<std::size_t> row(c.size() + 1);
+    for (std::size_t j = 0; j <= c.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= w.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= c.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (w[i - 1] == c[j - 1] ? 0U : 1U)});
+        diagonal = up;
+      }
+    }
+    if (row[c.size()] < best_distance) {
+      best_distance = row[c.size()];
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string n = nearest(word, candidates);
+  return n.empty() ? std::string() : "; did you mean " + n + "?";
 }
 
 }  // namespace orient::cli

@@ -4,6 +4,7 @@
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace orient::cli {
 
@@ -22,6 +23,14 @@ enum ExitStatus : int {
   kIoFailure = 4,
   kInternal = 5,  // an exception nothing else maps: a bug (or memory exhausted)
 };
+
+/// The candidate nearest `word` (a typo: quat2eulr for quat2euler, quaternion for quat),
+/// or empty when none is near: within a third of the word's length in edits, or a
+/// candidate the word starts with.
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
+
+/// "; did you mean X?" for nearest(word, candidates), or empty.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
 /// The message and status of an exception that none of orient's error types describes
 /// (out of memory, a library's own exception, a bug): never an abort without a word.

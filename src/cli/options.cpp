@@ -1,6 +1,7 @@
 #include "cli/options.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "cli/errors.hpp"
 #include "core/preset.hpp"
@@ -184,23 +185,42 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
   const std::string output = "Input and output";
   cmd.add_option("--precision", o.precision,
                  "Digits after the point (default: shortest text that reads back exactly)")
-      ->check(CLI::Range(0, 17))
+      ->type_name("N")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            return v.size() <= 2 && v.find_first_not_of("0123456789") == std::string::npos && !v.empty() &&
+                           std::stoi(v) <= 17
+                       ? std::string()
+                       : "give 0 to 17 digits, not '" + v + "'";
+          },
+          "", ""))
       ->group(output);
   cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
+      ->type_name("FILE")
       ->group(output);
   cmd.add_option("--output", o.output, "Write records to FILE (default standard output)")
+      ->type_name("FILE")
       ->group(output);
-  const std::set<std::string> formats = {"csv", "jsonl", "json", "text"};
+  const std::vector<std::string> formats = {"csv", "jsonl", "json", "text"};
+  auto format_check = CLI::Validator(
+      [formats](std::string& v) -> std::string {
+        if (std::find(formats.begin(), formats.end(), v) != formats.end()) return {};
+        return "unknown format '" + v + "'; one of csv, jsonl, json, text" + did_you_mean(v, formats);
+      },
+      "", "");
   cmd.add_option("--format", o.format, "Input format: csv jsonl json text (default: detected)")
-      ->check(CLI::IsMember(formats))
+      ->type_name("FORMAT")
+      ->check(format_check)
       ->group(output);
   cmd.add_option("--output-format", o.output_format,
                  "Output format: csv jsonl json text (default: the input's)")
-      ->check(CLI::IsMember(formats))
+      ->type_name("FORMAT")
+      ->check(format_check)
       ->group(output);
   cmd.add_option("--delimiter", o.delimiter,
                  "CSV field delimiter: a character, tab, or space for whitespace-separated "
                  "text (default: detected among , tab ; and spaces)")
+      ->type_name("CHAR")
       ->check([](const std::string& d) {
         return io::parse_delimiter(d) ? std::string()
                                       : "--delimiter " + d + ": give one character, tab or space";
@@ -259,12 +279,25 @@ std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& colum
 
 CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help,
                             bool written) {
-  std::map<std::string, Rep> names;
-  for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
-    names.emplace(rep_name(r), r);
-  }
-  if (written) names.emplace(rep_name(Rep::all), Rep::all);
-  return cmd.add_option(flag, rep, help)->transform(CLI::CheckedTransformer(names, CLI::ignore_case));
+  std::vector<std::string> names;
+  for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) names.emplace_back(rep_name(r));
+  if (written) names.emplace_back(rep_name(Rep::all));
+  // Names only (never the enum's numbers), and a message of orient's own.
+  return cmd.add_option(flag, rep, help)
+      ->type_name("REP")
+      ->transform(CLI::Validator(
+          [names](std::string& value) -> std::string {
+            std::string lower = value;
+            for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (const std::optional<Rep> r = parse_rep(lower); r && std::find(names.begin(), names.end(), lower) != names.end()) {
+              value = std::to_string(static_cast<int>(*r));
+              return {};
+            }
+            std::string list;
+            for (const std::string& n : names) list.append(list.empty() ? "" : ", ").append(n);
+            return "unknown representation '" + value + "'; one of " + list + did_you_mean(value, names);
+          },
+          "", ""));
 }
 
 }  // namespace orient::cli
