@@ -47,7 +47,10 @@ add_library(orient_cli STATIC
   cli/cmd_explain.cpp
   cli/cmd_presets.cpp)
 target_include_directories(orient_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(orient_cli PRIVATE ORIENT_VERSION="${PROJECT_VERSION}")
+# --version names the commit of a git checkout (read when CMake configures; empty elsewhere).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE ORIENT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+target_compile_definitions(orient_cli PRIVATE ORIENT_VERSION="${PROJECT_VERSION}" ORIENT_COMMIT="${ORIENT_COMMIT}")
 target_link_libraries(orient_cli PUBLIC orient_io CLI11::CLI11 PRIVATE orient_warnings)
 
 add_executable(orient main.cpp)

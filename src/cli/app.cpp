@@ -5,6 +5,8 @@
 #include <csignal>
 #include <cstdio>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -48,13 +50,29 @@ int usage_error(const std::string& what, const std::string& command) {
 
 }  // namespace
 
+// The names of `app`'s subcommands, hidden ones too, or of a command's options.
+std::vector<std::string> command_names(CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(c->get_name());
+  return names;
+}
+std::vector<std::string> option_names(const CLI::App& cmd) {
+  std::vector<std::string> names;
+  for (const CLI::Option* o : cmd.get_options()) {
+    for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
+  }
+  return names;
+}
+
 int run(int argc, char** argv) {
   // A closed pipe shows up as EPIPE from write, handled quietly (orient ... | head -1).
   std::signal(SIGPIPE, SIG_IGN);
 
   CLI::App app(kDescription, "orient");
   app.footer(kFooter);
-  app.set_version_flag("--version", std::string("orient ") + ORIENT_VERSION);
+  std::string version = std::string("orient ") + ORIENT_VERSION;
+  if (std::string_view(ORIENT_COMMIT).size() != 0) version.append(" (commit ").append(ORIENT_COMMIT).append(")");
+  app.set_version_flag("--version", version);
   app.require_subcommand(1);
   int status = kSuccess;
   setup_convert(app, status);
@@ -66,6 +84,36 @@ int run(int argc, char** argv) {
   setup_identify(app, status);
   setup_explain(app, status);
   setup_presets(app, status);
+  // orient help [COMMAND]: the same text as --help.
+  std::string help_for;
+  CLI::App* help = app.add_subcommand("help", "Show the help of orient, or of a command (as --help)");
+  help->add_option("command", help_for, "The command")->type_name("COMMAND");
+  help->callback([&app, &help_for, &status] {
+    if (help_for.empty()) {  // (app.help() would show the selected command's: this one)
+      std::fputs(app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal).c_str(), stdout);
+      return;
+    }
+    CLI::App* cmd = nullptr;
+    try {
+      cmd = app.get_subcommand(help_for);
+    } catch (const CLI::OptionNotFound&) {
+      throw UsageError("no command '" + help_for + "'" + did_you_mean(help_for, command_names(app)));
+    }
+    std::fputs(cmd->help("orient").c_str(), stdout);
+    status = kSuccess;
+  });
+
+  // "--" ends the options, as everywhere: what follows is values (orient euler2quat -- 0 0
+  // -5). Values orient reads as numbers need no "--", so it is dropped after the command.
+  std::vector<char*> args(argv, argv + argc);
+  for (std::size_t k = 2; k < args.size(); ++k) {
+    if (std::string_view(args[k]) == "--") {
+      args.erase(args.begin() + static_cast<std::ptrdiff_t>(k));
+      break;
+    }
+  }
+  argc = static_cast<int>(args.size());
+  argv = args.data();
 
   auto command = [&app]() -> std::string {
     const auto subs = app.get_subcommands();
@@ -83,11 +131,16 @@ int run(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     if (command().empty() && argc > 1 && argv[1][0] != '-') {
-      return usage_error(std::string("unknown command '") + argv[1] + "'", "");
+      return usage_error(std::string("unknown command '") + argv[1] + "'" + did_you_mean(argv[1], command_names(app)), "");
     }
     return usage_error(e.what(), command());
   } catch (const UsageError& e) {
-    return usage_error(e.what(), command());
+    std::string what = e.what();
+    // An unknown option: the nearest of the command's.
+    if (what.starts_with("unknown option ") && !command().empty()) {
+      what += did_you_mean(what.substr(15), option_names(*app.get_subcommand(command())));
+    }
+    return usage_error(what, command());
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
     return kInvalidInput;

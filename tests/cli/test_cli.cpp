@@ -241,3 +241,31 @@ TEST_CASE("cli: --unbuffered writes each record before the next is read") {
   close(out[0]);
   CHECK(WEXITSTATUS(status) == 0);
 }
+
+TEST_CASE("cli: mistakes get orient's own message and the nearest name") {
+  const auto rep = run_orient(words("convert --from quaternion 1 0 0 0"));
+  CHECK(rep.status == 2);
+  CHECK(rep.err.find("--from: unknown representation 'quaternion'; one of euler, quat, mat, axis, rotvec; did you mean quat?") !=
+        std::string::npos);
+  CHECK(run_orient(words("convert --from 1 --to 0 1 0 0")).status == 2);  // the enum's numbers are no names
+  const auto command = run_orient(words("quat2eulr 1 0 0 0"));
+  CHECK(command.status == 2);
+  CHECK(command.err.find("unknown command 'quat2eulr'; did you mean quat2euler?") != std::string::npos);
+  const auto option = run_orient(words("euler2quat --ordr xyz 1 2 3"));
+  CHECK(option.status == 2);
+  CHECK(option.err.find("unknown option --ordr; did you mean --order?") != std::string::npos);
+  CHECK(run_orient(words("convert --format jsn 1 0 0 0")).err.find("did you mean json?") != std::string::npos);
+  CHECK(run_orient(words("interp --method slrp 1 0 0 0 0 0 0 1 --at 0.5")).err.find("did you mean slerp?") != std::string::npos);
+  for (const char* internal : {"TEXT", "ENUM", "INT", "FLOAT", "->"}) {
+    INFO(internal);
+    CHECK(run_orient(words("interp --help")).out.find(internal) == std::string::npos);
+  }
+}
+
+TEST_CASE("cli: -- ends the options; orient help is --help") {
+  // 5 degrees about -z after "--", in that order.
+  CHECK(run_orient(words("euler2quat -- 0 0 -5")).out == run_orient(words("euler2quat 0 0 -5")).out);
+  CHECK(run_orient(words("help")).out == run_orient(words("--help")).out);
+  CHECK(run_orient(words("help interp")).out == run_orient(words("interp --help")).out);
+  CHECK(run_orient(words("help nope")).status == 2);
+}
