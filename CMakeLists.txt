@@ -36,6 +36,7 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 
 if(ORIENT_BUILD_BENCH)
@@ -52,9 +53,32 @@ if(ORIENT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-include(GNUInstallDirs)
 install(TARGETS orient RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES man/orient.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+# The core library as a CMake package: find_package(orient) gives orient::core, its
+# headers under include/orient (#include "core/quaternion.hpp") and GLM found for it.
+set_target_properties(orient_warnings PROPERTIES EXPORT_NAME warnings)  # (linked privately)
+install(TARGETS orient_core orient_warnings EXPORT orientTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orient/core FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT orientTargets NAMESPACE orient:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/orientConfig.cmake.in ${PROJECT_BINARY_DIR}/orientConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/orientConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/orientConfig.cmake ${PROJECT_BINARY_DIR}/orientConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
+
+# cpack -G DEB: a Debian package of the binary, the man page and the library's package.
+set(CPACK_PACKAGE_NAME orient)
+set(CPACK_PACKAGE_CONTACT "orient maintainers <orient@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)          # libc, libstdc++ from the binary itself
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev")  # for the CMake package's orient::core
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+include(CPack)
 
 # `cmake --build --preset dev --target format` formats the sources (if clang-format is there).
 find_program(CLANG_FORMAT clang-format)

@@ -13,7 +13,9 @@ add_library(orient_core STATIC
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)
-target_include_directories(orient_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(orient_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orient>)
+set_target_properties(orient_core PROPERTIES EXPORT_NAME core)  # find_package(orient): orient::core
 target_link_libraries(orient_core PUBLIC glm::glm PRIVATE orient_warnings)
 
 # I/O: numbers and records in and out.
@@ -45,7 +47,8 @@ add_library(orient_cli STATIC
   cli/cmd_interp.cpp
   cli/cmd_check.cpp
   cli/cmd_explain.cpp
-  cli/cmd_presets.cpp)
+  cli/cmd_presets.cpp
+  cli/cmd_completions.cpp)
 target_include_directories(orient_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # --version names the commit of a git checkout (read when CMake configures; empty elsewhere).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -55,3 +58,19 @@ target_link_libraries(orient_cli PUBLIC orient_io CLI11::CLI11 PRIVATE orient_wa
 
 add_executable(orient main.cpp)
 target_link_libraries(orient PRIVATE orient_cli orient_warnings)
+
+# Shell completions, written by the binary itself from its own definitions.
+set(orient_completions ${PROJECT_BINARY_DIR}/completions)
+add_custom_command(
+  OUTPUT ${orient_completions}/orient ${orient_completions}/_orient ${orient_completions}/orient.fish
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${orient_completions}
+  COMMAND sh -c "\"$0\" completions bash > \"$1\"" $<TARGET_FILE:orient> ${orient_completions}/orient
+  COMMAND sh -c "\"$0\" completions zsh > \"$1\"" $<TARGET_FILE:orient> ${orient_completions}/_orient
+  COMMAND sh -c "\"$0\" completions fish > \"$1\"" $<TARGET_FILE:orient> ${orient_completions}/orient.fish
+  DEPENDS orient
+  COMMENT "Shell completions from orient's own definitions"
+  VERBATIM)
+add_custom_target(orient_completions ALL DEPENDS ${orient_completions}/orient)
+install(FILES ${orient_completions}/orient DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${orient_completions}/_orient DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+install(FILES ${orient_completions}/orient.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)

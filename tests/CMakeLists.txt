@@ -56,6 +56,16 @@ foreach(oracle blender three scipy_presets evo_poses)
   set_tests_properties("oracle: ${oracle}" PROPERTIES LABELS oracle SKIP_RETURN_CODE 77)
 endforeach()
 
+# The install: shell completions asked as bash asks them; find_package(orient) from an
+# installed tree; the .deb cpack makes (skipped without dpkg-dev).
+add_test(NAME "install: bash completes commands, options and their values"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check_completion.sh $<TARGET_FILE:orient>)
+add_test(NAME "install: find_package(orient) gives orient::core"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.sh ${PROJECT_BINARY_DIR})
+add_test(NAME "install: cpack makes a .deb that declares, holds and runs orient"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${PROJECT_BINARY_DIR})
+set_tests_properties("install: cpack makes a .deb that declares, holds and runs orient" PROPERTIES SKIP_RETURN_CODE 77)
+
 # Every example in examples/ is run and compared with its expected output.
 foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames blender-to-three kitti-to-tum gltf-channel continuous-euler)
   add_test(NAME "example: ${example}"

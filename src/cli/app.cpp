@@ -84,6 +84,7 @@ int run(int argc, char** argv) {
   setup_identify(app, status);
   setup_explain(app, status);
   setup_presets(app, status);
+  setup_completions(app, status);
   // orient help [COMMAND]: the same text as --help.
   std::string help_for;
   CLI::App* help = app.add_subcommand("help", "Show the help of orient, or of a command (as --help)");

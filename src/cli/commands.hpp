@@ -15,5 +15,6 @@ void setup_identify(CLI::App& app, int& status);
 void setup_explain(CLI::App& app, int& status);
 void setup_presets(CLI::App& app, int& status);
 void setup_inverse(CLI::App& app, int& status);
+void setup_completions(CLI::App& app, int& status);  // (after every other command)
 
 }  // namespace orient::cli

@@ -1,0 +1,142 @@
+// completions bash|zsh|fish: shell completion scripts, generated from the parser's own
+// definitions (every command and option as CLI11 holds them; Euler sequences, presets and
+// representations from the core's tables), so that they cannot drift from the program.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/errors.hpp"
+#include "core/euler.hpp"
+#include "core/preset.hpp"
+#include "core/representation.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct Command {
+  std::string name;
+  std::vector<std::string> options;  // --long names
+};
+
+std::vector<Command> commands_of(CLI::App& app) {
+  std::vector<Command> out;
+  for (CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (c->get_name() == "completions") continue;
+    Command cmd{c->get_name(), {"--help"}};
+    for (const CLI::Option* o : c->get_options()) {
+      for (const std::string& l : o->get_lnames()) {
+        if (l != "help") cmd.options.push_back("--" + l);
+      }
+    }
+    out.push_back(std::move(cmd));
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string s;
+  for (const std::string& w : words) s.append(s.empty() ? "" : " ").append(w);
+  return s;
+}
+
+// The values an option takes, when they are a list.
+struct Values {
+  std::vector<std::string> flags;
+  std::vector<std::string> words;  // empty: files
+};
+
+std::vector<Values> value_lists() {
+  std::vector<std::string> orders, names;
+  for (const EulerOrder& o : all_euler_orders()) orders.push_back(o.name());
+  for (const Preset& p : presets()) names.emplace_back(p.name);
+  std::vector<std::string> reps;
+  for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec, Rep::all}) reps.emplace_back(rep_name(r));
+  return {{{"--order", "--to-order"}, orders},
+          {{"--preset", "--to-preset"}, names},
+          {{"--from", "--to", "--given"}, reps},
+          {{"--format", "--output-format"}, {"csv", "jsonl", "json", "text"}},
+          {{"--method"}, {"slerp", "nlerp", "euler", "squad", "step"}},
+          {{"--frame", "--to-frame"}, {"RFU", "RUF", "RUB", "RDF", "FLU", "FRD", "FRU", "LUF", "ENU", "NED"}},
+          {{"--input", "--output"}, {}}};
+}
+
+std::string bash(CLI::App& app) {
+  const std::vector<Command> cmds = commands_of(app);
+  std::vector<std::string> names;
+  for (const Command& c : cmds) names.push_back(c.name);
+  std::string s = "# bash completion for orient, made by 'orient completions bash'\n"
+                  "_orient() {\n"
+                  "  local cur=\"${COMP_WORDS[COMP_CWORD]}\" prev=\"${COMP_WORDS[COMP_CWORD-1]}\"\n"
+                  "  if [ \"$COMP_CWORD\" -eq 1 ]; then\n"
+                  "    COMPREPLY=($(compgen -W \"" + join(names) + " --help --version\" -- \"$cur\"))\n"
+                  "    return\n"
+                  "  fi\n"
+                  "  case \"$prev\" in\n";
+  for (const Values& v : value_lists()) {
+    std::string flags;
+    for (const std::string& f : v.flags) flags.append(flags.empty() ? "" : "|").append(f);
+    s += "    " + flags + ") COMPREPLY=($(compgen " + (v.words.empty() ? "-f" : "-W \"" + join(v.words) + "\"") +
+         " -- \"$cur\")); return ;;\n";
+  }
+  s += "  esac\n  local opts=\"\"\n  case \"${COMP_WORDS[1]}\" in\n";
+  for (const Command& c : cmds) s += "    " + c.name + ") opts=\"" + join(c.options) + "\" ;;\n";
+  s += "  esac\n"
+       "  COMPREPLY=($(compgen -W \"$opts\" -- \"$cur\"))\n"
+       "}\n"
+       "complete -F _orient orient\n";
+  return s;
+}
+
+std::string zsh(CLI::App& app) {
+  return "#compdef orient\n# zsh completion for orient, made by 'orient completions zsh': the bash one, through\n"
+         "# zsh's bashcompinit.\nautoload -U +X bashcompinit && bashcompinit\n" +
+         bash(app);
+}
+
+std::string fish(CLI::App& app) {
+  const std::vector<Command> cmds = commands_of(app);
+  std::vector<std::string> names;
+  for (const Command& c : cmds) names.push_back(c.name);
+  std::string s = "# fish completion for orient, made by 'orient completions fish'\n"
+                  "complete -c orient -f -n '__fish_use_subcommand' -a '" + join(names) + "'\n";
+  for (const Command& c : cmds) {
+    for (const std::string& o : c.options) {
+      std::string values;
+      for (const Values& v : value_lists()) {
+        for (const std::string& f : v.flags) {
+          if (f == o) values = v.words.empty() ? " -r -F" : " -x -a '" + join(v.words) + "'";
+        }
+      }
+      s += "complete -c orient -n '__fish_seen_subcommand_from " + c.name + "' -l " + o.substr(2) + values + "\n";
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+void setup_completions(CLI::App& app, int& status) {
+  auto shell = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("completions", "Print a shell completion script: bash, zsh or fish");
+  cmd->add_option("shell", *shell, "bash, zsh or fish")->type_name("SHELL")->required();
+  cmd->group("");  // (installed with orient; not a command people type)
+  cmd->callback([&app, shell, &status] {
+    std::string script;
+    if (*shell == "bash") {
+      script = bash(app);
+    } else if (*shell == "zsh") {
+      script = zsh(app);
+    } else if (*shell == "fish") {
+      script = fish(app);
+    } else {
+      throw UsageError("completions " + *shell + ": give bash, zsh or fish" + did_you_mean(*shell, {"bash", "zsh", "fish"}));
+    }
+    std::fputs(script.c_str(), stdout);
+    status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
+  });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,17 @@
+#!/bin/sh
+# Installs a build tree into a temporary prefix, then configures, builds and runs a small
+# project that uses orient::core through find_package(orient) against it.
+#   check_package.sh BUILD_DIR
+set -eu
+build=$1
+here=$(cd "$(dirname "$0")" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/prefix" > /dev/null
+cmake -S "$here/consumer" -B "$tmp/build" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/configure.log" 2>&1 ||
+  { cat "$tmp/configure.log"; exit 1; }
+cmake --build "$tmp/build" > "$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }
+out=$("$tmp/build/consumer")
+expected="0.844623 0.191342 0.461940 0.191342"
+[ "$out" = "$expected" ] || { echo "consumer printed '$out', expected '$expected'"; exit 1; }
+echo "find_package(orient) and orient::core work from an installed tree"
