@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/apt-install.sh cmake ninja-build g++ libglm-dev libcli11-dev nlohmann-json3-dev \
-  catch2 groff-base
+  catch2 groff-base dpkg-dev parallel  # (dpkg-dev and parallel: the .deb and parallel tests)
 
 preset=${ORIENT_PRESET:-release}
 cmake --preset "$preset" >/dev/null

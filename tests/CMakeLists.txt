@@ -66,6 +66,11 @@ add_test(NAME "install: cpack makes a .deb that declares, holds and runs orient"
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${PROJECT_BINARY_DIR})
 set_tests_properties("install: cpack makes a .deb that declares, holds and runs orient" PROPERTIES SKIP_RETURN_CODE 77)
 
+# A CSV over every core with GNU parallel equals one process's output (skipped without it).
+add_test(NAME "example: parallel"
+  COMMAND env ORIENT=$<TARGET_FILE:orient> sh ${PROJECT_SOURCE_DIR}/examples/parallel.sh)
+set_tests_properties("example: parallel" PROPERTIES SKIP_RETURN_CODE 77)
+
 # Every example in examples/ is run and compared with its expected output.
 foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames blender-to-three kitti-to-tum gltf-channel continuous-euler)
   add_test(NAME "example: ${example}"
