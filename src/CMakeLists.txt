@@ -10,6 +10,7 @@ add_library(orient_core STATIC
   core/pose.cpp
   core/continuity.cpp
   core/rational.cpp
+  core/average.cpp
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)
@@ -48,6 +49,10 @@ add_library(orient_cli STATIC
   cli/cmd_check.cpp
   cli/cmd_explain.cpp
   cli/cmd_presets.cpp
+  cli/cmd_mean.cpp
+  cli/cmd_align.cpp
+  cli/cmd_distance.cpp
+  cli/cmd_random.cpp
   cli/cmd_completions.cpp)
 target_include_directories(orient_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # --version names the commit of a git checkout (read when CMake configures; empty elsewhere).

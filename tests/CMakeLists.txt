@@ -36,6 +36,7 @@ add_executable(orient_cli_tests
   cli/test_conventions.cpp
   cli/test_poses.cpp
   cli/test_animation.cpp
+  cli/test_statistics.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

@@ -84,6 +84,10 @@ int run(int argc, char** argv) {
   setup_identify(app, status);
   setup_explain(app, status);
   setup_presets(app, status);
+  setup_mean(app, status);
+  setup_align(app, status);
+  setup_distance(app, status);
+  setup_random(app, status);
   setup_completions(app, status);
   // orient help [COMMAND]: the same text as --help.
   std::string help_for;

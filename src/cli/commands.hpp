@@ -15,6 +15,10 @@ void setup_identify(CLI::App& app, int& status);
 void setup_explain(CLI::App& app, int& status);
 void setup_presets(CLI::App& app, int& status);
 void setup_inverse(CLI::App& app, int& status);
+void setup_distance(CLI::App& app, int& status);
+void setup_random(CLI::App& app, int& status);
+void setup_mean(CLI::App& app, int& status);
+void setup_align(CLI::App& app, int& status);
 void setup_completions(CLI::App& app, int& status);  // (after every other command)
 
 }  // namespace orient::cli

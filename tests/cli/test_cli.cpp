@@ -22,7 +22,8 @@ const std::vector<std::string> kCommands = {
     "convert",    "euler2quat",  "euler2mat",   "euler2axis", "euler2rotvec", "quat2euler",  "quat2mat",
     "quat2axis",  "quat2rotvec", "mat2euler",   "mat2quat",   "mat2axis",     "mat2rotvec",  "axis2euler",
     "axis2quat",  "axis2mat",    "axis2rotvec", "rotvec2euler", "rotvec2quat", "rotvec2mat", "rotvec2axis",
-    "compose",    "inverse",     "rotate",      "interp",     "check",        "identify"};
+    "compose",    "inverse",     "rotate",      "interp",     "check",        "identify",
+    "mean",       "align",       "distance",    "random"};
 
 // 90 degrees about z in every representation, derived by hand (default conventions).
 const std::map<std::string, std::vector<double>> kRz90 = {

@@ -1,0 +1,93 @@
+// align: the rotation R minimising sum w |b - R a|^2 over pairs of vectors (Kabsch, by
+// Horn's quaternion method; as scipy's Rotation.align_vectors(b, a)), and the RMS
+// residual. With fewer than two independent pairs the rotation is not unique: the smallest
+// one taking a to b is written (three.js's setFromUnitVectors), with a warning.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/average.hpp"
+#include "core/errors.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct AlignOptions {
+  CommonOptions common;
+  Rep to = Rep::quat;
+  std::string weights;
+};
+
+int run_align(const AlignOptions& o, const std::vector<std::string>& args) {
+  const Convention out_conv = o.common.output_convention();
+  const bool weighted = !o.weights.empty();
+  VectorAlign align;
+  Flow flow;
+  const std::size_t per = weighted ? 7 : 6;
+  flow.accepts = [&](std::size_t n, bool command_line) { return command_line ? n % 6 == 0 && n > 0 : n == per; };
+  flow.expects = std::string(weighted ? "a weight, then " : "") + "ax ay az bx by bz per record";
+  flow.record = [&](const io::Record& in, Sink&, Notes&) {
+    const std::span<const double> v = in.values;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!std::isfinite(v[k])) throw InvalidValue("not a finite number", static_cast<int>(k));
+    }
+    if (in.line == 0) {
+      for (std::size_t at = 0; at < v.size(); at += 6) {
+        align.add(Vec3(v[at], v[at + 1], v[at + 2]), Vec3(v[at + 3], v[at + 4], v[at + 5]));
+      }
+      return;
+    }
+    const std::size_t f = weighted ? 1 : 0;
+    const double w = weighted ? v[0] : 1;
+    if (!(w >= 0)) throw InvalidValue("a weight must be 0 or more", 0);
+    align.add(Vec3(v[f], v[f + 1], v[f + 2]), Vec3(v[f + 3], v[f + 4], v[f + 5]), w);
+  };
+  io::Layout out_layout;
+  out_layout.out = field_names(o.to, out_conv, output_count(o.to, out_conv));
+  out_layout.out.push_back("rms");
+  out_layout.in = out_layout.out;
+  flow.end = [&](Sink& out) {
+    if (align.empty()) throw InvalidValue("no vector pairs to align");
+    if (!align.unique()) {
+      std::fprintf(stderr, "orient: warning: fewer than two independent pairs: the rotation is not unique; the "
+                           "smallest one taking the first a to the first b is written\n");
+    }
+    const Quat r = align.rotation();
+    std::vector<double> values;
+    Notes notes;
+    encode(o.to, r, out_conv, values, notes);
+    values.push_back(align.rms(r));
+    io::Record shape;
+    out.emit(shape, values);
+  };
+  io::Layout l;
+  if (weighted) l.in.push_back(o.weights);
+  for (const char* n : {"ax", "ay", "az", "bx", "by", "bz"}) l.in.emplace_back(n);
+  l.out = out_layout.out;
+  flow.layouts.push_back(l);
+  return run_flow(o.common, args, flow);
+}
+
+}  // namespace
+
+void setup_align(CLI::App& app, int& status) {
+  auto opts = std::make_shared<AlignOptions>();
+  CLI::App* cmd = app.add_subcommand("align", "The rotation taking vectors a onto vectors b (Kabsch), and the RMS residual");
+  cmd->allow_extras();
+  add_rep_option(*cmd, "--to", opts->to, "Representation written (default quat)");
+  cmd->add_option("--weights", opts->weights, "The field holding each pair's weight (by name)")->type_name("NAME");
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: pairs of vectors, ax ay az bx by bz (a record each, or several on the command\n"
+      "line). Written: the rotation R minimising sum w |b - R a|^2, then the RMS residual.\n\n"
+      "Example (x to y and y to -x: 90 degrees about z):\n"
+      "  $ orient align --to euler 1 0 0 0 1 0  0 1 0 -1 0 0\n"
+      "  0 0 90 0\n");
+  cmd->callback([cmd, opts, &status] { status = run_align(*opts, cmd->remaining()); });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,96 @@
+// distance A B: the angle between two rotations (as check measures it, without a verdict),
+// per record of a stream (two rotations a record), or of each record from --to-reference R.
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "core/quaternion.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct DistanceOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  std::string reference;  // --to-reference: one rotation every record is measured from
+};
+
+int run_distance(const DistanceOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  std::optional<Quat> reference;
+  if (!o.reference.empty()) {
+    Notes notes;
+    try {
+      reference = decode(o.from, parse_values("--to-reference", o.reference), conv, notes);
+    } catch (const InvalidValue& e) {
+      throw UsageError(std::string("--to-reference: ") + e.what());
+    }
+  }
+  const double unit = conv.unit == AngleUnit::degrees ? 180 / kPi : 1;
+  Mapping m;
+  auto half = [&](std::size_t n) -> std::size_t {
+    for (std::size_t c : value_counts(o.from)) {
+      if (n == 2 * c) return c;
+    }
+    return 0;
+  };
+  m.accepts = [&](std::size_t n) { return reference ? takes_count(o.from, n) : half(n) != 0; };
+  m.expects = reference ? describe_values(o.from, conv) : "two rotations of " + describe_values(o.from, conv);
+  m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+    if (reference) {
+      out.push_back(angle_between(*reference, decode(o.from, in, conv, notes)) * unit);
+      return;
+    }
+    const std::size_t n = half(in.size());
+    const Quat a = decode(o.from, in.first(n), conv, notes);
+    Quat b;
+    try {
+      b = decode(o.from, in.subspan(n), conv, notes);
+    } catch (const InvalidValue& e) {
+      throw InvalidValue(e.what(), static_cast<int>(n) + std::max(0, e.value_index()));
+    }
+    out.push_back(angle_between(a, b) * unit);
+  };
+  // Named records: the rotation's fields (with --to-reference), or 1 and 2 after each name.
+  for (std::size_t count : value_counts(o.from)) {
+    io::Layout l;
+    l.out = {"angle"};
+    for (const std::string& name : field_names(o.from, conv, count)) {
+      if (reference) {
+        l.in.push_back(name);
+      } else {
+        l.in.push_back(name + "1");
+      }
+    }
+    if (!reference) {
+      for (const std::string& name : field_names(o.from, conv, count)) l.in.push_back(name + "2");
+    }
+    m.layouts.push_back(std::move(l));
+  }
+  return run_mapping(o.common, args, m);
+}
+
+}  // namespace
+
+void setup_distance(CLI::App& app, int& status) {
+  auto opts = std::make_shared<DistanceOptions>();
+  CLI::App* cmd = app.add_subcommand("distance", "The angle between two rotations (degrees; --radians)");
+  cmd->allow_extras();
+  add_rep_option(*cmd, "--from", opts->from, "Representation of the rotations (default quat)");
+  cmd->add_option("--to-reference", opts->reference, "Measure every record from this rotation")->type_name("VALUES");
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Values: two rotations (or, with --to-reference, one), as --from says. The angle of\n"
+      "the rotation from one to the other, 2 atan2(|v|, |w|) of q1^-1 q2, in [0, 180].\n\n"
+      "Example (the identity and 90 degrees about z):\n"
+      "  $ orient distance 1 0 0 0  0.7071067811865476 0 0 0.7071067811865476\n"
+      "  90\n");
+  cmd->callback([cmd, opts, &status] { status = run_distance(*opts, cmd->remaining()); });
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,76 @@
+// random --count N [--seed S]: rotations uniformly distributed over all of them
+// (Shoemake's method), in any representation; the same seed gives the same rotations.
+#include <memory>
+#include <string>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "cli/files.hpp"
+#include "core/average.hpp"
+#include "io/format.hpp"
+#include "io/output.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct RandomOptions {
+  CommonOptions common;
+  Rep to = Rep::quat;
+  long long count = 1;
+  unsigned long long seed = 1;
+};
+
+int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
+  if (!args.empty()) throw UsageError("random takes no values: give --count and --seed");
+  if (o.count < 0) throw UsageError("--count " + std::to_string(o.count) + ": must be 0 or more");
+  const Convention conv = o.common.output_convention();
+  Fd out_fd(STDOUT_FILENO);
+  if (!o.common.output.empty()) out_fd.open(o.common.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
+  io::Output output(out_fd.get(), o.common.unbuffered || ::isatty(out_fd.get()) != 0);
+  const io::Format format = o.common.output_format.empty() ? io::Format::text : *io::parse_format(o.common.output_format);
+  const std::unique_ptr<io::Writer> writer = io::make_writer(format, output, o.common.precision, ',');
+  const std::size_t count = output_count(o.to, conv);
+  io::Layout layout;  // named formats: the representation's names
+  layout.out = field_names(o.to, conv, count);
+  layout.in = layout.out;
+  io::Record shape;
+  if (format != io::Format::text) shape.layout = &layout;
+  Random random(o.seed);
+  std::vector<double> values;
+  Notes notes;
+  for (long long k = 0; k < o.count; ++k) {
+    values.clear();
+    encode(o.to, random.rotation(), conv, values, notes);
+    writer->write(shape, values);
+  }
+  writer->finish();
+  output.flush();
+  return kSuccess;
+}
+
+}  // namespace
+
+void setup_random(CLI::App& app, int& status) {
+  auto opts = std::make_shared<RandomOptions>();
+  CLI::App* cmd = app.add_subcommand("random", "Uniformly distributed random rotations, reproducible from a seed");
+  add_rep_option(*cmd, "--to", opts->to, "Representation written (default quat)", true);
+  cmd->add_option("--count", opts->count, "How many (default 1)")->type_name("N");
+  cmd->add_option("--seed", opts->seed, "The generator's seed (default 1): the same seed, the same rotations")
+      ->type_name("S");
+  cmd->allow_extras();
+  add_common_options(*cmd, opts->common);
+  cmd->footer(
+      "Shoemake's method on splitmix64's numbers: every rotation equally likely, the angle's\n"
+      "distribution (theta - sin theta)/pi, written with w >= 0.\n\n"
+      "Example:\n"
+      "  $ orient random --seed 7 --precision 3 --count 2\n"
+      "  0.082 0.777 -0.365 0.507\n"
+      "  0.190 -0.617 0.763 0.003\n");
+  cmd->callback([cmd, opts, &status] { status = run_random(*opts, cmd->remaining()); });
+}
+
+}  // namespace orient::cli
