@@ -54,6 +54,8 @@ TEST_CASE("mean: of copies of R is R, whatever their signs; of 30 and 90 degrees
   REQUIRE(sixty.size() == 3);
   CHECK(std::abs(sixty[2] - 60) < 1e-12);
   CHECK(run_orient(words("mean --format csv"), "").status == 3);  // nothing to average
+  // --pose: the translations' mean too.
+  CHECK(run_orient(words("mean --pose --format text"), "1 2 3 1 0 0 0\n3 4 5 1 0 0 0\n").out == "2 3 4 1 0 0 0\n");
 }
 
 TEST_CASE("align: scipy's align_vectors on noisy vectors, and the RMS residual") {
@@ -72,6 +74,13 @@ TEST_CASE("align: scipy's align_vectors on noisy vectors, and the RMS residual")
   same_rotation({v[0], v[1], v[2], v[3]},
                 {0.03788378616068115, 0.18870253142190382, 0.23886102944741466, 0.9517886225378083}, 1e-12);
   CHECK(std::abs(v[4] - 0.0012624548397725522) < 1e-12);  // scipy's rssd / sqrt(5)
+  // And it is R(10, 20, 30) within the noise: a few thousandths of a radian, 0.2 degrees.
+  const auto apart = numbers(run_orient(words("distance --scalar-last --to-reference " + std::to_string(v[0]) + "," +
+                                              std::to_string(v[1]) + "," + std::to_string(v[2]) + "," + std::to_string(v[3]) +
+                                              " --from quat --format text"),
+                                        run_orient(words("euler2quat --scalar-last 10 20 30")).out).out);
+  REQUIRE(apart.size() == 1);
+  CHECK(apart[0] < 0.2);
   // Without noise, the rotation itself: x to y, y to -x is 90 degrees about z, residual 0.
   CHECK(numbers(run_orient(words("align --to euler 1 0 0 0 1 0  0 1 0 -1 0 0")).out) == std::vector<double>{0, 0, 90, 0});
   // One pair: not unique; the smallest rotation, with a warning.
