@@ -29,6 +29,12 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
   Vec3 translation(0.0);
   double total = 0;
   const io::Layout* layout = nullptr;
+  std::size_t weight_position = 0;  // --weights N: a 1-based position
+  if (weighted && o.weights.find_first_not_of("0123456789") == std::string::npos) {
+    weight_position = static_cast<std::size_t>(std::stoul(o.weights));
+    if (weight_position == 0) throw UsageError("--weights 0: positions count from 1");
+  }
+  std::vector<double> rest;
   Flow flow;
   flow.accepts = [&](std::size_t n, bool command_line) {
     return takes_count(o.from, command_line ? n : n - (weighted ? 1 : 0), conv) || (command_line && n > 0);
@@ -50,9 +56,17 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
     }
     double w = 1;
     if (weighted) {
-      w = v[0];
-      if (!(w >= 0) || !std::isfinite(w)) throw InvalidValue("a weight must be 0 or more, not " + std::to_string(w), 0);
-      v = v.subspan(1);
+      // Named records list the weight first; records without names hold it at --weights N
+      // (default the first value), the rotation in the others.
+      const std::size_t at = in.layout == nullptr && weight_position > 0 ? weight_position - 1 : 0;
+      if (at >= v.size()) throw InvalidValue("--weights " + o.weights + ": the record has " + std::to_string(v.size()) + " values");
+      w = v[at];
+      if (!(w >= 0) || !std::isfinite(w)) {
+        throw InvalidValue("a weight must be 0 or more, not " + std::to_string(w), static_cast<int>(at));
+      }
+      rest.assign(v.begin(), v.end());
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(at));
+      v = rest;
     }
     const Pose p = conv.pose ? decode_pose(o.from, v, conv, notes) : Pose{decode(o.from, v, conv, notes)};
     mean.add(p.q, w);
@@ -98,7 +112,8 @@ void setup_mean(CLI::App& app, int& status) {
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation read (default quat)");
   CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation written (default: the --from)");
-  cmd->add_option("--weights", opts->weights, "The field holding each record's weight (by name)")->type_name("NAME");
+  cmd->add_option("--weights", opts->weights, "The field holding each record's weight: a name, or a 1-based position")
+      ->type_name("NAME|N");
   add_common_options(*cmd, opts->common);
   cmd->footer(
       "Values: rotations, one a record (or several on the command line). The mean is the\n"

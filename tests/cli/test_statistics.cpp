@@ -45,6 +45,16 @@ TEST_CASE("mean: scipy's Rotation.mean, unweighted and weighted") {
   REQUIRE(r.status == 0);
   same_rotation(numbers(r.out.substr(r.out.find('\n') + 1)),
                 {-0.11237008672142018, -0.212575708538992, -0.3318489585284884, -0.9121736679344143}, 1e-12);
+  // By position in records without names: the weight last here.
+  std::string last;
+  at = 0;
+  for (int k = 0; k < 5; ++k) {
+    const std::size_t eol = kQuats.find('\n', at);
+    last += kQuats.substr(at, eol - at) + "," + w[k] + "\n";
+    at = eol + 1;
+  }
+  same_rotation(numbers(run_orient(words("mean --scalar-last --weights 5 --format csv"), last).out),
+                {-0.11237008672142018, -0.212575708538992, -0.3318489585284884, -0.9121736679344143}, 1e-12);
 }
 
 TEST_CASE("mean: of copies of R is R, whatever their signs; of 30 and 90 degrees about z, 60") {
