@@ -76,7 +76,7 @@ Args parse_args(const std::vector<std::string>& args, Rep a, Rep b, const Conven
 Pose decode_or_throw(Rep rep, std::span<const double> v, const Convention& conv, std::size_t offset) {
   Notes notes;
   try {
-    return conv.pose ? decode_pose(rep, v, conv, notes) : Pose{decode(rep, v, conv, notes)};
+    return decode_pose(rep, v, conv, notes);
   } catch (const InvalidValue& e) {
     throw io::InputError({"command line", 0, offset + static_cast<std::size_t>(std::max(0, e.value_index())) + 1},
                          e.what());
@@ -269,21 +269,13 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
   flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
     const std::span<const double> v = in.values;
     const std::size_t split = split_point(o.from, o.given, v.size(), conv);
-    if (conv.pose) {
-      decode_pose(o.from, v.first(split), conv, notes);
-    } else {
-      decode(o.from, v.first(split), conv, notes);
-    }
+    decode_pose(o.from, v.first(split), conv, notes);  // (a rotation without --pose)
     // An answer that is no rotation (within 3-decimal rounding) is a wrong answer.
     const std::optional<std::string> not_rotation =
         conv.pose ? std::nullopt : not_a_rotation(o.given, v.subspan(split), conv, 0.0005);
     try {
       Notes given_notes;
-      if (conv.pose) {
-        decode_pose(o.given, v.subspan(split), conv, given_notes);
-      } else if (!not_rotation) {
-        decode(o.given, v.subspan(split), conv, given_notes);
-      }
+      if (!not_rotation) decode_pose(o.given, v.subspan(split), conv, given_notes);
     } catch (const InvalidValue& e) {
       throw InvalidValue(e.what(), static_cast<int>(split) + std::max(0, e.value_index()));
     }

@@ -39,7 +39,7 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
     if (text.empty()) return std::nullopt;
     const std::vector<double> v = parse_values(flag, text);
     try {
-      return conv.pose ? decode_pose(o.from, v, conv, fixed_notes) : Pose{decode(o.from, v, conv, fixed_notes)};
+      return decode_pose(o.from, v, conv, fixed_notes);
     } catch (const InvalidValue& e) {
       throw UsageError(flag + ": " + e.what());
     }
@@ -61,7 +61,7 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
     for (std::size_t at = 0; at < in.size(); at += size) {
       try {
         const std::span<const double> f = in.subspan(at, size);
-        t = compose(t, conv.pose ? decode_pose(o.from, f, conv, notes) : Pose{decode(o.from, f, conv, notes)});
+        t = compose(t, decode_pose(o.from, f, conv, notes));
       } catch (const InvalidValue& e) {  // point at the value within the whole record
         throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at)
                                                           : static_cast<int>(at) + e.value_index());
@@ -69,11 +69,7 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
     }
     if (right) t = compose(t, *right);
     t.q = normalize(t.q);
-    if (out_conv.pose) {
-      encode_pose(o.to, t, out_conv, out, notes);
-    } else {
-      encode(o.to, t.q, out_conv, out, notes);
-    }
+    encode_pose(o.to, t, out_conv, out, notes);
   };
   // Named records: factors w1 x1 y1 z1 w2 ... (the most that are present), or, with
   // --left or --right, one factor under the plain names or nested {"quat": [...]}.

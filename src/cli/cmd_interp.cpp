@@ -282,11 +282,7 @@ class Interpolator {
     values_.clear();
     values_.push_back(t);
     Notes notes;
-    if (to_.pose) {
-      encode_pose(o_.to, Pose{q, pos}, to_, values_, notes);
-    } else {
-      encode(o_.to, q, to_, values_, notes);
-    }
+    encode_pose(o_.to, Pose{q, pos}, to_, values_, notes);
     if (angles && to_.order == conv_.order) {  // the angles themselves (input unit), last
       const double k = to_.unit == conv_.unit ? 1 : to_.unit == AngleUnit::degrees ? 180 / kPi : kPi / 180;
       const std::size_t base = values_.size() - 3;
@@ -389,7 +385,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
                  " per keyframe (on the command line: two rotations)";
   auto decode_at = [&](std::span<const double> v, std::size_t offset, Notes& notes, Vec3& angles) {
     try {
-      const Pose p = conv.pose ? decode_pose(o.from, v, conv, notes) : Pose{decode(o.from, v, conv, notes)};
+      const Pose p = decode_pose(o.from, v, conv, notes);
       if (o.from == Rep::euler) {  // as given: in sequence order, however listed
         const std::size_t first = conv.pose ? 3 : 0;  // after tx ty tz
         for (std::size_t n = 0; n < 3; ++n) {

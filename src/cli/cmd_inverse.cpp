@@ -6,7 +6,6 @@
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
 #include "core/pose.hpp"
-#include "core/quaternion.hpp"
 
 namespace orient::cli {
 
@@ -25,11 +24,7 @@ int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
   m.accepts = [&](std::size_t n) { return takes_count(o.from, n, conv); };
   m.expects = describe_values(o.from, conv);
   m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
-    if (conv.pose) {
-      encode_pose(o.to, inverse(decode_pose(o.from, in, conv, notes)), out_conv, out, notes);
-    } else {
-      encode(o.to, conjugate(decode(o.from, in, conv, notes)), out_conv, out, notes);
-    }
+    encode_pose(o.to, inverse(decode_pose(o.from, in, conv, notes)), out_conv, out, notes);
   };
   m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
   if (o.to == Rep::all) m.positional = m.layouts.front();

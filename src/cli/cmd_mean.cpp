@@ -46,8 +46,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
       const std::size_t c = value_counts(o.from, conv).front();
       if (v.size() % c != 0) throw InvalidValue("expected rotations of " + describe_values(o.from, conv));
       for (std::size_t at = 0; at < v.size(); at += c) {
-        const Pose p = conv.pose ? decode_pose(o.from, v.subspan(at, c), conv, notes)
-                                 : Pose{decode(o.from, v.subspan(at, c), conv, notes)};
+        const Pose p = decode_pose(o.from, v.subspan(at, c), conv, notes);
         mean.add(p.q);
         translation += p.t;
         total += 1;
@@ -68,7 +67,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(at));
       v = rest;
     }
-    const Pose p = conv.pose ? decode_pose(o.from, v, conv, notes) : Pose{decode(o.from, v, conv, notes)};
+    const Pose p = decode_pose(o.from, v, conv, notes);
     mean.add(p.q, w);
     translation += w * p.t;
     total += w;
@@ -82,11 +81,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
     std::vector<double> values;
     Notes notes;
     const Pose p{mean.mean(), translation / total};
-    if (out_conv.pose) {
-      encode_pose(o.to, p, out_conv, values, notes);
-    } else {
-      encode(o.to, p.q, out_conv, values, notes);
-    }
+    encode_pose(o.to, p, out_conv, values, notes);
     io::Record shape;
     shape.layout = layout;
     out.emit(shape, values);

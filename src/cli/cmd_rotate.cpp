@@ -27,7 +27,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     Notes notes;
     const std::vector<double> v = parse_values("--by", o.by);
     try {
-      by = conv.pose ? decode_pose(o.from, v, conv, notes) : Pose{decode(o.from, v, conv, notes)};
+      by = decode_pose(o.from, v, conv, notes);
     } catch (const InvalidValue& e) {
       throw UsageError(std::string("--by: ") + e.what());
     }
@@ -46,7 +46,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
       }
     }
     const std::span<const double> r = in.first(rot);  // (decoded into the reference frame)
-    const Pose t = by ? *by : conv.pose ? decode_pose(o.from, r, conv, notes) : Pose{decode(o.from, r, conv, notes)};
+    const Pose t = by ? *by : decode_pose(o.from, r, conv, notes);
     Vec3 p(in[rot], in[rot + 1], in[rot + 2]);
     if (conv.frame) p = conv.frame->to_reference * p;  // the point, as the rotation, in the
     p = transform(t, p);                               // reference frame, then out of it

@@ -26,7 +26,7 @@ bool try_decode(Rep rep, std::span<const double> v, const Convention& c, Quat& q
 bool try_decode_pose(Rep rep, std::span<const double> v, const Convention& c, Pose& p) {
   Notes notes;
   try {
-    p = c.pose ? decode_pose(rep, v, c, notes) : Pose{decode(rep, v, c, notes)};
+    p = decode_pose(rep, v, c, notes);
     return true;
   } catch (const InvalidValue&) {
     return false;

@@ -403,6 +403,7 @@ Quat decode_part(Rep rep, std::span<const double> values, const Convention& conv
 }  // namespace
 
 Pose decode_pose(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+  if (!conv.pose) return Pose{decode(rep, v, conv, notes)};  // a rotation: t = 0
   if (!takes_count(rep, v.size(), conv)) {
     throw InvalidValue("expected " + describe_values(rep, conv) + " for a pose, found " + std::to_string(v.size()));
   }
@@ -462,6 +463,10 @@ std::vector<double> pose_rotation_values(Rep rep, std::span<const double> v, con
 }
 
 void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<double>& out, Notes& notes) {
+  if (!conv.pose) {  // the rotation alone
+    encode(rep, p.q, conv, out, notes);
+    return;
+  }
   Convention rotation = conv;
   rotation.pose = false;
   const Vec3 t = conv.frame ? glm::transpose(conv.frame->to_reference) * p.t : p.t;

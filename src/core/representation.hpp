@@ -110,7 +110,8 @@ Quat decode(Rep rep, std::span<const double> values, const Convention& conv, Not
 void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out,
             Notes& notes);
 
-/// The pose of `values` (conv.pose counts): the translation first, then the rotation as
+/// The pose of `values`: without conv.pose, decode()'s rotation with t = 0; with it (its
+/// counts), the translation first, then the rotation as
 /// decode() reads it; a matrix [R|t], 4x4 with last row 0 0 0 1 (last column for row
 /// vectors). Throws InvalidValue as decode() does, with the index in `values`, and for a
 /// 4x4 whose last row is not 0 0 0 1 or a 3x3 part with a scale (the scale named when it
@@ -123,7 +124,8 @@ Pose decode_pose(Rep rep, std::span<const double> values, const Convention& conv
 /// same layout. For what reads rotations' values (check's readings of mistakes).
 std::vector<double> pose_rotation_values(Rep rep, std::span<const double> values, const Convention& conv);
 
-/// Appends pose p written as `rep` under `conv` (12 or, with --4x4, 16 matrix values).
+/// Appends pose p written as `rep` under `conv` (12 or, with --4x4, 16 matrix values);
+/// without conv.pose, encode() of its rotation alone.
 void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<double>& out,
                  Notes& notes);
 
