@@ -69,6 +69,8 @@ int run_align(const AlignOptions& o, const std::vector<std::string>& args) {
   for (const char* n : {"ax", "ay", "az", "bx", "by", "bz"}) l.in.emplace_back(n);
   l.out = out_layout.out;
   flow.layouts.push_back(l);
+  flow.scales = value_scales(o.to, out_conv);
+  flow.scales.push_back(Scale{Scale::Kind::own, 0.0});  // the residual
   return run_flow(o.common, args, flow);
 }
 

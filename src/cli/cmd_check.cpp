@@ -309,6 +309,10 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
       flow.layouts.push_back(std::move(l));
     }
   }
+  // degrees, (distance,) same: an angle, a length, a flag.
+  flow.scales = {Scale{Scale::Kind::fixed, 180.0}};
+  if (conv.pose) flow.scales.push_back(Scale{Scale::Kind::own, 0.0});
+  flow.scales.push_back(Scale{});
   const int status = run_flow(o.common, args, flow);
   return status != kSuccess ? status : (all_same ? kSuccess : kMismatch);
 }

@@ -89,6 +89,7 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   }
   if (fixed_count != 0) m.layouts.insert(m.layouts.end(), single.begin(), single.end());
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
+  m.scales = value_scales(o.to, out_conv);
   return run_mapping(o.common, args, m);
 }
 

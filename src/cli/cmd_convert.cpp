@@ -36,6 +36,7 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
   if (o.to == Rep::all) m.positional = m.layouts.front();  // every record labelled, named
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
+  m.scales = value_scales(o.to, out_conv, Scale{});  // (a translation is copied: exact)
   return run_mapping(o.common, args, m);
 }
 

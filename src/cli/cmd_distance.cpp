@@ -72,6 +72,7 @@ int run_distance(const DistanceOptions& o, const std::vector<std::string>& args)
     }
     m.layouts.push_back(std::move(l));
   }
+  m.scales = {Scale{Scale::Kind::fixed, half_turn(conv.unit)}};
   return run_mapping(o.common, args, m);
 }
 

@@ -490,6 +490,10 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     l.leading = 1;
     flow.layouts.push_back(std::move(l));
   }
+  // The time (exact), the rotation (or pose), then --lerp's fields (each at its own size).
+  flow.scales = {Scale{}};
+  for (const Scale& s : value_scales(o.to, out_conv)) flow.scales.push_back(s);
+  flow.scales.insert(flow.scales.end(), n_extra, Scale{Scale::Kind::own, 0.0});
   // --columns with --time-column: the time first, then the rotation's fields.
   CommonOptions common = o.common;
   if (!o.time_column.empty() && !common.columns.empty()) {

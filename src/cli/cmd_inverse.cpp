@@ -29,6 +29,7 @@ int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
   m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
   if (o.to == Rep::all) m.positional = m.layouts.front();
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
+  m.scales = value_scales(o.to, out_conv);
   return run_mapping(o.common, args, m);
 }
 

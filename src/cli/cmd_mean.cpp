@@ -94,6 +94,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
     l.out = field_names(o.to, out_conv, output_count(o.to, out_conv));
     flow.layouts.push_back(std::move(l));
   }
+  flow.scales = value_scales(o.to, out_conv);
   CommonOptions common = o.common;
   if (weighted && !common.columns.empty()) common.columns.front().insert(0, o.weights + ",");
   return run_flow(common, args, flow);

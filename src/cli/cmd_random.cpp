@@ -33,6 +33,7 @@ int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
   io::Output output(out_fd.get(), o.common.unbuffered || ::isatty(out_fd.get()) != 0);
   const io::Format format = o.common.output_format.empty() ? io::Format::text : *io::parse_format(o.common.output_format);
   const std::unique_ptr<io::Writer> writer = io::make_writer(format, output, o.common.precision, ',');
+  const std::optional<io::Cleaner> cleaner = o.common.cleaner(value_scales(o.to, conv));
   const std::size_t count = output_count(o.to, conv);
   io::Layout layout;  // named formats: the representation's names
   layout.out = field_names(o.to, conv, count);
@@ -45,6 +46,7 @@ int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
   for (long long k = 0; k < o.count; ++k) {
     values.clear();
     encode(o.to, random.rotation(), conv, values, notes);
+    if (cleaner) cleaner->apply(values);
     writer->write(shape, values);
   }
   writer->finish();

@@ -65,6 +65,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
       m.layouts.push_back({in, p, false, "", 0});
     }
   }
+  m.scales.assign(3, Scale{Scale::Kind::vector, 0.0});  // the point's length
   return run_mapping(o.common, args, m);
 }
 

@@ -79,8 +79,9 @@ io::Position record_position(const std::string& source, const io::Record& rec) {
 // noticed about it (so that --strict rejects a record before any of it is written).
 class RecordSink final : public Sink {
  public:
-  RecordSink(io::Writer& writer, const std::string& source, bool strict, Diagnostics& diag)
-      : writer_(writer), source_(source), strict_(strict), diag_(diag) {}
+  RecordSink(io::Writer& writer, const std::string& source, bool strict, Diagnostics& diag,
+             std::optional<io::Cleaner> cleaner)
+      : writer_(writer), source_(source), strict_(strict), diag_(diag), cleaner_(std::move(cleaner)) {}
   virtual ~RecordSink() = default;
   RecordSink(const RecordSink&) = delete;
   RecordSink& operator=(const RecordSink&) = delete;
@@ -95,6 +96,11 @@ class RecordSink final : public Sink {
     // No NaN reaches a writer: decode() returns a finite unit quaternion or throws, and
     // every encoding of a unit quaternion is finite (the property tester and the fuzz
     // targets check every representation). A check here cost 1% of the CSV path.
+    if (cleaner_) {  // the default output: values near a short decimal written as it
+      cleaned_.resize(values.size());
+      cleaner_->apply(values, cleaned_);
+      values = cleaned_;
+    }
     writer_.write(shape, values);  // (io::RecordRejected is positioned by the caller)
   }
   void report_pending() {
@@ -113,6 +119,8 @@ class RecordSink final : public Sink {
   Diagnostics& diag_;
   const io::Record* rec_ = nullptr;
   const Notes* notes_ = nullptr;
+  std::optional<io::Cleaner> cleaner_;
+  std::vector<double> cleaned_;
 };
 
 // Runs one record through the flow, turning core errors into input errors at the
@@ -196,7 +204,7 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
                                                  : *io::parse_format(opts.output_format),
                       output, opts.precision);
   const std::string source = "command line";
-  RecordSink sink(*writer, source, opts.strict, diag);
+  RecordSink sink(*writer, source, opts.strict, diag, opts.cleaner(flow.scales));
   std::size_t accepted = std::numeric_limits<std::size_t>::max();  // (checked above)
   flow_record(flow, rec, source, sink, accepted);
   sink.start(nullptr, nullptr);
@@ -356,7 +364,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   const std::unique_ptr<io::Reader> reader = io::make_reader(in_format, input, spec);
   const std::unique_ptr<io::Writer> writer =
       io::make_writer(out_format, output, opts.precision, out_delimiter);
-  RecordSink sink(*writer, source, opts.strict, diag);
+  RecordSink sink(*writer, source, opts.strict, diag, opts.cleaner(flow.scales));
 
   io::Record rec;
   std::size_t accepted = std::numeric_limits<std::size_t>::max();  // no count accepted yet
@@ -425,6 +433,7 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.expects = mapping.expects;
   flow.layouts = mapping.layouts;
   flow.groups = true;
+  flow.scales = mapping.scales;
   io::Record shaped;  // a positional record given the mapping's positional layout
   std::vector<Continuity> continuity;  // one for each group of a record
   auto continuous = [&](std::size_t group, std::size_t from) {

@@ -29,6 +29,9 @@ struct Mapping {
   std::optional<io::Layout> positional;
   /// --continuous: how the output is kept continuous; a copy per --columns group.
   std::optional<Continuity> continuity;
+  /// The scale of each output value of one rotation (value_scales), for the default
+  /// output's cleaning (io::Cleaner); empty: every value written exactly.
+  std::vector<Scale> scales;
 };
 
 /// Where a flow writes its output records.
@@ -56,6 +59,8 @@ struct Flow {
   /// Whether a record may hold several --columns groups (a Mapping maps each on its own);
   /// otherwise a record holds one.
   bool groups = false;
+  /// The scale of each value of an output record, as Mapping::scales.
+  std::vector<Scale> scales;
 };
 
 /// Runs `flow` over the command-line values or the input stream, like run_mapping.

@@ -66,6 +66,15 @@ std::string listing_source(const CommonOptions& o, bool output) {
 
 }  // namespace
 
+std::optional<io::Cleaner> CommonOptions::cleaner(std::vector<Scale> scales) const {
+  if (exact && precision >= 0) {
+    throw UsageError("--exact and --precision contradict each other: --precision " +
+                     std::to_string(precision) + " rounds every number to its digits");
+  }
+  if (exact || precision >= 0) return std::nullopt;
+  return io::Cleaner(std::move(scales));
+}
+
 Convention CommonOptions::convention() const {
   Convention c;
   if (!preset.empty()) apply_preset(preset_of("--preset", preset), c);
@@ -194,6 +203,11 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
                        : "give 0 to 17 digits, not '" + v + "'";
           },
           "", ""))
+      ->group(output);
+  cmd.add_flag("--exact", o.exact,
+               "Write every number as the shortest text that reads back as the same double "
+               "(default: a result within 7.1e-15 of its scale of a short decimal is written "
+               "as that decimal, 30 for 29.999999999999993)")
       ->group(output);
   cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
       ->type_name("FILE")

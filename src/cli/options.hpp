@@ -1,12 +1,15 @@
 // The options every command shares: conventions, output, error policy. Defined once.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "core/representation.hpp"
 #include "io/format.hpp"
+#include "io/number.hpp"
 
 namespace orient::cli {
 
@@ -34,6 +37,7 @@ struct CommonOptions {
   std::string frame, to_frame;  // --frame, --to-frame: coordinate frame codes (FLU, RUF, ...)
   // Output and error policy.
   int precision = -1;
+  bool exact = false;  // --exact: every number shortest round trip, none cleaned
   bool strict = false;
   bool keep_going = false;
   bool unbuffered = false;
@@ -50,6 +54,9 @@ struct CommonOptions {
   /// The output's: convention(), then the --to-preset's (its frame only when the input has
   /// one), then the --to- flags.
   Convention output_convention() const;
+  /// How output values at `scales` are cleaned: nullopt under --exact or --precision
+  /// (which rounds them itself). Throws UsageError when both are given.
+  std::optional<io::Cleaner> cleaner(std::vector<Scale> scales) const;
 };
 
 /// Adds the shared options to a command; `opts` must outlive the parse.

@@ -41,4 +41,18 @@ inline constexpr double kOrthogonalEpsilon = 1e-13;
 /// written angles still reproduce the rotation to 1e-12.
 inline constexpr double kGimbalLockTolerance = 1e-12;
 
+/// Default output (without --exact): a written value within kCleanTolerance times its
+/// scale (core's Scale: 1 for a unit quaternion's components, a matrix's entries and an
+/// axis; a half turn for angles, pi for a rotation vector; a vector's length for translations
+/// and rotated points) of a decimal with no digit below 10^(floor(log10 scale) - kCleanDigits)
+/// is printed as that decimal: 29.999999999999993 degrees as 30, 2.2e-16 as 0.
+/// 2^-47 is 32 ulps of the scale: the rounding of a conversion or a few products, which
+/// the cleaned value does not add to beyond that bound, far inside the 1e-12 every result
+/// is promised to. A decimal with 10 digits below the scale is still short (12.3456789
+/// degrees; 0.7071067812), and a value that is not near one is printed exactly (the
+/// chance that rounding noise puts it within the tolerance of one is 2^-46 S / step,
+/// 1.4e-4 to 1.4e-3 as the grid's step is S 10^-10 to S 10^-11).
+inline constexpr double kCleanTolerance = 0x1p-47;
+inline constexpr int kCleanDigits = 10;
+
 }  // namespace orient

@@ -148,6 +148,39 @@ std::vector<std::string> pose_field_names(Rep rep, const Convention& conv, std::
 
 }  // namespace
 
+double half_turn(AngleUnit unit) {
+  return unit == AngleUnit::degrees ? 180.0 : kPi;
+}
+
+std::vector<Scale> value_scales(Rep rep, const Convention& conv, Scale translation) {
+  const Scale unit{Scale::Kind::fixed, 1.0};
+  const Scale angle{Scale::Kind::fixed, half_turn(conv.unit)};
+  std::vector<Scale> s;
+  Convention rotation = conv;
+  rotation.pose = false;
+  if (conv.pose && rep == Rep::mat) {  // [R|t]: the translation is a column (row) of it
+    const std::size_t count = output_count(Rep::mat, conv);
+    s.assign(count, unit);
+    for (int i = 0; i < 3; ++i) s[pose_index(i, 3, count, conv)] = translation;
+    return s;
+  }
+  if (conv.pose) s.assign(3, translation);
+  switch (rep) {
+    case Rep::euler: s.insert(s.end(), 3, angle); break;
+    case Rep::quat: s.insert(s.end(), 4, unit); break;
+    case Rep::mat: s.insert(s.end(), output_count(Rep::mat, rotation), unit); break;
+    case Rep::axis: s.insert(s.end(), {unit, unit, unit, angle}); break;
+    case Rep::rotvec: s.insert(s.end(), 3, Scale{Scale::Kind::fixed, kPi}); break;  // radians always
+    case Rep::all:
+      for (Rep part : kAllParts) {
+        const std::vector<Scale> p = value_scales(part, rotation);
+        s.insert(s.end(), p.begin(), p.end());
+      }
+      break;
+  }
+  return s;
+}
+
 Mat3 matrix_from_values(std::span<const double> v, const Convention& conv) {
   const int n = v.size() == 16 ? 4 : 3;
   Mat3 m;

@@ -72,6 +72,15 @@ bool takes_count(Rep rep, std::size_t n, const Convention& conv);
 /// The number of values encode() writes for `rep` (a matrix: 16 with --4x4).
 std::size_t output_count(Rep rep, const Convention& conv);
 
+/// A half turn in `unit` (180 or pi): the scale of angles.
+double half_turn(AngleUnit unit);
+
+/// The scales (types.hpp) of the values encode_pose(rep, ..., conv) writes, in its order,
+/// a translation's entries at `translation`: a vector's length for a computed one, exact
+/// for one copied from the input (convert), which comes out as the same doubles.
+std::vector<Scale> value_scales(Rep rep, const Convention& conv,
+                                Scale translation = Scale{Scale::Kind::vector, 0.0});
+
 /// The representations `all` writes, in its order.
 inline constexpr Rep kAllParts[] = {Rep::quat, Rep::mat, Rep::euler, Rep::axis, Rep::rotvec};
 

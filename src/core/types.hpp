@@ -16,6 +16,19 @@ using Mat3 = glm::dmat3;
 
 enum class AngleUnit { radians, degrees };
 
+/// What a written value is measured against when it is printed: without --exact, a value
+/// within kCleanTolerance of its scale of a short decimal is printed as that decimal
+/// (io::Cleaner). `fixed`: `size` (1 for a unit quaternion's components, a matrix's
+/// entries, an axis; a half turn for angles, pi for a rotation vector). `vector`: the length of
+/// the vector that the `vector` entries among one rotation's values make (a translation,
+/// a rotated point). `own`: the value's magnitude (a quantity of unknown scale, such as
+/// interp --lerp's fields). `exact`: printed as it is (times, flags).
+struct Scale {
+  enum class Kind { exact, fixed, vector, own };
+  Kind kind = Kind::exact;
+  double size = 0;
+};
+
 /// The lecture's m_ij, 0-based: row i, column j.
 inline double element(const Mat3& m, int row, int col) {
   return m[col][row];

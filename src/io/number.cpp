@@ -1,10 +1,14 @@
 #include "io/number.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <system_error>
+
+#include "core/constants.hpp"
 
 namespace orient::io {
 
@@ -55,6 +59,90 @@ char* write_number(char* p, double v, int precision) {
     --r.ptr;
   }
   return r.ptr;
+}
+
+namespace {
+
+// A grid that takes nothing: every value fails the first test (a value at an exact scale).
+constexpr Cleaner::Grid kNoGrid = {1, 1, true, -1, -1};
+
+Cleaner::Grid grid(double scale) {
+  if (!(scale >= 1e-12 && scale <= 1e12)) return kNoGrid;  // (and not NaN)
+  const int k = static_cast<int>(std::floor(std::log10(scale))) - kCleanDigits;
+  double power = 1;  // 10^|k| <= 10^22: exact in a double
+  for (int i = 0; i < (k < 0 ? -k : k); ++i) power *= 10;
+  const double tolerance = kCleanTolerance * scale;
+  const double steps_tolerance = (k < 0 ? tolerance * power : tolerance / power) * 1.000001;
+  return {k < 0 ? power : 1 / power, power, k < 0, tolerance, steps_tolerance};
+}
+
+double snap(double v, const Cleaner::Grid& g) {
+  // The count of grid steps v / 10^k, within 2^-51 |steps| of the exact quotient (for a
+  // coarse grid, 1/10^k is rounded too). When v is within the tolerance (far below half a
+  // step) of a grid decimal, its nearest integer is that decimal's count n, and
+  // n / 10^-k (or n * 10^k) is the double nearest the decimal, correctly rounded as both
+  // are exact.
+  const double steps = v * g.multiplier;
+  if (!(std::abs(steps) < 1e15)) return v;  // beyond 15 digits (or not finite)
+  // The nearest integer: below 2^51, adding 1.5 * 2^52 (where doubles are integers) rounds
+  // to one, ties to even, and subtracting it again is exact. (std::rint does the same in
+  // four times the instructions; orient is never built with -ffast-math, which would fold it.)
+  constexpr double kRound = 0x1.8p52;
+  const double n = (steps + kRound) - kRound;
+  // Most values are far from every grid decimal: in steps, farther than the tolerance plus
+  // the rounding of `steps`. Only the others pay the division and the exact test.
+  if (std::abs(steps - n) > g.steps_tolerance + std::abs(steps) * 0x1p-51) return v;
+  const double d = g.fine ? n / g.power : n * g.power;
+  return std::abs(d - v) <= g.tolerance ? d : v;
+}
+
+}  // namespace
+
+double clean(double v, double scale) {
+  return snap(v, grid(scale));
+}
+
+Cleaner::Cleaner(std::vector<Scale> scales) : scales_(std::move(scales)) {
+  for (const Scale& s : scales_) {
+    grids_.push_back(s.kind == Scale::Kind::fixed ? grid(s.size) : kNoGrid);
+    varying_ = varying_ || s.kind == Scale::Kind::vector || s.kind == Scale::Kind::own;
+    vectors_ = vectors_ || s.kind == Scale::Kind::vector;
+  }
+}
+
+void Cleaner::apply(std::span<const double> in, std::span<double> out) const {
+  const std::size_t n = scales_.size();
+  const std::size_t size = in.size();
+  if (n == 0 || (size != n && size % n != 0)) {  // as it is
+    std::copy(in.begin(), in.end(), out.begin());
+    return;
+  }
+  if (!varying_) {  // fixed scales (and exact ones, whose grid takes nothing): the common case
+    for (std::size_t from = 0; from < size; from += n) {
+      for (std::size_t i = 0; i < n; ++i) out[from + i] = snap(in[from + i], grids_[i]);
+    }
+    return;
+  }
+  for (std::size_t from = 0; from < size; from += n) {
+    const std::span<const double> v = in.subspan(from, n);
+    Grid vector;  // the grid at the length of this rotation's vector
+    if (vectors_) {
+      double squares = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (scales_[i].kind == Scale::Kind::vector) squares += v[i] * v[i];
+      }
+      vector = grid(std::sqrt(squares));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      double& o = out[from + i];
+      switch (scales_[i].kind) {
+        case Scale::Kind::exact: o = v[i]; break;
+        case Scale::Kind::fixed: o = snap(v[i], grids_[i]); break;
+        case Scale::Kind::vector: o = snap(v[i], vector); break;
+        case Scale::Kind::own: o = clean(v[i], std::abs(v[i])); break;
+      }
+    }
+  }
 }
 
 void append_number(std::string& out, double v, int precision) {

@@ -2,8 +2,12 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/types.hpp"
 
 namespace orient::io {
 
@@ -19,5 +23,40 @@ void append_number(std::string& out, double v, int precision = -1);
 /// The same written at `p`, which has room for kMaxNumber bytes; returns the end.
 inline constexpr std::size_t kMaxNumber = 64;
 char* write_number(char* p, double v, int precision = -1);
+
+/// The decimal a computed value stands for, at `scale`: the nearest double to the decimal
+/// with no digit below 10^(floor(log10 scale) - kCleanDigits) that is within
+/// kCleanTolerance * scale of v, or v itself when there is none (or when the scale is
+/// below 1e-12 or above 1e12, or v is not finite). Written shortest, such a decimal has
+/// at most 15 significant digits, so it prints as itself: 29.999999999999993 at 180 is
+/// 30, 2.2e-16 at 1 is 0 (never -0: the writers write +0).
+double clean(double v, double scale);
+
+/// clean() over a record's output values, each at its Scale (core/types.hpp): `scales`
+/// describes one rotation's values and repeats over a record of several (--columns
+/// groups). Values of an exact scale, or a record whose count is not a multiple, are left
+/// as they are.
+class Cleaner {
+ public:
+  explicit Cleaner(std::vector<Scale> scales);
+  /// Writes the values of `in` cleaned to `out` (the same size; it may be `in`).
+  void apply(std::span<const double> in, std::span<double> out) const;
+  void apply(std::span<double> values) const { apply(values, values); }
+
+  /// The grid of decimals at one scale, 10^k, computed once for fixed scales.
+  struct Grid {
+    double multiplier = 1;       // 10^-k: v * multiplier is v's count of grid steps
+    double power = 1;            // 10^|k|, exact
+    bool fine = true;            // k < 0: a decimal is n / power, else n * power
+    double tolerance = -1;       // how far v may be from the decimal
+    double steps_tolerance = -1; // the same in grid steps, rounded up (< 0: no grid)
+  };
+
+ private:
+  std::vector<Scale> scales_;
+  std::vector<Grid> grids_;  // per scale: its grid when fixed
+  bool vectors_ = false;     // whether any scale is a vector's length
+  bool varying_ = false;     // ... or any is a vector's or a value's own
+};
 
 }  // namespace orient::io

@@ -122,6 +122,42 @@ TEST_CASE("cli: --radians, --scalar-last, --canonical and --precision") {
   CHECK(run_orient(words("euler2quat --precision 3 45 45 45")).out == "0.845 0.191 0.462 0.191\n");
 }
 
+TEST_CASE("cli: default output is the decimal a result stands for; --exact the double itself") {
+  // Blender's 30 degrees about its z (up) is 30 degrees about three.js's y (up): 0 30 0.
+  const std::string b2t = "convert --from euler --to euler --preset blender --to-preset three 0 0 30";
+  CHECK(run_orient(words(b2t)).out == "0 30 0\n");
+  const std::vector<double> exact = numbers(run_orient(words(b2t + " --exact")).out);
+  REQUIRE(exact.size() == 3);
+  CHECK(exact[1] != 30);  // the double computed: within a few ulps, printed as it is
+  CHECK(std::abs(exact[1] - 30) < 1e-12);
+  // An exact quarter turn through a quaternion and back: zeros, not 2.2e-16.
+  const auto quat = run_orient(words("mat2quat 0 -1 0 1 0 0 0 0 1"));
+  CHECK(run_orient(words("quat2mat"), quat.out).out == "0 -1 0 1 0 0 0 0 1\n");
+  const std::vector<double> m = numbers(run_orient(words("quat2mat --exact"), quat.out).out);
+  REQUIRE(m.size() == 9);
+  CHECK(m[0] != 0);
+  CHECK(std::abs(m[0]) < 1e-15);
+  // Gimbal lock of x-y-z at beta = 90: only alpha - gamma = 10 - 20 is defined, gamma 0.
+  const auto locked = run_orient(words("euler2quat 10 90 20"));
+  CHECK(run_orient(words("quat2euler"), locked.out).out == "-10 90 0\n");
+  // sin 30 is 0.5; cos 30 stands for no short decimal and is written exactly.
+  const auto r30 = run_orient(words("euler2mat 30 0 0"));
+  CHECK(r30.out.find(" -0.5 0 0.5 ") != std::string::npos);
+  CHECK(numbers(r30.out)[4] == numbers(run_orient(words("euler2mat --exact 30 0 0")).out)[4]);
+  CHECK(std::abs(numbers(r30.out)[4] - std::sqrt(3.0) / 2) < 1e-15);
+  // A rotated point at its length; a composed translation at its length.
+  CHECK(run_orient(words("rotate --by 0.7071067811865476,0,0,0.7071067811865476 1 0 0")).out == "0 1 0\n");
+  CHECK(run_orient(words("compose --pose 1 2 3 0.7071067811865476 0 0 0.7071067811865476 "
+                         "1 0 0 0.7071067811865476 0 0 0.7071067811865476")).out ==
+        "1 3 3 0 0 0 1\n");
+  // The same in named records; --precision rounds on its own and contradicts --exact.
+  CHECK(run_orient(words("quat2euler --format csv --output-format jsonl"), "w,x,y,z\n0.9659258262890683,0,0,0.25881904510252074\n").out ==
+        "{\"alpha\":0,\"beta\":0,\"gamma\":30}\n");
+  const auto both = run_orient(words("quat2euler --exact --precision 3 1 0 0 0"));
+  CHECK(both.status == 2);
+  CHECK(both.err.find("--exact and --precision contradict each other") != std::string::npos);
+}
+
 TEST_CASE("cli: matrices in and out: --4x4, --column-major, --row-vectors") {
   CHECK(run_orient(words("euler2mat 0 0 90")).out == "0 -1 0 1 0 0 0 0 1\n");
   CHECK(run_orient(words("euler2mat --row-vectors 0 0 90")).out == "0 1 0 -1 0 0 0 0 1\n");

@@ -141,3 +141,47 @@ TEST_CASE("parse_rep and rep_name: the five fixed names") {
   for (const char* n : {"euler", "quat", "mat", "axis", "rotvec"}) CHECK(rep_name(*parse_rep(n)) == n);
   CHECK(!parse_rep("matrix"));
 }
+
+TEST_CASE("value_scales: angles at a half turn, unit values at 1, a translation where encode_pose writes it") {
+  using K = Scale::Kind;
+  auto sizes = [](const std::vector<Scale>& s) {
+    std::vector<double> out;
+    for (const Scale& x : s) out.push_back(x.kind == K::fixed ? x.size : x.kind == K::vector ? -1 : 0);
+    return out;
+  };
+  Convention c;
+  CHECK(sizes(value_scales(Rep::euler, c)) == std::vector<double>{180, 180, 180});
+  CHECK(sizes(value_scales(Rep::quat, c)) == std::vector<double>{1, 1, 1, 1});
+  CHECK(sizes(value_scales(Rep::mat, c)) == std::vector<double>(9, 1));
+  CHECK(sizes(value_scales(Rep::rotvec, c)) == std::vector<double>{kPi, kPi, kPi});  // radians always
+  c.unit = AngleUnit::radians;
+  CHECK(sizes(value_scales(Rep::axis, c)) == std::vector<double>{1, 1, 1, kPi});
+  CHECK(sizes(value_scales(Rep::rotvec, c)) == std::vector<double>{kPi, kPi, kPi});
+  c.pose = true;
+  CHECK(sizes(value_scales(Rep::quat, c)) == std::vector<double>{-1, -1, -1, 1, 1, 1, 1});
+  // [R|t] row by row: t is the 4th, 8th and 12th value; 4x3 for row vectors: the last row.
+  CHECK(sizes(value_scales(Rep::mat, c)) == std::vector<double>{1, 1, 1, -1, 1, 1, 1, -1, 1, 1, 1, -1});
+  c.row_vectors = true;
+  CHECK(sizes(value_scales(Rep::mat, c)) == std::vector<double>{1, 1, 1, 1, 1, 1, 1, 1, 1, -1, -1, -1});
+  // A copied translation (convert) is exact.
+  CHECK(sizes(value_scales(Rep::euler, c, Scale{})) == std::vector<double>{0, 0, 0, kPi, kPi, kPi});
+
+  // Every layout: the translation's scales are where encode_pose writes t.
+  for (Rep rep : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec, Rep::all}) {
+    for (int flags = 0; flags < 32; ++flags) {
+      Convention k;
+      k.pose = (flags & 1) != 0;
+      k.homogeneous = (flags & 2) != 0;
+      k.row_vectors = (flags & 4) != 0;
+      k.column_major = (flags & 8) != 0;
+      k.scalar_last = (flags & 16) != 0;
+      std::vector<double> v;
+      Notes notes;
+      encode_pose(rep, Pose{Quat(1, 0, 0, 0), Vec3(7, 7, 7)}, k, v, notes);  // 7: only in t
+      const std::vector<Scale> s = value_scales(rep, k);
+      INFO(rep_name(rep) << " flags " << flags);
+      REQUIRE(s.size() == v.size());
+      for (std::size_t i = 0; i < v.size(); ++i) CHECK((v[i] == 7) == (s[i].kind == K::vector));
+    }
+  }
+}

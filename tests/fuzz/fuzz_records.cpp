@@ -154,6 +154,20 @@ Run convert(std::string_view data, std::size_t chunk) {
           if (w != Rep::mat && !(other[0] == p.t.x && other[1] == p.t.y && other[2] == p.t.z)) {
             broken("encode_pose changed the translation", std::string(data));
           }
+          // The default output's cleaning moves each value by at most 2^-47 of its scale.
+          const std::vector<Scale> scales = value_scales(w, pose);
+          std::vector<double> cleaned = other;
+          io::Cleaner(scales).apply(cleaned);
+          double squares = 0;
+          for (std::size_t i = 0; i < other.size(); ++i) {
+            if (scales[i].kind == Scale::Kind::vector) squares += other[i] * other[i];
+          }
+          for (std::size_t i = 0; i < other.size(); ++i) {
+            const double size = scales[i].kind == Scale::Kind::vector ? std::sqrt(squares) : scales[i].size;
+            if (!(std::abs(cleaned[i] - other[i]) <= std::ldexp(size, -47))) {
+              broken("cleaning moved a value by more than 2^-47 of its scale", std::string(data));
+            }
+          }
         }
       }
     }
