@@ -37,6 +37,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 orient="$build/orient"
 floor=$(best "$data/csv" "$build/orient_bench_floor")
 csv=$(best "$data/csv" "$orient" euler2quat)
+csv_exact=$(best "$data/csv" "$orient" euler2quat --exact)
 csv_header=$(best "$data/csv-header" "$orient" euler2quat)
 jsonl=$(best "$data/jsonl" "$orient" euler2quat)
 jsonl_objects=$(best "$data/jsonl-objects" "$orient" euler2quat)
@@ -57,6 +58,7 @@ rss_interp_large=$(rss "$data/keys-large" "$orient" interp --from euler --method
 echo "rows: $rows; $(nproc) cores; $(uname -m); $(g++ --version | head -1)"
 echo "floor (from_chars, quaternion, to_chars, no checks), CSV:   ${floor} s"
 echo "orient euler2quat, CSV:                 ${csv} s   ratio to floor $(ratio "$csv" "$floor")  (target <= 1.25)"
+echo "orient euler2quat --exact, CSV:         ${csv_exact} s   ratio to floor $(ratio "$csv_exact" "$floor")  (no cleaning of numbers)"
 echo "orient euler2quat, CSV with a header:   ${csv_header} s   ratio to floor $(ratio "$csv_header" "$floor")"
 echo "orient euler2quat, JSON Lines arrays:   ${jsonl} s   ratio to orient CSV $(ratio "$jsonl" "$csv")  (target <= 1.5)"
 echo "orient euler2quat, JSON Lines objects:  ${jsonl_objects} s   ratio to orient CSV $(ratio "$jsonl_objects" "$csv")"

@@ -492,7 +492,10 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   }
   // The time (exact), the rotation (or pose), then --lerp's fields (each at its own size).
   flow.scales = {Scale{}};
-  for (const Scale& s : value_scales(o.to, out_conv)) flow.scales.push_back(s);
+  for (Scale s : value_scales(o.to, out_conv)) {
+    s.half_open = false;  // (Euler keyframes are written as given, in no range)
+    flow.scales.push_back(s);
+  }
   flow.scales.insert(flow.scales.end(), n_extra, Scale{Scale::Kind::own, 0.0});
   // --columns with --time-column: the time first, then the rotation's fields.
   CommonOptions common = o.common;

@@ -434,6 +434,9 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.layouts = mapping.layouts;
   flow.groups = true;
   flow.scales = mapping.scales;
+  if (mapping.continuity) {  // continuous angles leave their ranges: -180 stays -180
+    for (Scale& s : flow.scales) s.half_open = false;
+  }
   io::Record shaped;  // a positional record given the mapping's positional layout
   std::vector<Continuity> continuity;  // one for each group of a record
   auto continuous = [&](std::size_t group, std::size_t from) {

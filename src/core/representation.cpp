@@ -166,7 +166,7 @@ std::vector<Scale> value_scales(Rep rep, const Convention& conv, Scale translati
   }
   if (conv.pose) s.assign(3, translation);
   switch (rep) {
-    case Rep::euler: s.insert(s.end(), 3, angle); break;
+    case Rep::euler: s.insert(s.end(), 3, Scale{Scale::Kind::fixed, angle.size, true}); break;
     case Rep::quat: s.insert(s.end(), 4, unit); break;
     case Rep::mat: s.insert(s.end(), output_count(Rep::mat, rotation), unit); break;
     case Rep::axis: s.insert(s.end(), {unit, unit, unit, angle}); break;

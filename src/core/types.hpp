@@ -23,10 +23,13 @@ enum class AngleUnit { radians, degrees };
 /// the vector that the `vector` entries among one rotation's values make (a translation,
 /// a rotated point). `own`: the value's magnitude (a quantity of unknown scale, such as
 /// interp --lerp's fields). `exact`: printed as it is (times, flags).
+/// `half_open`: a fixed-scale angle written in (-size, size] (Euler angles): cleaned to
+/// -size it is written +size, the same angle (-179.99999999999997 is 180, not -180).
 struct Scale {
   enum class Kind { exact, fixed, vector, own };
   Kind kind = Kind::exact;
   double size = 0;
+  bool half_open = false;
 };
 
 /// The lecture's m_ij, 0-based: row i, column j.

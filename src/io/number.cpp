@@ -64,7 +64,7 @@ char* write_number(char* p, double v, int precision) {
 namespace {
 
 // A grid that takes nothing: every value fails the first test (a value at an exact scale).
-constexpr Cleaner::Grid kNoGrid = {1, 1, true, -1, -1};
+constexpr Cleaner::Grid kNoGrid = {1, 1, true, -1, -1, std::numeric_limits<double>::quiet_NaN()};
 
 Cleaner::Grid grid(double scale) {
   if (!(scale >= 1e-12 && scale <= 1e12)) return kNoGrid;  // (and not NaN)
@@ -73,7 +73,8 @@ Cleaner::Grid grid(double scale) {
   for (int i = 0; i < (k < 0 ? -k : k); ++i) power *= 10;
   const double tolerance = kCleanTolerance * scale;
   const double steps_tolerance = (k < 0 ? tolerance * power : tolerance / power) * 1.000001;
-  return {k < 0 ? power : 1 / power, power, k < 0, tolerance, steps_tolerance};
+  return {k < 0 ? power : 1 / power, power, k < 0, tolerance, steps_tolerance,
+          std::numeric_limits<double>::quiet_NaN()};
 }
 
 double snap(double v, const Cleaner::Grid& g) {
@@ -105,6 +106,7 @@ double clean(double v, double scale) {
 Cleaner::Cleaner(std::vector<Scale> scales) : scales_(std::move(scales)) {
   for (const Scale& s : scales_) {
     grids_.push_back(s.kind == Scale::Kind::fixed ? grid(s.size) : kNoGrid);
+    if (s.kind == Scale::Kind::fixed && s.half_open) grids_.back().wrap = -s.size;
     varying_ = varying_ || s.kind == Scale::Kind::vector || s.kind == Scale::Kind::own;
     vectors_ = vectors_ || s.kind == Scale::Kind::vector;
   }
@@ -119,7 +121,10 @@ void Cleaner::apply(std::span<const double> in, std::span<double> out) const {
   }
   if (!varying_) {  // fixed scales (and exact ones, whose grid takes nothing): the common case
     for (std::size_t from = 0; from < size; from += n) {
-      for (std::size_t i = 0; i < n; ++i) out[from + i] = snap(in[from + i], grids_[i]);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double o = snap(in[from + i], grids_[i]);
+        out[from + i] = o == grids_[i].wrap ? -o : o;  // (never true of NaN: no wrap)
+      }
     }
     return;
   }
@@ -137,7 +142,10 @@ void Cleaner::apply(std::span<const double> in, std::span<double> out) const {
       double& o = out[from + i];
       switch (scales_[i].kind) {
         case Scale::Kind::exact: o = v[i]; break;
-        case Scale::Kind::fixed: o = snap(v[i], grids_[i]); break;
+        case Scale::Kind::fixed:
+          o = snap(v[i], grids_[i]);
+          if (o == grids_[i].wrap) o = -o;
+          break;
         case Scale::Kind::vector: o = snap(v[i], vector); break;
         case Scale::Kind::own: o = clean(v[i], std::abs(v[i])); break;
       }

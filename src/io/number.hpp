@@ -1,6 +1,7 @@
 // Numbers in and out: std::from_chars / std::to_chars, nothing locale-dependent.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -50,6 +51,7 @@ class Cleaner {
     bool fine = true;            // k < 0: a decimal is n / power, else n * power
     double tolerance = -1;       // how far v may be from the decimal
     double steps_tolerance = -1; // the same in grid steps, rounded up (< 0: no grid)
+    double wrap = std::numeric_limits<double>::quiet_NaN();  // -size of a half-open scale
   };
 
  private:

@@ -140,6 +140,11 @@ TEST_CASE("cli: default output is the decimal a result stands for; --exact the d
   // Gimbal lock of x-y-z at beta = 90: only alpha - gamma = 10 - 20 is defined, gamma 0.
   const auto locked = run_orient(words("euler2quat 10 90 20"));
   CHECK(run_orient(words("quat2euler"), locked.out).out == "-10 90 0\n");
+  // Just past 180 about x: -179.99999999999997 cleaned is -180, written 180 as the range
+  // (-180, 180] says; with --continuous (angles in no range) it stays -180.
+  CHECK(run_orient(words("quat2euler -- -1e-16 1 0 0")).out == "180 0 0\n");
+  CHECK(run_orient(words("quat2euler --exact -- -1e-16 1 0 0")).out == "-179.99999999999997 0 0\n");
+  CHECK(run_orient(words("quat2euler --continuous -- -1e-16 1 0 0")).out == "-180 0 0\n");
   // sin 30 is 0.5; cos 30 stands for no short decimal and is written exactly.
   const auto r30 = run_orient(words("euler2mat 30 0 0"));
   CHECK(r30.out.find(" -0.5 0 0.5 ") != std::string::npos);

@@ -151,6 +151,8 @@ TEST_CASE("value_scales: angles at a half turn, unit values at 1, a translation 
   };
   Convention c;
   CHECK(sizes(value_scales(Rep::euler, c)) == std::vector<double>{180, 180, 180});
+  for (const Scale& e : value_scales(Rep::euler, c)) CHECK(e.half_open);  // written in (-180, 180]
+  CHECK_FALSE(value_scales(Rep::axis, c)[3].half_open);                  // [0, 180]
   CHECK(sizes(value_scales(Rep::quat, c)) == std::vector<double>{1, 1, 1, 1});
   CHECK(sizes(value_scales(Rep::mat, c)) == std::vector<double>(9, 1));
   CHECK(sizes(value_scales(Rep::rotvec, c)) == std::vector<double>{kPi, kPi, kPi});  // radians always

@@ -171,6 +171,15 @@ TEST_CASE("Cleaner: each value at its scale, repeated over groups") {
     Cleaner({vec, vec, vec}).apply(tiny);
     CHECK(tiny == std::vector<double>{1e-20, 3e-37, 2e-20});
   }
+  SECTION("half open: an Euler angle cleaned to -180 is 180, the same angle in (-180, 180]") {
+    const orient::Scale angle{K::fixed, 180, true}, plain{K::fixed, 180};
+    std::vector<double> v = {-179.99999999999997, 179.99999999999997, -179.999999999998, -90.00000000000001};
+    Cleaner({angle, angle, angle, angle}).apply(v);
+    CHECK(v == std::vector<double>{180, 180, -179.999999999998, -90});  // (2e-12 from -180: beyond 1.28e-12)
+    std::vector<double> w = {-179.99999999999997};
+    Cleaner({plain}).apply(w);
+    CHECK(w == std::vector<double>{-180});
+  }
   SECTION("own: a value at its own size") {
     std::vector<double> v = {0.30000000000000004, 52.50000000000001, 1e-17};
     Cleaner({own, own, own}).apply(v);
