@@ -193,7 +193,7 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
 
   const std::string output = "Input and output";
   cmd.add_option("--precision", o.precision,
-                 "Digits after the point (default: shortest text that reads back exactly)")
+                 "Digits after the point, rounded once from the double computed")
       ->type_name("N")
       ->check(CLI::Validator(
           [](std::string& v) -> std::string {
@@ -205,9 +205,8 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
           "", ""))
       ->group(output);
   cmd.add_flag("--exact", o.exact,
-               "Write every number as the shortest text that reads back as the same double "
-               "(default: a result within 7.1e-15 of its scale of a short decimal is written "
-               "as that decimal, 30 for 29.999999999999993)")
+               "Write each double as computed, shortest round trip (default: a result within "
+               "7.1e-15 of its scale of a short decimal is written as it: 30, not 29.999999999999993)")
       ->group(output);
   cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
       ->type_name("FILE")
