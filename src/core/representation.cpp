@@ -195,8 +195,9 @@ Mat3 matrix_from_values(std::span<const double> v, const Convention& conv) {
       const double expected = (r == 3 && c == 3) ? 1.0 : 0.0;
       if (std::abs(v[at] - expected) > kRoundingTolerance) {
         const bool translation = c == 3 && r < 3;  // (r, c) of the matrix for column vectors
-        throw InvalidValue("4x4 matrix is not a pure rotation: m" + std::to_string(r + 1) +
-                               std::to_string(c + 1) + " is " + number_text(v[at]) +
+        // (named as written: for row vectors, the entry of the transpose)
+        throw InvalidValue("4x4 matrix is not a pure rotation: " + pose_entry_name(r, c, conv) +
+                               " is " + number_text(v[at]) +
                                ", expected " + number_text(expected) +
                                (translation ? " (a translation: --pose reads rotations with translations)" : ""),
                            static_cast<int>(at));

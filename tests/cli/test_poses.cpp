@@ -158,6 +158,10 @@ TEST_CASE("poses: bad input is named") {
   const auto plain = run_orient(words("mat2quat 1 0 0 5 0 1 0 0 0 0 1 0 0 0 0 1"));
   CHECK(plain.status == 3);
   CHECK(has(plain.err, "m14 is 5, expected 0 (a translation: --pose reads"));
+  // Row vectors: the translation is the last row, m41 as written (value 13).
+  const auto rows = run_orient(words("mat2quat --row-vectors 1 0 0 0 0 1 0 0 0 0 1 0 5 0 0 1"));
+  CHECK(rows.status == 3);
+  CHECK(has(rows.err, "value 13: 4x4 matrix is not a pure rotation: m41 is 5, expected 0"));
   const auto count = run_orient(words("quat2mat --pose"), "1,0,0,0\n");
   CHECK(count.status == 3);
   CHECK(has(count.err, "stdin:1:1: expected tx ty tz, then 4 values (w x y z), found 4 values"));
