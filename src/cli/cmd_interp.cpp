@@ -443,7 +443,8 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
       interp.add(1, b, given, {}, in, out);
       return;
     }
-    if (n_extra != 0 && in.layout == nullptr) {
+    const io::Layout* named = in.layout != nullptr ? in.layout : in.groups.empty() ? nullptr : in.groups.front().layout;
+    if (n_extra != 0 && named == nullptr) {
       throw InvalidValue("--lerp names fields: give the keyframes a header or named members");
     }
     const Pose p = decode_at(v.subspan(1, v.size() - 1 - n_extra), 1, notes, angles);
@@ -497,12 +498,16 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     flow.scales.push_back(s);
   }
   flow.scales.insert(flow.scales.end(), n_extra, Scale{Scale::Kind::own, 0.0});
-  // --columns with --time-column: the time first, then the rotation's fields.
+  // --columns with --time-column: the time first, then the rotation's fields, then
+  // --lerp's (added when the group does not list them).
   CommonOptions common = o.common;
-  if (!o.time_column.empty() && !common.columns.empty()) {
+  if (!common.columns.empty()) {
     std::string& g = common.columns.front();
     const std::string first = g.substr(0, g.find(','));
-    if (first != o.time_column) g.insert(0, o.time_column + ",");
+    if (!o.time_column.empty() && first != o.time_column) g.insert(0, o.time_column + ",");
+    for (const std::string& f : o.lerp) {
+      if (("," + g + ",").find("," + f + ",") == std::string::npos) g.append(",").append(f);
+    }
   }
   return run_flow(common, args, flow);
 }

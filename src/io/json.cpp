@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <map>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -362,11 +363,26 @@ class RecordParser {
         groups.push_back(std::move(resolved));
         continue;
       } else {
-        for (const std::string& name : cg.names) {
+        // Numbers, and at most one member holding an array ({"t": 0, "q": [...]} with
+        // --columns t,q): the array's numbers in its place among them.
+        std::size_t array_at = cg.names.size();
+        for (std::size_t k = 0; k < cg.names.size(); ++k) {
+          const std::string& name = cg.names[k];
           const Member* m = member(name);
-          array_member = cg.names.size() == 1 && m != nullptr && m->numeric && !m->scalar;
-          if (m == nullptr || !(m->scalar || array_member)) not_a_value(name, m, source, line, column0);
+          const bool array = m != nullptr && m->numeric && !m->scalar;
+          if (m == nullptr || !(m->scalar || array)) not_a_value(name, m, source, line, column0);
+          if (array && array_at != cg.names.size()) {
+            throw InputError({source, line, m->column}, "--columns group " + cg.names[array_at] + "," + name +
+                                                            ": two members hold arrays; one group takes one");
+          }
+          if (array) array_at = k;
           resolved.positions.push_back(static_cast<std::size_t>(m - members_.data()) + 1);
+        }
+        array_member = array_at != cg.names.size();
+        if (array_member && cg.names.size() > 1) {
+          layouts.push_back(&mixed_layout(g, array_at));
+          groups.push_back(std::move(resolved));
+          continue;
         }
       }
       layouts.push_back(array_member ? &group_layouts(g).nested : &group_layouts(g).flat);
@@ -581,10 +597,11 @@ class RecordParser {
   struct GroupLayouts {
     Layout flat, nested;
     Layout leaf_flat, leaf_nested;  // of member paths: named by their last parts
+    std::map<std::size_t, Layout> mixed;  // numbers around the array at the key's place
   };
   // The output layouts of --columns group g: flat names derived from its member names, or
   // (one member holding an array) the same member, nested.
-  const GroupLayouts& group_layouts(std::size_t g) {
+  GroupLayouts& group_layouts(std::size_t g) {
     while (group_layouts_.size() <= g) {
       const ColumnGroup& cg = spec_.groups[group_layouts_.size()];
       const std::vector<std::string> out = spec_.layouts.empty() ? cg.names : spec_.layouts.front().out;
@@ -598,6 +615,35 @@ class RecordParser {
       group_layouts_.push_back(std::move(l));
     }
     return group_layouts_[g];
+  }
+
+  // The output layout of group g whose member `at` holds an array among numbers: the
+  // numbers before it and after it members of their own again, the array's values (the
+  // command's output values between them) nested in it. {"t": 0, "q": [...]}.
+  const Layout& mixed_layout(std::size_t g, std::size_t at) {
+    GroupLayouts& gl = group_layouts(g);
+    const auto found = gl.mixed.find(at);
+    if (found != gl.mixed.end()) return found->second;
+    const std::vector<std::string>& names = spec_.groups[g].names;
+    const std::size_t trailing = names.size() - at - 1;
+    // The command's names of the values between (its first layout's, less as many at
+    // each end as the group has numbers there), for formats that write them flat.
+    std::vector<std::string> middle = spec_.layouts.empty() ? std::vector<std::string>{} : spec_.layouts.front().out;
+    if (middle.size() >= at + trailing) {
+      middle.erase(middle.end() - static_cast<std::ptrdiff_t>(trailing), middle.end());
+      middle.erase(middle.begin(), middle.begin() + static_cast<std::ptrdiff_t>(at));
+    }
+    Layout l;
+    l.in = names;
+    l.out.assign(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(at));
+    l.out.insert(l.out.end(), middle.begin(), middle.end());
+    l.out.insert(l.out.end(), names.end() - static_cast<std::ptrdiff_t>(trailing), names.end());
+    l.nested = true;
+    l.nested_out = names[at];
+    l.group = middle.size() == 9 ? 3U : middle.size() == 16 ? 4U : 0U;
+    l.leading = at;
+    l.trailing = trailing;
+    return gl.mixed.emplace(at, std::move(l)).first->second;
   }
 
   // Members named as tools name them (qw, orientation_w, roll): detail::match_layout. The

@@ -40,7 +40,8 @@ struct Layout {
   /// A nested layout written flat under the `out` names (--to-columns).
   bool flat_out = false;
   /// A nested layout's first `leading` values are members of their own, named out[0...],
-  /// before the nested member ({"t": 0.5, "quat": [...]}: interp's time).
+  /// before the nested member ({"t": 0.5, "quat": [...]}: interp's time, or the numbers
+  /// before the array member of a --columns group such as time,orientation).
   std::size_t leading = 0;
   /// ... and its last `trailing` values members after it, named by the last of `out`
   /// (interp --lerp's fields).

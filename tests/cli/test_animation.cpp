@@ -202,3 +202,37 @@ TEST_CASE("keyframes: --lerp carries other fields along the rotation's curve") {
         "t,w,x,y,z,fov\n2,1,0,0,0,4\n");
   CHECK(run_orient(words("interp --lerp fov --at 0.5"), "0,1,0,0,0,40\n1,0,0,0,1,60\n").status == 3);
 }
+
+TEST_CASE("keyframes: --columns takes a member holding an array among numbers") {
+  const std::string keys =
+      "{\"time\":0,\"orientation\":[1,0,0,0],\"fov\":40,\"id\":\"a\"}\n"
+      "{\"time\":2,\"orientation\":[0,0,0,1],\"fov\":60,\"id\":\"b\"}\n";
+  // Halfway (t = 1) from the identity to a half turn about z: a quarter turn about z,
+  // (sqrt 1/2, 0, 0, sqrt 1/2); fov halfway, 50. Written back as the keyframes were.
+  const auto r = run_orient(words("interp --at 1 --columns time,orientation --lerp fov"), keys);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.starts_with("{\"time\":1,\"orientation\":["));
+  CHECK(has(r.out, "],\"fov\":50}\n"));
+  const auto csv = run_orient(words("interp --at 1 --columns time,orientation --lerp fov --output-format csv"), keys);
+  CHECK(csv.out.starts_with("time,w,x,y,z,fov\n"));
+  const std::vector<double> v = numbers(csv.out.substr(csv.out.find('\n') + 1));
+  REQUIRE(v.size() == 6);
+  CHECK(v[0] == 1);
+  CHECK(std::abs(v[1] - std::sqrt(0.5)) < 2e-16);
+  CHECK(v[2] == 0);
+  CHECK(v[3] == 0);
+  CHECK(std::abs(v[4] - std::sqrt(0.5)) < 2e-16);
+  CHECK(v[5] == 50);
+  // The group without the time (--time-column) or without --lerp's field: the same.
+  CHECK(run_orient(words("interp --at 1 --time-column time --columns orientation --lerp fov"), keys).out == r.out);
+  CHECK(run_orient(words("interp --at 1 --columns time,orientation,fov --lerp fov"), keys).out == r.out);
+  // Euler angles and a matrix (nested in its rows) in the array's place.
+  CHECK(run_orient(words("interp --at 1 --columns time,orientation --to euler"), keys).out ==
+        "{\"time\":1,\"orientation\":[0,0,90]}\n");
+  CHECK(run_orient(words("interp --at 1 --columns time,orientation --to mat"), keys).out ==
+        "{\"time\":1,\"orientation\":[[0,-1,0],[1,0,0],[0,0,1]]}\n");
+  // Two arrays in one group are named.
+  const auto two = run_orient(words("compose --columns a,b"), "{\"a\":[1,0,0,0],\"b\":[1,0,0,0]}\n");
+  CHECK(two.status == 3);
+  CHECK(has(two.err, "--columns group a,b: two members hold arrays; one group takes one"));
+}
