@@ -28,7 +28,8 @@ add_library(orient_io STATIC
   io/fields.cpp
   io/text.cpp
   io/csv.cpp
-  io/json.cpp)
+  io/json_reader.cpp
+  io/json_writer.cpp)
 add_library(orient::io ALIAS orient_io)
 target_include_directories(orient_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orient_io PUBLIC orient_core PRIVATE nlohmann_json::nlohmann_json orient_warnings)

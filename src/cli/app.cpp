@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/errors.hpp"
+#include "core/representation.hpp"
 #include "io/errors.hpp"
 
 namespace orient::cli {
@@ -33,14 +34,33 @@ constexpr const char* kFooter =
     "  orient quat2mat --4x4 0.9238795325112867 0.3826834323650898 0 0\n"
     "  orient compose 0 1 0 0  0 0 1 0\n"
     "  orient interp --from euler 0 0 0  90 90 0 --at 0.5\n"
-    "  orient check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191\n\n"
-    "Conversions, each convert --from A --to B, for A and B of euler quat mat axis rotvec:\n"
-    "  euler2quat euler2mat euler2axis euler2rotvec quat2euler quat2mat quat2axis\n"
-    "  quat2rotvec mat2euler mat2quat mat2axis mat2rotvec axis2euler axis2quat axis2mat\n"
-    "  axis2rotvec rotvec2euler rotvec2quat rotvec2mat rotvec2axis\n\n"
+    "  orient check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191\n\n";
+
+constexpr const char* kFooterEnd =
     "Run 'orient COMMAND --help' (or 'orient help COMMAND') for the values and options of a command.\n"
     "Exit status: 0 success, 1 check mismatch, 2 usage, 3 invalid input, 4 I/O failure,\n"
     "5 internal error.";
+
+// The footer: examples, then the <a>2<b> commands from the table of representations.
+std::string footer() {
+  std::string names, words;
+  for (const RepInfo& r : readable_reps()) names.append(names.empty() ? "" : " ").append(r.name);
+  std::string s = kFooter;
+  s += "Conversions, each convert --from A --to B, for A and B of " + names + ":\n";
+  std::string line = " ";
+  for (const RepInfo& a : readable_reps()) {
+    for (const RepInfo& b : readable_reps()) {
+      if (a.rep == b.rep) continue;
+      const std::string name = std::string(a.name) + "2" + std::string(b.name);
+      if (line.size() + 1 + name.size() > 80) {
+        s += line + "\n";
+        line = " ";
+      }
+      line += " " + name;
+    }
+  }
+  return s + line + "\n\n" + kFooterEnd;
+}
 
 int usage_error(const std::string& what, const std::string& command) {
   std::fprintf(stderr, "orient: %s\nTry 'orient %s--help'.\n", what.c_str(),
@@ -69,7 +89,7 @@ int run(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
 
   CLI::App app(kDescription, "orient");
-  app.footer(kFooter);
+  app.footer(footer);
   std::string version = std::string("orient ") + ORIENT_VERSION;
   if (std::string_view(ORIENT_COMMIT).size() != 0) version.append(" (commit ").append(ORIENT_COMMIT).append(")");
   app.set_version_flag("--version", version);
@@ -146,6 +166,8 @@ int run(int argc, char** argv) {
       what += did_you_mean(what.substr(15), option_names(*app.get_subcommand(command())));
     }
     return usage_error(what, command());
+  } catch (const io::NameError& e) {  // (found when the input's names are read)
+    return usage_error(e.what(), command());
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
     return kInvalidInput;

@@ -46,10 +46,8 @@ int run_align(const AlignOptions& o, const std::vector<std::string>& args) {
     if (!(w >= 0)) throw InvalidValue("a weight must be 0 or more", 0);
     align.add(Vec3(v[f], v[f + 1], v[f + 2]), Vec3(v[f + 3], v[f + 4], v[f + 5]), w);
   };
-  io::Layout out_layout;
-  out_layout.out = field_names(o.to, out_conv, output_count(o.to, out_conv));
-  out_layout.out.push_back("rms");
-  out_layout.in = out_layout.out;
+  std::vector<std::string> out_names = field_names(o.to, out_conv, output_count(o.to, out_conv));
+  out_names.push_back("rms");
   flow.end = [&](Sink& out) {
     if (align.empty()) throw InvalidValue("no vector pairs to align");
     if (!align.unique()) {
@@ -64,11 +62,11 @@ int run_align(const AlignOptions& o, const std::vector<std::string>& args) {
     io::Record shape;
     out.emit(shape, values);
   };
-  io::Layout l;
-  if (weighted) l.in.push_back(o.weights);
-  for (const char* n : {"ax", "ay", "az", "bx", "by", "bz"}) l.in.emplace_back(n);
-  l.out = out_layout.out;
-  flow.layouts.push_back(l);
+  std::vector<io::Family> in;
+  if (weighted) in.push_back(io::Family::named(o.weights));
+  in.push_back(io::Family{{{"ax", "ay", "az"}}, io::Family::Role::value});
+  in.push_back(io::Family{{{"bx", "by", "bz"}}, io::Family::Role::value});
+  flow.layouts.push_back(io::Layout::flat(std::move(in), {io::OutNames{{out_names}, -1}}));
   flow.scales = value_scales(o.to, out_conv);
   flow.scales.push_back(Scale{Scale::Kind::own, 0.0});  // the residual
   return run_flow(o.common, args, flow);

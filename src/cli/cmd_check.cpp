@@ -299,14 +299,14 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
     out.emit(result, values);
   };
   // Named records: expected_w ... then given_w ...; the result is degrees, same, mistake.
+  const std::vector<std::string> result_names = conv.pose ? std::vector<std::string>{"degrees", "distance", "same"}
+                                                     : std::vector<std::string>{"degrees", "same"};
   for (std::size_t ce : value_counts(o.from, conv)) {
     for (std::size_t cg : value_counts(o.given, conv)) {
-      io::Layout l;
-      for (const std::string& f : field_names(o.from, conv, ce)) l.in.push_back("expected_" + f);
-      for (const std::string& f : field_names(o.given, conv, cg)) l.in.push_back("given_" + f);
-      l.out = conv.pose ? std::vector<std::string>{"degrees", "distance", "same"}
-                        : std::vector<std::string>{"degrees", "same"};
-      flow.layouts.push_back(std::move(l));
+      io::Family expected{{{}}, io::Family::Role::rotation, false}, answer = expected;
+      for (const std::string& f : field_names(o.from, conv, ce)) expected.forms[0].push_back("expected_" + f);
+      for (const std::string& f : field_names(o.given, conv, cg)) answer.forms[0].push_back("given_" + f);
+      flow.layouts.push_back(io::Layout::flat({expected, answer}, {io::OutNames{{result_names}, -1}}));
     }
   }
   // degrees, (distance,) same: an angle, a length, a flag.

@@ -53,7 +53,7 @@ std::vector<Values> value_lists() {
   for (const EulerOrder& o : all_euler_orders()) orders.push_back(o.name());
   for (const Preset& p : presets()) names.emplace_back(p.name);
   std::vector<std::string> reps;
-  for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec, Rep::all}) reps.emplace_back(rep_name(r));
+  for (const RepInfo& r : orient::reps()) reps.emplace_back(r.name);
   return {{{"--order", "--to-order"}, orders},
           {{"--preset", "--to-preset"}, names},
           {{"--from", "--to", "--given"}, reps},

@@ -58,19 +58,9 @@ int run_distance(const DistanceOptions& o, const std::vector<std::string>& args)
   };
   // Named records: the rotation's fields (with --to-reference), or 1 and 2 after each name.
   for (std::size_t count : value_counts(o.from)) {
-    io::Layout l;
-    l.out = {"angle"};
-    for (const std::string& name : field_names(o.from, conv, count)) {
-      if (reference) {
-        l.in.push_back(name);
-      } else {
-        l.in.push_back(name + "1");
-      }
-    }
-    if (!reference) {
-      for (const std::string& name : field_names(o.from, conv, count)) l.in.push_back(name + "2");
-    }
-    m.layouts.push_back(std::move(l));
+    std::vector<io::Family> in = rotation_families(o.from, conv, count, reference ? "" : "1");
+    if (!reference) in.push_back(rotation_families(o.from, conv, count, "2").front());
+    m.layouts.push_back(io::Layout::flat(std::move(in), {io::OutNames{{{"angle"}}, -1}}));
   }
   m.scales = {Scale{Scale::Kind::fixed, half_turn(conv.unit)}};
   return run_mapping(o.common, args, m);

@@ -418,20 +418,8 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     const std::string first = g.substr(0, g.find(','));
     if (!first.empty() && first.find_first_not_of("0123456789-") != std::string::npos) time_name = first;
   }
-  std::vector<double> reordered;
   flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
-    std::span<const double> v = in.values;
-    if (time_position > 1 && in.line != 0 && in.layout == nullptr && in.groups.empty()) {
-      if (time_position > v.size()) {
-        throw InvalidValue("--time-column " + std::to_string(time_position) + ": the record has " +
-                           std::to_string(v.size()) + " values");
-      }
-      reordered.assign(1, v[time_position - 1]);
-      for (std::size_t k = 0; k < v.size(); ++k) {
-        if (k != time_position - 1) reordered.push_back(v[k]);
-      }
-      v = reordered;
-    }
+    const std::span<const double> v = in.values;  // (the time first: the reader puts it there)
     Vec3 angles(0.0);
     const Vec3* given = o.from == Rep::euler ? &angles : nullptr;
     if (in.line == 0) {  // A B on the command line: keyframes at 0 and 1
@@ -452,44 +440,38 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   };
   flow.end = [&](Sink& out) { interp.finish(out); };
 
-  // Named records: a time field (t, time, timestamp, or --time-column's name), kept by
-  // name, then the rotation's fields as convert reads them: flat names and their families,
-  // or one member holding them ({"t": 0, "quat": [...]}, written back so).
-  std::vector<std::string> times = {"t", "time", "timestamp"};
-  if (time_name) times.insert(times.begin(), *time_name);
+  // Named records: a time field (t, time, timestamp, or --time-column's name or position),
+  // kept by name, then the rotation's fields as convert reads them: flat names and their
+  // families, or one member holding them ({"t": 0, "quat": [...]}, written back so).
+  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}}, io::Family::Role::time, false};
+  if (time_name) time = io::Family::named(*time_name, io::Family::Role::time);
+  time.position = time_position;
   const std::size_t out_count = output_count(o.to, out_conv);
   const std::vector<std::string> out_names = field_names(o.to, out_conv, out_count);
-  std::vector<std::vector<std::string>> aliases;  // none for the time, then the rotation's
-  for (std::vector<std::string>& a : field_aliases(o.from, conv)) {
-    if (aliases.empty()) aliases.emplace_back();
-    aliases.push_back(std::move(a));
-  }
-  for (const std::string& time : times) {
-    for (std::size_t count : value_counts(o.from, conv)) {
-      io::Layout l;
-      l.in = {time};
-      l.out = {time};
-      for (const std::string& f : field_names(o.from, conv, count)) l.in.push_back(f);
-      l.out.insert(l.out.end(), out_names.begin(), out_names.end());
-      l.in.insert(l.in.end(), o.lerp.begin(), o.lerp.end());
-      l.out.insert(l.out.end(), o.lerp.begin(), o.lerp.end());
-      l.aliases = aliases;
-      flow.layouts.push_back(std::move(l));
+  for (std::size_t count : value_counts(o.from, conv)) {
+    std::vector<io::Family> in = {time};
+    for (io::Family& f : rotation_families(o.from, conv, count)) in.push_back(std::move(f));
+    const int rotation = static_cast<int>(in.size()) - 1;
+    std::vector<io::OutNames> outs = {io::OutNames{time.forms, 0}};
+    for (io::OutNames& n : rotation_outs(o.to, out_conv, rotation - 1, rotation)) outs.push_back(std::move(n));
+    for (const std::string& f : o.lerp) {  // --lerp's fields, by their names
+      in.push_back(io::Family::named(f));
+      outs.push_back(io::OutNames{in.back().forms, static_cast<int>(in.size()) - 1});
     }
+    flow.layouts.push_back(io::Layout::flat(std::move(in), std::move(outs)));
   }
-  for (const std::string& time : times) {
-    io::Layout l;
-    l.in = {time, std::string(rep_name(o.from))};
-    l.out = {time};
-    l.out.insert(l.out.end(), out_names.begin(), out_names.end());
-    l.in.insert(l.in.end(), o.lerp.begin(), o.lerp.end());
-    l.out.insert(l.out.end(), o.lerp.begin(), o.lerp.end());
-    l.trailing = n_extra;
-    l.nested = true;
-    l.nested_out = std::string(rep_name(o.to));
-    l.group = nested_rows(o.to, out_conv);
-    l.leading = 1;
-    flow.layouts.push_back(std::move(l));
+  flow.hints = rotation_hints(o.from, conv);
+  flow.lead = time_position;
+  flow.lead_flag = "--time-column " + o.time_column;
+  for (const std::vector<std::string>& names : time.forms) {
+    if (time.position != 0) break;  // (a nested record names its time)
+    std::vector<std::string> members = {names.front(), std::string(rep_name(o.from))};
+    std::vector<std::string> out = {names.front()};
+    out.insert(out.end(), out_names.begin(), out_names.end());
+    members.insert(members.end(), o.lerp.begin(), o.lerp.end());
+    out.insert(out.end(), o.lerp.begin(), o.lerp.end());
+    flow.layouts.push_back(io::Layout::nested_member(std::move(members), std::move(out), std::string(rep_name(o.to)),
+                                                     nested_rows(o.to, out_conv), 1, n_extra));
   }
   // The time (exact), the rotation (or pose), then --lerp's fields (each at its own size).
   flow.scales = {Scale{}};

@@ -27,6 +27,7 @@ int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
     encode_pose(o.to, inverse(decode_pose(o.from, in, conv, notes)), out_conv, out, notes);
   };
   m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
+  m.hints = rotation_hints(o.from, conv);
   if (o.to == Rep::all) m.positional = m.layouts.front();
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
   m.scales = value_scales(o.to, out_conv);

@@ -34,7 +34,6 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
     weight_position = static_cast<std::size_t>(std::stoul(o.weights));
     if (weight_position == 0) throw UsageError("--weights 0: positions count from 1");
   }
-  std::vector<double> rest;
   Flow flow;
   flow.accepts = [&](std::size_t n, bool command_line) {
     return takes_count(o.from, command_line ? n : n - (weighted ? 1 : 0), conv) || (command_line && n > 0);
@@ -54,20 +53,19 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
       return;
     }
     double w = 1;
-    if (weighted) {
-      // Named records list the weight first; records without names hold it at --weights N
-      // (default the first value), the rotation in the others.
-      const std::size_t at = in.layout == nullptr && weight_position > 0 ? weight_position - 1 : 0;
-      if (at >= v.size()) throw InvalidValue("--weights " + o.weights + ": the record has " + std::to_string(v.size()) + " values");
-      w = v[at];
+    if (weighted) {  // the weight first (the reader puts it there), then the rotation
+      w = v[0];
       if (!(w >= 0) || !std::isfinite(w)) {
-        throw InvalidValue("a weight must be 0 or more, not " + std::to_string(w), static_cast<int>(at));
+        throw InvalidValue("a weight must be 0 or more, not " + std::to_string(w), 0);
       }
-      rest.assign(v.begin(), v.end());
-      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(at));
-      v = rest;
+      v = v.subspan(1);
     }
-    const Pose p = decode_pose(o.from, v, conv, notes);
+    Pose p;
+    try {
+      p = decode_pose(o.from, v, conv, notes);
+    } catch (const InvalidValue& e) {  // (its index in the whole record)
+      throw InvalidValue(e.what(), e.value_index() < 0 ? -1 : e.value_index() + (weighted ? 1 : 0));
+    }
     mean.add(p.q, w);
     translation += w * p.t;
     total += w;
@@ -88,12 +86,18 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
   };
   // Named records: the rotation's fields, and the weight's when --weights names one.
   for (std::size_t count : value_counts(o.from, conv)) {
-    io::Layout l;
-    if (weighted) l.in.push_back(o.weights);
-    for (const std::string& f : field_names(o.from, conv, count)) l.in.push_back(f);
-    l.out = field_names(o.to, out_conv, output_count(o.to, out_conv));
-    flow.layouts.push_back(std::move(l));
+    std::vector<io::Family> in;
+    if (weighted) {
+      in.push_back(io::Family::named(o.weights));
+      in.back().position = weight_position;  // (a position under a header names that field)
+    }
+    for (io::Family& f : rotation_families(o.from, conv, count)) in.push_back(std::move(f));
+    const int rotation = static_cast<int>(in.size()) - 1;
+    flow.layouts.push_back(io::Layout::flat(std::move(in), rotation_outs(o.to, out_conv, rotation - 1, rotation)));
   }
+  flow.hints = rotation_hints(o.from, conv);
+  flow.lead = weight_position;
+  flow.lead_flag = "--weights " + o.weights;
   flow.scales = value_scales(o.to, out_conv);
   CommonOptions common = o.common;
   if (weighted && !common.columns.empty()) common.columns.front().insert(0, o.weights + ",");

@@ -35,9 +35,7 @@ int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
   const std::unique_ptr<io::Writer> writer = io::make_writer(format, output, o.common.precision, ',');
   const std::optional<io::Cleaner> cleaner = o.common.cleaner(value_scales(o.to, conv));
   const std::size_t count = output_count(o.to, conv);
-  io::Layout layout;  // named formats: the representation's names
-  layout.out = field_names(o.to, conv, count);
-  layout.in = layout.out;
+  const io::Layout layout = io::Layout::written(field_names(o.to, conv, count));  // named formats
   io::Record shape;
   if (format != io::Format::text) shape.layout = &layout;
   Random random(o.seed);

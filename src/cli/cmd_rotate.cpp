@@ -54,16 +54,14 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     out.insert(out.end(), {p.x, p.y, p.z});
   };
   // Named records: the rotation's fields and px py pz; with --by, px py pz or x y z.
-  const std::vector<std::string> p = {"px", "py", "pz"}, xyz = {"x", "y", "z"};
-  if (by) {
-    m.layouts.push_back({p, p, false, "", 0});
-    m.layouts.push_back({xyz, xyz, false, "", 0});
-  } else {
-    for (std::size_t count : value_counts(o.from, conv)) {
-      std::vector<std::string> in = field_names(o.from, conv, count);
-      in.insert(in.end(), p.begin(), p.end());
-      m.layouts.push_back({in, p, false, "", 0});
-    }
+  const io::Family point{{{"px", "py", "pz"}, {"x", "y", "z"}}, io::Family::Role::value};
+  for (std::size_t count : value_counts(o.from, conv)) {
+    std::vector<io::Family> in;
+    if (!by) in = rotation_families(o.from, conv, count);
+    in.push_back(point);
+    const int at = static_cast<int>(in.size()) - 1;  // the point's names are kept
+    m.layouts.push_back(io::Layout::flat(std::move(in), {io::OutNames{point.forms, at}}));
+    if (by) break;
   }
   m.scales.assign(3, Scale{Scale::Kind::vector, 0.0});  // the point's length
   return run_mapping(o.common, args, m);

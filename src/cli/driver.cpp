@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cerrno>
@@ -13,6 +14,7 @@
 #include "cli/errors.hpp"
 #include "cli/files.hpp"
 #include "core/errors.hpp"
+#include "io/fields.hpp"
 #include "io/format.hpp"
 #include "io/number.hpp"
 #include "io/text.hpp"
@@ -180,6 +182,17 @@ void flow_record(const Flow& flow, const io::Record& rec, const std::string& sou
   sink.report_pending();
 }
 
+// A positional record's value at flow.lead moved to the front (a time, a weight).
+void lead(const Flow& flow, io::Record& rec, const std::string& source) {
+  if (flow.lead > rec.values.size()) {
+    throw io::InputError(record_position(source, rec), flow.lead_flag + ": the record has " +
+                                                           std::to_string(rec.values.size()) + " values");
+  }
+  const auto at = static_cast<std::ptrdiff_t>(flow.lead);
+  std::rotate(rec.values.begin(), rec.values.begin() + at - 1, rec.values.begin() + at);
+  std::rotate(rec.columns.begin(), rec.columns.begin() + at - 1, rec.columns.begin() + at);
+}
+
 }  // namespace
 
 bool looks_like_option(const std::string& arg) {
@@ -222,16 +235,66 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
 
 }  // namespace
 
+namespace {
+
+Convention rotation_of(const Convention& conv) {
+  Convention c = conv;
+  c.pose = false;
+  return c;
+}
+
+// The names of a rotation of `rep` under `conv` (listed as `count` values), then the
+// families tools give them: the forms of one io::Family.
+std::vector<std::vector<std::string>> rotation_forms(Rep rep, const Convention& conv, std::size_t count,
+                                                     const std::string& suffix) {
+  std::vector<std::vector<std::string>> forms = {field_names(rep, conv, count)};
+  if (!conv.pose || !info(rep).matrix) {
+    for (std::vector<std::string>& f : field_families(rep, conv)) forms.push_back(std::move(f));
+  }
+  for (std::vector<std::string>& f : forms) {
+    for (std::string& n : f) n += suffix;
+  }
+  return forms;
+}
+
+}  // namespace
+
+std::vector<io::Family> rotation_families(Rep rep, const Convention& conv, std::size_t count, const std::string& suffix) {
+  using Role = io::Family::Role;
+  if (!conv.pose || info(rep).matrix) {  // a rotation, or a matrix pose's entries: one family
+    return {io::Family{rotation_forms(rep, conv, count, suffix), Role::rotation}};
+  }
+  std::vector<std::vector<std::string>> position = position_families();
+  for (std::vector<std::string>& f : position) {
+    for (std::string& n : f) n += suffix;
+  }
+  return {io::Family{position, Role::position},
+          io::Family{rotation_forms(rep, rotation_of(conv), count - 3, suffix), Role::rotation}};
+}
+
+std::vector<io::OutNames> rotation_outs(Rep to, const Convention& out_conv, int position_source, int rotation_source) {
+  const std::size_t count = output_count(to, out_conv);
+  if (!out_conv.pose || info(to).matrix || to == Rep::all) {
+    return {io::OutNames{to == Rep::all ? std::vector<std::vector<std::string>>{field_names(to, out_conv, count)}
+                                        : rotation_forms(to, out_conv, count, ""),
+                         rotation_source}};
+  }
+  return {io::OutNames{position_families(), position_source},
+          io::OutNames{rotation_forms(to, rotation_of(out_conv), count - 3, ""), rotation_source}};
+}
+
 std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv,
                                          const Convention& out_conv) {
   const std::size_t out_count = output_count(to, out_conv);
-  const std::vector<std::string> out = field_names(to, out_conv, out_count);
   std::vector<io::Layout> layouts;
   const std::span<const std::size_t> counts = value_counts(from, conv);
   for (auto it = counts.rbegin(); it != counts.rend(); ++it) {
-    layouts.push_back({field_names(from, conv, *it), out, false, "", 0, field_aliases(from, conv)});
+    std::vector<io::Family> in = rotation_families(from, conv, *it);
+    const int rotation = static_cast<int>(in.size()) - 1, position = in.size() > 1 ? 0 : -1;
+    layouts.push_back(io::Layout::flat(std::move(in), rotation_outs(to, out_conv, position, rotation)));
   }
-  layouts.push_back({{std::string(rep_name(from))}, out, true, std::string(rep_name(to)), nested_rows(to, out_conv)});
+  layouts.push_back(io::Layout::nested_member({std::string(rep_name(from))}, field_names(to, out_conv, out_count),
+                                              std::string(rep_name(to)), nested_rows(to, out_conv)));
   if (to == Rep::all) {  // in JSON one member a representation, in text a labelled line
     const std::vector<io::Part> parts = all_parts(out_conv);
     for (io::Layout& l : layouts) l.parts = parts;
@@ -239,8 +302,20 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
   return layouts;
 }
 
+std::vector<io::Hint> rotation_hints(Rep from, const Convention& conv) {
+  std::vector<io::Hint> hints;
+  if (info(from).uses_order && !conv.xyz_angles && !conv.order.proper()) {
+    Convention listed = rotation_of(conv);
+    listed.xyz_angles = true;
+    hints.push_back({io::Layout::flat({io::Family{{field_names(from, listed, 3)}, io::Family::Role::rotation}}, {}),
+                     "x y z name the angles about x, y and z, which " + conv.order.name() +
+                         " lists in another order: give --xyz-angles to read them so"});
+  }
+  return hints;
+}
+
 std::size_t nested_rows(Rep rep, const Convention& conv) {
-  if (rep != Rep::mat) return 0;
+  if (!info(rep).matrix) return 0;
   return conv.homogeneous || (conv.pose && conv.row_vectors) ? 4 : 3;
 }
 
@@ -250,24 +325,8 @@ std::vector<io::Part> all_parts(const Convention& conv) {
   Convention rotation = conv;  // each part is the rotation's alone
   rotation.pose = false;
   for (Rep rep : kAllParts) {
-    io::Part p;
-    p.name = std::string(rep_name(rep));
-    p.count = output_count(rep, rotation);
-    p.rows = rep == Rep::mat ? (conv.homogeneous ? 4 : 3) : 0;
-    const std::string unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
-    switch (rep) {
-      case Rep::quat: p.label = conv.scalar_last ? "quaternion (x y z w)" : "quaternion (w x y z)"; break;
-      case Rep::mat:
-        p.label = std::string("matrix (") + (conv.column_major != conv.row_vectors ? "by columns" : "by rows") +
-                  (conv.row_vectors ? ", P' = P M)" : ", p' = M p)");
-        break;
-      case Rep::euler:
-        p.label = "euler (" + conv.order.name() + (conv.xyz_angles ? ", listed x y z, " : ", ") + unit + ")";
-        break;
-      case Rep::axis: p.label = "axis-angle (x y z angle, " + unit + ")"; break;
-      default: p.label = "rotation vector (radians)"; break;
-    }
-    parts.push_back(std::move(p));
+    const RepInfo& r = info(rep);
+    parts.push_back({std::string(r.name), output_count(rep, rotation), nested_rows(rep, rotation), r.label(conv)});
   }
   return parts;
 }
@@ -330,11 +389,15 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
 
   io::InputSpec spec;
   spec.layouts = flow.layouts;
+  spec.hints = flow.hints;
   if (!opts.to_columns.empty()) {  // --to-columns: the output's names, whatever the command's
     std::string error;
     const std::optional<io::ColumnGroup> names = io::parse_column_group(opts.to_columns, error);
     if (!names || names->names.empty()) {
       throw UsageError("--to-columns " + opts.to_columns + ": give the output's field names");
+    }
+    if (const std::string* twice = io::detail::repeated_name(names->names)) {
+      throw UsageError("--to-columns " + opts.to_columns + ": " + *twice + " is given twice");
     }
     for (io::Layout& l : spec.layouts) {
       if (l.out.size() != names->names.size()) {
@@ -342,6 +405,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
                          " fields, but the output has " + std::to_string(l.out.size()) + " values");
       }
       l.out = names->names;
+      l.outs = {io::OutNames{{names->names}, -1}};
       l.flat_out = true;
     }
   }
@@ -350,6 +414,11 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   if (spec.groups.size() > 1 && !flow.groups) {
     throw UsageError("--columns is given " + std::to_string(spec.groups.size()) +
                      " times, but this command takes one group of fields a record");
+  }
+  try {
+    io::resolve_columns(spec);  // names of a family read by name, in the command's order
+  } catch (const io::NameError& e) {
+    throw UsageError(e.what());
   }
   // --delimiter: -1 not given, 0 space (the text format), else the CSV delimiter.
   const int forced = opts.delimiter.empty() ? -1 : io::parse_delimiter(opts.delimiter).value_or(',');
@@ -410,6 +479,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
       if (!reader->next(rec)) break;
       last_line = rec.line;  // (numbers only: this is the hot path)
       last_column = rec.columns.empty() ? 0 : rec.columns.front();
+      if (flow.lead > 1 && rec.layout == nullptr && rec.groups.empty()) lead(flow, rec, source);
       flow_record(flow, rec, source, sink, accepted);
     } catch (const io::InputError& e) {
       fail(e);

@@ -25,6 +25,8 @@ struct Mapping {
   std::function<void(std::span<const double> in, std::vector<double>& out, Notes& notes)> map;
   /// How records with named fields name the values, tried in order (see io::Layout).
   std::vector<io::Layout> layouts;
+  /// Names that a flag would read (for messages: rotation_hints).
+  std::vector<io::Hint> hints;
   /// How positional records are written, when not as positional (--to all: labelled).
   std::optional<io::Layout> positional;
   /// --continuous: how the output is kept continuous; a copy per --columns group.
@@ -51,6 +53,11 @@ struct Flow {
   std::function<bool(std::size_t count, bool command_line)> accepts;
   std::string expects;
   std::vector<io::Layout> layouts;
+  std::vector<io::Hint> hints;
+  /// Positional records (without names): the value at this 1-based position is moved to
+  /// the front, where the flow takes it (interp's time, mean's weight); 0: none.
+  std::size_t lead = 0;
+  std::string lead_flag;  // the option that set it, for messages ("--time-column 3")
   /// Called per input record (line 0: the command line); throws InvalidValue for a bad
   /// value, io::InputError for a bad record.
   std::function<void(const io::Record& in, Sink& out, Notes& notes)> record;
@@ -95,9 +102,26 @@ std::size_t nested_rows(Rep rep, const Convention& conv);
 /// The parts of Rep::all written under `conv`: each representation's name, values, label.
 std::vector<io::Part> all_parts(const Convention& conv);
 
+/// The families of one rotation (or pose) of `rep` under `conv` listed as `count` values:
+/// a pose's position (tx ty tz, and x y z, px py pz, pos_x... as tools name it), then the
+/// rotation's names and the families tools give them; a matrix pose's entries are one.
+/// `suffix` follows every name (compose's factors: w1 x1 y1 z1).
+std::vector<io::Family> rotation_families(Rep rep, const Convention& conv, std::size_t count,
+                                          const std::string& suffix = "");
+
+/// The output names of one rotation (or pose) of `to` under `out_conv`: the position's
+/// keep the prefix and spelling of the input's family `position_source`, the rotation's
+/// those of `rotation_source` (-1: none, orient's own names).
+std::vector<io::OutNames> rotation_outs(Rep to, const Convention& out_conv, int position_source,
+                                        int rotation_source);
+
 /// The layouts of a record holding one rotation of `from` under `conv` (flat names, and
 /// nested {"<from>": [...]}) whose output is one rotation of `to` under `out_conv`.
 std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv,
                                          const Convention& out_conv);
+
+/// Names a flag would read as a rotation of `from` (x y z for the angles about x, y, z
+/// without --xyz-angles), with the flag: for messages.
+std::vector<io::Hint> rotation_hints(Rep from, const Convention& conv);
 
 }  // namespace orient::cli

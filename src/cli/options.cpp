@@ -293,8 +293,7 @@ std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& colum
 CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help,
                             bool written) {
   std::vector<std::string> names;
-  for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) names.emplace_back(rep_name(r));
-  if (written) names.emplace_back(rep_name(Rep::all));
+  for (const RepInfo& r : written ? reps() : readable_reps()) names.emplace_back(r.name);
   // Names only (never the enum's numbers), and a message of orient's own.
   return cmd.add_option(flag, rep, help)
       ->type_name("REP")

@@ -6,20 +6,18 @@
 namespace orient {
 
 Continuity::Continuity(Rep rep, const Convention& conv) : conv_(conv) {
-  const std::ptrdiff_t base = conv.pose ? 3 : 0;  // after tx ty tz
-  switch (rep) {
-    case Rep::quat: quat_at_ = base; break;
-    case Rep::euler: euler_at_ = base; break;
-    case Rep::all: {  // quat, mat, euler, ...
-      Convention rotation = conv;
-      rotation.pose = false;
-      quat_at_ = base;
-      euler_at_ = base + 4 + static_cast<std::ptrdiff_t>(output_count(Rep::mat, rotation));
-      break;
+  Convention rotation = conv;
+  rotation.pose = false;
+  std::ptrdiff_t at = conv.pose ? 3 : 0;  // after tx ty tz
+  // The parts written (one, or every representation for `all`) and where each starts.
+  const std::span<const Rep> parts = rep == Rep::all ? std::span<const Rep>(kAllParts) : std::span<const Rep>(&rep, 1);
+  for (Rep part : parts) {
+    switch (info(part).equivalence) {
+      case Equivalence::sign: quat_at_ = at; break;
+      case Equivalence::turns: euler_at_ = at; break;
+      case Equivalence::none: break;  // (matrices are continuous already)
     }
-    case Rep::mat:
-    case Rep::axis:
-    case Rep::rotvec: break;
+    at += static_cast<std::ptrdiff_t>(output_count(part, rotation));
   }
 }
 

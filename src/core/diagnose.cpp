@@ -54,7 +54,8 @@ std::optional<std::string> not_a_rotation(Rep rep, std::span<const double> v, co
     std::snprintf(buf, sizeof buf, "%.4g", x);
     return std::string(buf);
   };
-  if (rep == Rep::quat && v.size() == 4) {
+  const Constraint constraint = info(rep).constraint;
+  if (constraint == Constraint::unit_norm) {
     double n2 = 0;
     for (double x : v) n2 += x * x;
     const double n = std::sqrt(n2);
@@ -62,7 +63,7 @@ std::optional<std::string> not_a_rotation(Rep rep, std::span<const double> v, co
     if (std::abs(n - 1) > 2 * rounding + kOrthogonalEpsilon) return "not a unit quaternion (|q| = " + text(n) + ")";
     return std::nullopt;
   }
-  if (rep != Rep::mat) return std::nullopt;
+  if (constraint != Constraint::orthogonal) return std::nullopt;
   Mat3 m;
   try {
     m = matrix_from_values(v, conv);
@@ -112,7 +113,7 @@ std::vector<Reading> slips(Rep rep, std::span<const double> v, const Convention&
       std::swap(w[k], w[l]);
     }
   }
-  if (rep == Rep::mat && v.size() == 9) {  // a row or a column of the matrix as written
+  if (info(rep).matrix && v.size() == 9) {  // a row or a column of the matrix as written
     for (int line = 0; line < 6; ++line) {
       const bool row = line < 3;
       const int at = line % 3;
@@ -133,7 +134,8 @@ std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> v, c
   Notes notes;
   encode(rep, want, conv, e, notes);
   if (e.size() != v.size()) return std::nullopt;
-  if (rep == Rep::quat) {  // the sign of the expected quaternion nearer the answer's
+  const Equivalence same = info(rep).equivalence;
+  if (same == Equivalence::sign) {  // the sign of the expected quaternion nearer the answer's
     double dot = 0;
     for (std::size_t k = 0; k < 4; ++k) dot += e[k] * v[k];
     if (dot < 0) {
@@ -144,7 +146,7 @@ std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> v, c
   std::size_t wrong = v.size();
   for (std::size_t k = 0; k < v.size(); ++k) {
     double d = v[k] - e[k];
-    if (rep == Rep::euler) d = std::remainder(d, turn);
+    if (same == Equivalence::turns) d = std::remainder(d, turn);
     if (std::abs(d) > value_tolerance) {
       if (wrong != v.size()) return std::nullopt;  // two or more
       wrong = k;
@@ -169,46 +171,7 @@ std::vector<Reading> readings(Rep rep, std::span<const double> v, const Conventi
   add("", v, conv);
   if (out.empty()) return out;
   const Quat as_given = out[0].q;
-  Convention c = conv;
-  switch (rep) {
-    case Rep::quat:
-      c.scalar_last = !conv.scalar_last;
-      add(conv.scalar_last ? "scalar-first (w x y z) read as scalar-last (x y z w)"
-                           : "scalar-last (x y z w) read as scalar-first (w x y z)",
-          v, c);
-      break;
-    case Rep::mat:
-      c.row_vectors = !conv.row_vectors;
-      add("the matrix transposed: row-vector (P' = P M) versus column-vector (p' = M p) "
-          "convention, or column-major (OpenGL) memory order",
-          v, c);
-      break;
-    case Rep::euler: {
-      c.unit = conv.unit == AngleUnit::degrees ? AngleUnit::radians : AngleUnit::degrees;
-      add(conv.unit == AngleUnit::degrees ? "radians read as degrees" : "degrees read as radians",
-          v, c);
-      c = conv;
-      c.order.intrinsic = !conv.order.intrinsic;
-      add("intrinsic and extrinsic swapped: --order " + c.order.name(), v, c);
-      const std::vector<double> reversed = {v[2], v[1], v[0]};
-      add("the angles in reverse order", reversed, conv);
-      for (const EulerOrder& o : all_euler_orders()) {
-        if (o == conv.order || (o.axes == conv.order.axes)) continue;
-        c = conv;
-        c.order = o;
-        add("another Euler sequence: --order " + o.name(), v, c);
-      }
-      break;
-    }
-    case Rep::axis:
-      c.unit = conv.unit == AngleUnit::degrees ? AngleUnit::radians : AngleUnit::degrees;
-      add(conv.unit == AngleUnit::degrees ? "the angle in radians read as degrees"
-                                          : "the angle in degrees read as radians",
-          v, c);
-      break;
-    case Rep::rotvec:
-    case Rep::all: break;  // (all is never read)
-  }
+  for (const Misreading& m : info(rep).misreadings(v, conv)) add(m.mistake, m.values, m.conv);
   // Last, as the most general: for a matrix it is the transpose again.
   out.push_back({"the inverse (conjugate) of the rotation", conjugate(as_given)});
   return out;
@@ -217,31 +180,17 @@ std::vector<Reading> readings(Rep rep, std::span<const double> v, const Conventi
 double rounding_degrees(Rep rep, int decimals, const Convention& conv) {
   if (decimals <= 0) return 0;
   const double half = 0.5 * std::pow(10.0, -decimals);  // the largest rounding of a value
-  const double unit = conv.unit == AngleUnit::degrees ? kPi / 180 : 1;
-  double radians = 0;
-  switch (rep) {
-    // Four components off by `half`: |dq| <= 2 half, and the angle is at most 2 |dq|.
-    case Rep::quat: radians = 4 * half; break;
-    // Nine entries: |dM|_F <= 3 half; projection keeps the skew part, and a rotation by a
-    // small angle a is sqrt(2) a from the identity in the Frobenius norm.
-    case Rep::mat: radians = 3 * half / std::sqrt(2.0); break;
-    // Three angles, each off by `half` of its unit.
-    case Rep::euler: radians = 3 * half * unit; break;
-    // The angle off by `half`, the direction of a unit axis by up to sqrt(3) half.
-    case Rep::axis: radians = half * unit + kPi * std::sqrt(3.0) * half; break;
-    case Rep::rotvec: radians = std::sqrt(3.0) * half; break;
-    case Rep::all: break;  // (all is never read)
-  }
-  return radians * 180 / kPi;
+  return info(rep).rounding_radians(half, conv) * 180 / kPi;
 }
 
 std::vector<Interpretation> identify(Rep input_rep, std::span<const double> input,
                                      Rep answer_rep, std::span<const double> answer,
                                      double tolerance, bool pose, double distance_tolerance) {
-  const bool euler = input_rep == Rep::euler || answer_rep == Rep::euler;
-  const bool angles = euler || input_rep == Rep::axis || answer_rep == Rep::axis;
-  const bool quat = input_rep == Rep::quat || answer_rep == Rep::quat;
-  const bool mat = input_rep == Rep::mat || answer_rep == Rep::mat;
+  const RepInfo &in = info(input_rep), &out = info(answer_rep);
+  const bool euler = in.uses_order || out.uses_order;
+  const bool angles = in.uses_unit || out.uses_unit;
+  const bool quat = in.uses_scalar_order || out.uses_scalar_order;
+  const bool mat = in.matrix || out.matrix;
   std::vector<Interpretation> found;
   auto consider = [&](Convention c) {
     c.pose = pose;
@@ -295,7 +244,7 @@ std::vector<Interpretation> identify(Rep input_rep, std::span<const double> inpu
       return i.flags == flags && i.inverse == inverse;
     });
   };
-  const bool one_matrix = (input_rep == Rep::mat) != (answer_rep == Rep::mat);
+  const bool one_matrix = in.matrix != out.matrix;
   std::vector<Interpretation> kept;
   for (const Interpretation& i : found) {
     const bool column_major = i.flags.find("--column-major") != std::string::npos;

@@ -16,16 +16,24 @@ namespace orient {
 
 namespace {
 
-constexpr std::array<std::string_view, 6> kRepNames = {"euler", "quat", "mat", "axis", "rotvec", "all"};
-
 std::string number_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 
+const char* unit_name(AngleUnit unit) {
+  return unit == AngleUnit::degrees ? "degrees" : "radians";
+}
+
 double from_radians(double a, AngleUnit unit) {
   return unit == AngleUnit::degrees ? a * (180 / kPi) : a;
+}
+
+Convention flipped_unit(const Convention& conv) {
+  Convention c = conv;
+  c.unit = conv.unit == AngleUnit::degrees ? AngleUnit::radians : AngleUnit::degrees;
+  return c;
 }
 
 // Position of matrix entry (row, col) in the list of n x n values.
@@ -36,83 +44,6 @@ std::size_t matrix_index(int row, int col, int n, const Convention& conv) {
   const bool by_columns = conv.column_major != conv.row_vectors;
   return static_cast<std::size_t>(by_columns ? col * n + row : row * n + col);
 }
-
-Quat matrix_to_unit_quat(const Mat3& raw, Notes& notes) {
-  const double det = glm::determinant(raw);
-  if (det < 0) {
-    throw InvalidValue("matrix is a reflection, not a rotation: determinant " + number_text(det));
-  }
-  const double err = orthogonality_error(raw);
-  if (err > kOrthogonalityLimit || !(det > 0)) {
-    throw InvalidValue("matrix is far from orthogonal: max |M^T M - I| is " + number_text(err) +
-                       ", determinant " + number_text(det));
-  }
-  notes.orthogonality_error = err;
-  const Mat3 m = err > kOrthogonalEpsilon ? nearest_rotation(raw) : raw;
-  return normalize(mat_to_quat(m));
-}
-
-}  // namespace
-
-std::optional<Rep> parse_rep(std::string_view name) {
-  for (std::size_t n = 0; n < kRepNames.size(); ++n) {
-    if (kRepNames[n] == name) return static_cast<Rep>(n);
-  }
-  return std::nullopt;
-}
-
-std::string_view rep_name(Rep rep) {
-  return kRepNames[static_cast<std::size_t>(rep)];
-}
-
-std::span<const std::size_t> value_counts(Rep rep) {
-  static constexpr std::size_t three[] = {3};
-  static constexpr std::size_t four[] = {4};
-  static constexpr std::size_t mat[] = {9, 16};
-  static constexpr std::size_t all[] = {23, 30};
-  switch (rep) {
-    case Rep::quat:
-    case Rep::axis: return four;
-    case Rep::mat: return mat;
-    case Rep::all: return all;
-    case Rep::euler:
-    case Rep::rotvec: break;
-  }
-  return three;
-}
-
-std::span<const std::size_t> value_counts(Rep rep, const Convention& conv) {
-  if (!conv.pose) return value_counts(rep);
-  static constexpr std::size_t six[] = {6};
-  static constexpr std::size_t seven[] = {7};
-  static constexpr std::size_t mat[] = {12, 16};
-  switch (rep) {
-    case Rep::quat:
-    case Rep::axis: return seven;
-    case Rep::mat: return mat;
-    case Rep::all: {  // the translation, then every representation of the rotation
-      static constexpr std::size_t all[] = {26, 33};
-      return all;
-    }
-    case Rep::euler:
-    case Rep::rotvec: break;
-  }
-  return six;
-}
-
-bool takes_count(Rep rep, std::size_t n, const Convention& conv) {
-  for (std::size_t c : value_counts(rep, conv)) {
-    if (c == n) return true;
-  }
-  return false;
-}
-
-std::size_t output_count(Rep rep, const Convention& conv) {
-  const std::span<const std::size_t> counts = value_counts(rep, conv);
-  return conv.homogeneous ? counts.back() : counts.front();
-}
-
-namespace {
 
 // Where entry (row, col) of a pose's 4x4 H = [R t; 0 1] (for column vectors) is listed
 // among `count` values: all 16, or the 12 of [R|t] (for row vectors, its transpose 4x3).
@@ -131,53 +62,448 @@ std::string pose_entry_name(int row, int col, const Convention& conv) {
   return name;
 }
 
-std::vector<std::string> pose_field_names(Rep rep, const Convention& conv, std::size_t count) {
-  Convention rotation = conv;
-  rotation.pose = false;
-  if (rep != Rep::mat) {
-    std::vector<std::string> names = {"tx", "ty", "tz"};
-    for (std::string& n : field_names(rep, rotation, count - 3)) names.push_back(std::move(n));
+// ---- Euler angles: three angles in sequence order (or listed x y z) ----
+
+// The listed place of the sequence's n-th angle: n, or with --xyz-angles its axis.
+std::size_t euler_at(const Convention& c, std::size_t n) {
+  return c.xyz_angles ? static_cast<std::size_t>(c.order.axes[n]) : n;
+}
+
+void euler_unlist(std::span<const double> v, const Convention& c, double* e) {
+  for (std::size_t n = 0; n < 3; ++n) e[n] = v[euler_at(c, n)];
+}
+void euler_list(const double* e, const Convention& c, double* v) {
+  for (std::size_t n = 0; n < 3; ++n) v[euler_at(c, n)] = e[n];
+}
+Quat euler_decode(const double* e, const Convention& c, Notes&) {
+  return euler_to_quat(c.order, Vec3(e[0], e[1], e[2]), c.unit);
+}
+void euler_encode(const Quat& q, const Convention& c, double* e, Notes& notes) {
+  const EulerAngles a = quat_to_euler(c.order, q);
+  notes.gimbal_lock = notes.gimbal_lock || a.gimbal_lock;
+  for (int n = 0; n < 3; ++n) e[n] = from_radians(a.angles[n], c.unit);
+}
+std::vector<std::string> euler_names(const Convention& c, std::size_t) {
+  if (c.rpy_names && !c.order.proper()) {
+    static const char* const kByAxis[3] = {"roll", "pitch", "yaw"};
+    std::vector<std::string> names;
+    for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
+      names.emplace_back(kByAxis[c.xyz_angles ? n : static_cast<std::size_t>(c.order.axes[n])]);
+    }
     return names;
   }
-  std::vector<std::string> names(count);
-  for (int r = 0; r < (count == 16 ? 4 : 3); ++r) {
-    for (int c = 0; c < 4; ++c) names[pose_index(r, c, count, conv)] = pose_entry_name(r, c, conv);
+  return c.xyz_angles ? std::vector<std::string>{"x", "y", "z"}
+                      : std::vector<std::string>{"alpha", "beta", "gamma"};
+}
+std::vector<std::vector<std::string>> euler_families(const Convention& c) {
+  if (c.order.proper()) return {};
+  static const char* const kAngle[2][3] = {{"roll", "pitch", "yaw"}, {"rx", "ry", "rz"}};
+  std::vector<std::vector<std::string>> f(2);
+  for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
+    const auto k = c.xyz_angles ? n : static_cast<std::size_t>(c.order.axes[n]);
+    f[0].emplace_back(kAngle[0][k]);
+    f[1].emplace_back(kAngle[1][k]);
+  }
+  return f;
+}
+std::string euler_describe(const Convention& c) {
+  return "3 angles in " + std::string(unit_name(c.unit)) + " (" + c.order.name() +
+         (c.xyz_angles ? ", listed x y z)" : ")");
+}
+std::string euler_label(const Convention& c) {
+  return "euler (" + c.order.name() + (c.xyz_angles ? ", listed x y z, " : ", ") + unit_name(c.unit) + ")";
+}
+void euler_scales(const Convention& c, std::vector<Scale>& s) {
+  s.insert(s.end(), 3, Scale{Scale::Kind::fixed, half_turn(c.unit), true});
+}
+std::vector<Misreading> euler_misreadings(std::span<const double> v, const Convention& conv) {
+  std::vector<Misreading> m;
+  const std::vector<double> given(v.begin(), v.end());
+  m.push_back({conv.unit == AngleUnit::degrees ? "radians read as degrees" : "degrees read as radians",
+               flipped_unit(conv), given});
+  Convention c = conv;
+  c.order.intrinsic = !conv.order.intrinsic;
+  m.push_back({"intrinsic and extrinsic swapped: --order " + c.order.name(), c, given});
+  m.push_back({"the angles in reverse order", conv, {v[2], v[1], v[0]}});
+  for (const EulerOrder& o : all_euler_orders()) {
+    if (o == conv.order || (o.axes == conv.order.axes)) continue;
+    c = conv;
+    c.order = o;
+    m.push_back({"another Euler sequence: --order " + o.name(), c, given});
+  }
+  return m;
+}
+double euler_rounding(double half, const Convention& c) {  // three angles, each off by half its unit
+  return 3 * half * (c.unit == AngleUnit::degrees ? kPi / 180 : 1);
+}
+
+// ---- quaternions: w x y z (x y z w with --scalar-last) ----
+
+void quat_unlist(std::span<const double> v, const Convention& c, double* q) {
+  if (c.scalar_last) {
+    q[0] = v[3];
+    q[1] = v[0];
+    q[2] = v[1];
+    q[3] = v[2];
+  } else {
+    std::copy_n(v.begin(), 4, q);
+  }
+}
+void quat_list(const double* q, const Convention& c, double* v) {
+  Quat r(q[0], q[1], q[2], q[3]);
+  if (c.canonical) r = canonical(r);
+  const double out[4] = {r.w, r.x, r.y, r.z};
+  if (c.scalar_last) {
+    v[0] = out[1];
+    v[1] = out[2];
+    v[2] = out[3];
+    v[3] = out[0];
+  } else {
+    std::copy_n(out, 4, v);
+  }
+}
+Quat quat_decode(const double* v, const Convention&, Notes& notes) {
+  const Quat q(v[0], v[1], v[2], v[3]);
+  notes.quat_norm = norm(q);
+  return normalize(q);
+}
+void quat_encode(const Quat& q, const Convention&, double* v, Notes&) {
+  v[0] = q.w;
+  v[1] = q.x;
+  v[2] = q.y;
+  v[3] = q.z;
+}
+std::vector<std::string> quat_names(const Convention& c, std::size_t) {
+  return c.scalar_last ? std::vector<std::string>{"x", "y", "z", "w"} : std::vector<std::string>{"w", "x", "y", "z"};
+}
+std::vector<std::vector<std::string>> quat_families(const Convention& c) {
+  std::vector<std::string> q;
+  for (const std::string& n : quat_names(c, 4)) q.push_back("q" + n);
+  return {q};
+}
+std::string quat_describe(const Convention& c) {
+  return c.scalar_last ? "4 values (x y z w)" : "4 values (w x y z)";
+}
+std::string quat_label(const Convention& c) {
+  return c.scalar_last ? "quaternion (x y z w)" : "quaternion (w x y z)";
+}
+void quat_scales(const Convention&, std::vector<Scale>& s) {
+  s.insert(s.end(), 4, Scale{Scale::Kind::fixed, 1.0});
+}
+std::vector<Misreading> quat_misreadings(std::span<const double> v, const Convention& conv) {
+  Convention c = conv;
+  c.scalar_last = !conv.scalar_last;
+  return {{conv.scalar_last ? "scalar-first (w x y z) read as scalar-last (x y z w)"
+                            : "scalar-last (x y z w) read as scalar-first (w x y z)",
+           c, std::vector<double>(v.begin(), v.end())}};
+}
+double quat_rounding(double half, const Convention&) {
+  return 4 * half;  // four components off by half: |dq| <= 2 half, the angle at most 2 |dq|
+}
+
+// ---- matrices: 9 (or 16) entries, row by row for column vectors ----
+
+Quat matrix_to_unit_quat(const Mat3& raw, Notes& notes) {
+  const double det = glm::determinant(raw);
+  if (det < 0) {
+    throw InvalidValue("matrix is a reflection, not a rotation: determinant " + number_text(det));
+  }
+  const double err = orthogonality_error(raw);
+  if (err > kOrthogonalityLimit || !(det > 0)) {
+    throw InvalidValue("matrix is far from orthogonal: max |M^T M - I| is " + number_text(err) +
+                       ", determinant " + number_text(det));
+  }
+  notes.orthogonality_error = err;
+  const Mat3 m = err > kOrthogonalEpsilon ? nearest_rotation(raw) : raw;
+  return normalize(mat_to_quat(m));
+}
+
+void mat_unlist(std::span<const double> v, const Convention& c, double* m) {
+  const Mat3 r = matrix_from_values(v, c);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i * 3 + j] = element(r, i, j);
+  }
+}
+void mat_list(const double* m, const Convention& c, double* v) {
+  const int n = c.homogeneous ? 4 : 3;
+  for (int r = 0; r < n; ++r) {
+    for (int k = 0; k < n; ++k) {
+      v[matrix_index(r, k, n, c)] = (r < 3 && k < 3) ? m[r * 3 + k] : (r == k ? 1.0 : 0.0);
+    }
+  }
+}
+Quat mat_decode(const double* v, const Convention&, Notes& notes) {
+  Mat3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) element(m, i, j) = v[i * 3 + j];
+  }
+  return matrix_to_unit_quat(m, notes);
+}
+void mat_encode(const Quat& q, const Convention&, double* v, Notes&) {
+  const Mat3 m = quat_to_mat(q);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) v[i * 3 + j] = element(m, i, j);
+  }
+}
+std::vector<std::string> mat_names(const Convention& c, std::size_t count) {
+  const int n = count == 16 ? 4 : 3;
+  std::vector<std::string> names;
+  for (int a = 1; a <= n; ++a) {
+    for (int b = 1; b <= n; ++b) {
+      const int row = c.column_major ? b : a, col = c.column_major ? a : b;
+      // (Built by append: GCC 12 at -O3 warns falsely, -Wrestrict, on "m" + string.)
+      std::string name = "m";
+      name.append(std::to_string(row)).append(std::to_string(col));
+      names.push_back(std::move(name));
+    }
+  }
+  return names;
+}
+std::vector<std::vector<std::string>> no_families(const Convention&) {
+  return {};
+}
+std::string mat_describe(const Convention&) {
+  return "9 or 16 matrix entries";
+}
+std::string mat_label(const Convention& c) {
+  return std::string("matrix (") + (c.column_major != c.row_vectors ? "by columns" : "by rows") +
+         (c.row_vectors ? ", P' = P M)" : ", p' = M p)");
+}
+void mat_scales(const Convention& c, std::vector<Scale>& s) {
+  s.insert(s.end(), c.homogeneous ? 16 : 9, Scale{Scale::Kind::fixed, 1.0});
+}
+std::vector<Misreading> mat_misreadings(std::span<const double> v, const Convention& conv) {
+  Convention c = conv;
+  c.row_vectors = !conv.row_vectors;
+  return {{"the matrix transposed: row-vector (P' = P M) versus column-vector (p' = M p) "
+           "convention, or column-major (OpenGL) memory order",
+           c, std::vector<double>(v.begin(), v.end())}};
+}
+double mat_rounding(double half, const Convention&) {
+  // Nine entries: |dM|_F <= 3 half; projection keeps the skew part, and a rotation by a
+  // small angle a is sqrt(2) a from the identity in the Frobenius norm.
+  return 3 * half / std::sqrt(2.0);
+}
+
+// ---- axis-angle: ax ay az angle ----
+
+void copy_unlist(std::span<const double> v, const Convention&, double* out) {
+  std::copy(v.begin(), v.end(), out);
+}
+void axis_list(const double* a, const Convention&, double* v) {
+  std::copy_n(a, 4, v);
+}
+Quat axis_decode(const double* v, const Convention& c, Notes&) {
+  return axis_angle_to_quat(Vec3(v[0], v[1], v[2]), v[3], c.unit);
+}
+void axis_encode(const Quat& q, const Convention& c, double* v, Notes&) {
+  const AxisAngle a = quat_to_axis_angle(q);
+  v[0] = a.axis.x;
+  v[1] = a.axis.y;
+  v[2] = a.axis.z;
+  v[3] = from_radians(a.angle, c.unit);
+}
+std::vector<std::string> axis_names(const Convention&, std::size_t) {
+  return {"ax", "ay", "az", "angle"};
+}
+std::string axis_describe(const Convention& c) {
+  return "4 values (ax ay az angle in " + std::string(unit_name(c.unit)) + ")";
+}
+std::string axis_label(const Convention& c) {
+  return "axis-angle (x y z angle, " + std::string(unit_name(c.unit)) + ")";
+}
+void axis_scales(const Convention& c, std::vector<Scale>& s) {
+  const Scale unit{Scale::Kind::fixed, 1.0};
+  s.insert(s.end(), {unit, unit, unit, Scale{Scale::Kind::fixed, half_turn(c.unit)}});
+}
+std::vector<Misreading> axis_misreadings(std::span<const double> v, const Convention& conv) {
+  return {{conv.unit == AngleUnit::degrees ? "the angle in radians read as degrees" : "the angle in degrees read as radians",
+           flipped_unit(conv), std::vector<double>(v.begin(), v.end())}};
+}
+double axis_rounding(double half, const Convention& c) {
+  // The angle off by half, the direction of a unit axis by up to sqrt(3) half.
+  return half * (c.unit == AngleUnit::degrees ? kPi / 180 : 1) + kPi * std::sqrt(3.0) * half;
+}
+
+// ---- rotation vectors: rx ry rz, radians always ----
+
+void rotvec_list(const double* r, const Convention&, double* v) {
+  std::copy_n(r, 3, v);
+}
+Quat rotvec_decode(const double* v, const Convention&, Notes&) {
+  return rotvec_to_quat(Vec3(v[0], v[1], v[2]));
+}
+void rotvec_encode(const Quat& q, const Convention&, double* v, Notes&) {
+  const Vec3 r = quat_to_rotvec(q);
+  v[0] = r.x;
+  v[1] = r.y;
+  v[2] = r.z;
+}
+std::vector<std::string> rotvec_names(const Convention&, std::size_t) {
+  return {"rx", "ry", "rz"};
+}
+std::vector<std::vector<std::string>> rotvec_families(const Convention&) {
+  return {{"rvx", "rvy", "rvz"}};
+}
+std::string rotvec_describe(const Convention&) {
+  return "3 values (rx ry rz, radians)";
+}
+std::string rotvec_label(const Convention&) {
+  return "rotation vector (radians)";
+}
+void rotvec_scales(const Convention&, std::vector<Scale>& s) {
+  s.insert(s.end(), 3, Scale{Scale::Kind::fixed, kPi});
+}
+std::vector<Misreading> no_misreadings(std::span<const double>, const Convention&) {
+  return {};
+}
+double rotvec_rounding(double half, const Convention&) {
+  return std::sqrt(3.0) * half;
+}
+
+// ---- all: every representation in turn (written, never read) ----
+
+std::vector<std::string> all_names(const Convention& c, std::size_t count);
+std::string all_describe(const Convention&) {
+  return "every representation";
+}
+std::string all_label(const Convention&) {
+  return "every representation";
+}
+void all_scales(const Convention& c, std::vector<Scale>& s);
+double no_rounding(double, const Convention&) {
+  return 0;
+}
+
+constexpr std::size_t kThree[] = {3};
+constexpr std::size_t kFour[] = {4};
+constexpr std::size_t kMatrix[] = {9, 16};
+constexpr std::size_t kAll[] = {23, 30};
+
+// The table. Its order is the order of help and of the <a>2<b> commands.
+const RepInfo kReps[] = {
+    {Rep::euler, "euler", "Euler angles", kThree, 3, false, Equivalence::turns, Constraint::none, euler_unlist, euler_list,
+     euler_decode, euler_encode, euler_names, euler_families, euler_describe, euler_label, euler_scales,
+     true, true, false, euler_misreadings, euler_rounding, "0 0 90"},
+    {Rep::quat, "quat", "unit quaternions", kFour, 4, false, Equivalence::sign, Constraint::unit_norm, quat_unlist, quat_list,
+     quat_decode, quat_encode, quat_names, quat_families, quat_describe, quat_label, quat_scales,
+     false, false, true, quat_misreadings, quat_rounding, "0.7071067811865476 0 0 0.7071067811865476"},
+    {Rep::mat, "mat", "rotation matrices", kMatrix, 9, true, Equivalence::none, Constraint::orthogonal, mat_unlist, mat_list,
+     mat_decode, mat_encode, mat_names, no_families, mat_describe, mat_label, mat_scales,
+     false, false, false, mat_misreadings, mat_rounding, "0 -1 0  1 0 0  0 0 1"},
+    {Rep::axis, "axis", "axis-angle", kFour, 4, false, Equivalence::none, Constraint::none, copy_unlist, axis_list,
+     axis_decode, axis_encode, axis_names, no_families, axis_describe, axis_label, axis_scales,
+     false, true, false, axis_misreadings, axis_rounding, "0 0 1 90"},
+    {Rep::rotvec, "rotvec", "rotation vectors", kThree, 3, false, Equivalence::none, Constraint::none, copy_unlist, rotvec_list,
+     rotvec_decode, rotvec_encode, rotvec_names, rotvec_families, rotvec_describe, rotvec_label, rotvec_scales,
+     false, false, false, no_misreadings, rotvec_rounding, "0 0 1.5707963267948966"},
+    {Rep::all, "all", "every representation", kAll, 0, false, Equivalence::none, Constraint::none, nullptr, nullptr,
+     nullptr, nullptr, all_names, no_families, all_describe, all_label, all_scales,
+     false, false, false, no_misreadings, no_rounding, ""},
+};
+constexpr std::size_t kReadable = std::size(kReps) - 1;
+
+std::vector<std::string> all_names(const Convention& conv, std::size_t count) {
+  // Each part's names; Euler's x y z renamed apart from the quaternion's.
+  std::vector<std::string> names;
+  for (Rep part : kAllParts) {
+    const std::size_t n = part == Rep::mat ? (count == 30 ? 16 : 9) : value_counts(part)[0];
+    for (std::string name : info(part).names(conv, n)) {
+      names.push_back(part == Rep::euler && conv.xyz_angles ? "euler_" + name : name);
+    }
   }
   return names;
 }
 
+void all_scales(const Convention& c, std::vector<Scale>& s) {
+  for (Rep part : kAllParts) info(part).scales(c, s);
+}
+
+Convention without_pose(const Convention& conv) {
+  Convention c = conv;
+  c.pose = false;
+  return c;
+}
+
+void check_values(const RepInfo& r, std::span<const double> v, const Convention& conv) {
+  if (std::find(r.counts.begin(), r.counts.end(), v.size()) == r.counts.end()) {
+    throw InvalidValue("expected " + r.describe(conv) + " for " + std::string(r.name) + ", found " +
+                       std::to_string(v.size()));
+  }
+  for (std::size_t n = 0; n < v.size(); ++n) {
+    if (!std::isfinite(v[n])) {
+      throw InvalidValue("not a finite number: " + number_text(v[n]), static_cast<int>(n));
+    }
+  }
+}
+
 }  // namespace
+
+std::span<const RepInfo> reps() {
+  return kReps;
+}
+
+std::span<const RepInfo> readable_reps() {
+  return std::span<const RepInfo>(kReps, kReadable);
+}
+
+const RepInfo& info(Rep rep) {
+  return kReps[static_cast<std::size_t>(rep)];
+}
+
+std::optional<Rep> parse_rep(std::string_view name) {
+  for (const RepInfo& r : kReps) {
+    if (r.name == name) return r.rep;
+  }
+  return std::nullopt;
+}
+
+std::string_view rep_name(Rep rep) {
+  return info(rep).name;
+}
+
+std::span<const std::size_t> value_counts(Rep rep) {
+  return info(rep).counts;
+}
+
+bool takes_count(Rep rep, std::size_t n) {
+  const std::span<const std::size_t> c = value_counts(rep);
+  return std::find(c.begin(), c.end(), n) != c.end();
+}
+
+std::span<const std::size_t> value_counts(Rep rep, const Convention& conv) {
+  if (!conv.pose) return value_counts(rep);
+  static constexpr std::size_t six[] = {6}, seven[] = {7}, mat[] = {12, 16}, all[] = {26, 33};
+  if (rep == Rep::all) return all;  // the translation, then every representation of the rotation
+  if (info(rep).matrix) return mat;
+  return value_counts(rep)[0] == 3 ? std::span<const std::size_t>(six) : std::span<const std::size_t>(seven);
+}
+
+bool takes_count(Rep rep, std::size_t n, const Convention& conv) {
+  const std::span<const std::size_t> c = value_counts(rep, conv);
+  return std::find(c.begin(), c.end(), n) != c.end();
+}
+
+std::size_t output_count(Rep rep, const Convention& conv) {
+  const std::span<const std::size_t> counts = value_counts(rep, conv);
+  return conv.homogeneous ? counts.back() : counts.front();
+}
 
 double half_turn(AngleUnit unit) {
   return unit == AngleUnit::degrees ? 180.0 : kPi;
 }
 
 std::vector<Scale> value_scales(Rep rep, const Convention& conv, Scale translation) {
-  const Scale unit{Scale::Kind::fixed, 1.0};
-  const Scale angle{Scale::Kind::fixed, half_turn(conv.unit)};
   std::vector<Scale> s;
-  Convention rotation = conv;
-  rotation.pose = false;
-  if (conv.pose && rep == Rep::mat) {  // [R|t]: the translation is a column (row) of it
-    const std::size_t count = output_count(Rep::mat, conv);
-    s.assign(count, unit);
+  const Convention rotation = without_pose(conv);
+  if (conv.pose && info(rep).matrix) {  // [R|t]: the translation is a column (row) of it
+    const std::size_t count = output_count(rep, conv);
+    s.assign(count, Scale{Scale::Kind::fixed, 1.0});
     for (int i = 0; i < 3; ++i) s[pose_index(i, 3, count, conv)] = translation;
     return s;
   }
   if (conv.pose) s.assign(3, translation);
-  switch (rep) {
-    case Rep::euler: s.insert(s.end(), 3, Scale{Scale::Kind::fixed, angle.size, true}); break;
-    case Rep::quat: s.insert(s.end(), 4, unit); break;
-    case Rep::mat: s.insert(s.end(), output_count(Rep::mat, rotation), unit); break;
-    case Rep::axis: s.insert(s.end(), {unit, unit, unit, angle}); break;
-    case Rep::rotvec: s.insert(s.end(), 3, Scale{Scale::Kind::fixed, kPi}); break;  // radians always
-    case Rep::all:
-      for (Rep part : kAllParts) {
-        const std::vector<Scale> p = value_scales(part, rotation);
-        s.insert(s.end(), p.begin(), p.end());
-      }
-      break;
-  }
+  info(rep).scales(rotation, s);
   return s;
 }
 
@@ -207,217 +533,75 @@ Mat3 matrix_from_values(std::span<const double> v, const Convention& conv) {
   return m;
 }
 
-bool takes_count(Rep rep, std::size_t n) {
-  for (std::size_t c : value_counts(rep)) {
-    if (c == n) return true;
-  }
-  return false;
-}
-
 std::string describe_values(Rep rep, const Convention& conv) {
   if (conv.pose && rep != Rep::all) {
-    if (rep == Rep::mat) return conv.row_vectors ? "12 (4x3 [R; t]) or 16 pose matrix entries"
-                                                 : "12 (3x4 [R|t]) or 16 pose matrix entries";
-    Convention rotation = conv;
-    rotation.pose = false;
-    return "tx ty tz, then " + describe_values(rep, rotation);
+    if (info(rep).matrix) {
+      return conv.row_vectors ? "12 (4x3 [R; t]) or 16 pose matrix entries"
+                              : "12 (3x4 [R|t]) or 16 pose matrix entries";
+    }
+    return "tx ty tz, then " + info(rep).describe(without_pose(conv));
   }
-  const char* unit = conv.unit == AngleUnit::degrees ? "degrees" : "radians";
-  switch (rep) {
-    case Rep::euler:
-      return "3 angles in " + std::string(unit) + " (" + conv.order.name() +
-             (conv.xyz_angles ? ", listed x y z)" : ")");
-    case Rep::quat: return conv.scalar_last ? "4 values (x y z w)" : "4 values (w x y z)";
-    case Rep::mat: return "9 or 16 matrix entries";
-    case Rep::axis: return "4 values (ax ay az angle in " + std::string(unit) + ")";
-    case Rep::rotvec: return "3 values (rx ry rz, radians)";
-    case Rep::all: return "every representation";
-  }
-  return {};
+  return info(rep).describe(conv);
 }
 
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count) {
-  if (conv.pose && rep != Rep::all) return pose_field_names(rep, conv, count);
-  switch (rep) {
-    case Rep::euler: {
-      if (conv.rpy_names && !conv.order.proper()) {
-        static const char* const kByAxis[3] = {"roll", "pitch", "yaw"};
-        std::vector<std::string> names;
-        for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
-          names.emplace_back(kByAxis[conv.xyz_angles ? n : static_cast<std::size_t>(conv.order.axes[n])]);
-        }
-        return names;
-      }
-      return conv.xyz_angles ? std::vector<std::string>{"x", "y", "z"}
-                             : std::vector<std::string>{"alpha", "beta", "gamma"};
-    }
-    case Rep::quat: return conv.scalar_last ? std::vector<std::string>{"x", "y", "z", "w"}
-                                            : std::vector<std::string>{"w", "x", "y", "z"};
-    case Rep::mat: {
-      const int n = count == 16 ? 4 : 3;
-      std::vector<std::string> names;
-      for (int a = 1; a <= n; ++a) {
-        for (int b = 1; b <= n; ++b) {
-          const int row = conv.column_major ? b : a, col = conv.column_major ? a : b;
-          // (Built by append: GCC 12 at -O3 warns falsely, -Wrestrict, on "m" + string.)
-          std::string name = "m";
-          name.append(std::to_string(row)).append(std::to_string(col));
-          names.push_back(std::move(name));
-        }
-      }
-      return names;
-    }
-    case Rep::axis: return {"ax", "ay", "az", "angle"};
-    case Rep::rotvec: return {"rx", "ry", "rz"};
-    case Rep::all: {  // each part's names; Euler's x y z renamed apart from the quaternion's
-      std::vector<std::string> names;
-      Convention rotation = conv;  // a pose's translation first, then the rotation's parts
-      rotation.pose = false;
-      if (conv.pose) {
-        names = {"tx", "ty", "tz"};
-        count -= 3;
-      }
-      for (Rep part : kAllParts) {
-        const std::size_t n = part == Rep::mat ? (count == 30 ? 16 : 9) : value_counts(part)[0];
-        for (std::string name : field_names(part, rotation, n)) {
-          names.push_back(part == Rep::euler && conv.xyz_angles ? "euler_" + name : name);
-        }
-      }
-      return names;
-    }
+  const RepInfo& r = info(rep);
+  if (!conv.pose) return r.names(conv, count);
+  const Convention rotation = without_pose(conv);
+  if (!r.matrix) {  // tx ty tz, then the rotation's
+    std::vector<std::string> names = {"tx", "ty", "tz"};
+    for (std::string& n : r.names(rotation, count - 3)) names.push_back(std::move(n));
+    return names;
   }
-  return {};
+  std::vector<std::string> names(count);
+  for (int i = 0; i < (count == 16 ? 4 : 3); ++i) {
+    for (int c = 0; c < 4; ++c) names[pose_index(i, c, count, conv)] = pose_entry_name(i, c, conv);
+  }
+  return names;
 }
 
-std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& conv) {
-  if (conv.pose) {  // tx ty tz have none; the rotation's follow them
-    Convention rotation = conv;
-    rotation.pose = false;
-    std::vector<std::vector<std::string>> a = field_aliases(rep, rotation);
-    if (!a.empty()) a.insert(a.begin(), 3, {});
-    return a;
-  }
-  switch (rep) {
-    case Rep::quat: {
-      std::vector<std::vector<std::string>> a;
-      for (const std::string& n : field_names(rep, conv, 4)) a.push_back({"q" + n});
-      return a;
-    }
-    case Rep::euler: {
-      if (conv.order.proper()) return {};
-      static const char* const kAngle[3][2] = {{"roll", "rx"}, {"pitch", "ry"}, {"yaw", "rz"}};
-      std::vector<std::vector<std::string>> a;
-      for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
-        const auto k = conv.xyz_angles ? n : static_cast<std::size_t>(conv.order.axes[n]);
-        a.push_back({kAngle[k][0], kAngle[k][1]});
-      }
-      return a;
-    }
-    case Rep::rotvec: return {{"rvx"}, {"rvy"}, {"rvz"}};
-    case Rep::mat:
-    case Rep::axis:
-    case Rep::all: break;
-  }
-  return {};
+std::vector<std::vector<std::string>> field_families(Rep rep, const Convention& conv) {
+  return info(rep).families(without_pose(conv));
 }
 
-namespace {
-
-// (Inline in decode(), so that the common case costs one test of conv.frame.)
-[[gnu::always_inline]] inline Quat decode_in_frame(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
-  if (!takes_count(rep, v.size())) {
-    throw InvalidValue("expected " + describe_values(rep, conv) + " for " +
-                       std::string(rep_name(rep)) + ", found " + std::to_string(v.size()));
-  }
-  for (std::size_t n = 0; n < v.size(); ++n) {
-    if (!std::isfinite(v[n])) {
-      throw InvalidValue("not a finite number: " + number_text(v[n]), static_cast<int>(n));
-    }
-  }
-  switch (rep) {
-    case Rep::euler: {
-      if (!conv.xyz_angles) return euler_to_quat(conv.order, Vec3(v[0], v[1], v[2]), conv.unit);
-      // Listed x y z: the sequence's n-th angle is the one about its n-th axis.
-      const auto& a = conv.order.axes;
-      return euler_to_quat(conv.order, Vec3(v[static_cast<std::size_t>(a[0])], v[static_cast<std::size_t>(a[1])],
-                                            v[static_cast<std::size_t>(a[2])]),
-                           conv.unit);
-    }
-    case Rep::quat: {
-      const Quat q = conv.scalar_last ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
-      notes.quat_norm = norm(q);
-      return normalize(q);
-    }
-    case Rep::mat: return matrix_to_unit_quat(matrix_from_values(v, conv), notes);
-    case Rep::axis: return axis_angle_to_quat(Vec3(v[0], v[1], v[2]), v[3], conv.unit);
-    case Rep::rotvec: return rotvec_to_quat(Vec3(v[0], v[1], v[2]));
-    case Rep::all: break;
-  }
-  throw InvalidValue("'all' is written, not read: give the representation of the input");
+std::vector<std::vector<std::string>> position_families() {
+  return {{"tx", "ty", "tz"}, {"px", "py", "pz"}, {"x", "y", "z"}};
 }
 
-}  // namespace
+std::vector<double> canonical_values(Rep rep, std::span<const double> v, const Convention& conv) {
+  const RepInfo& r = info(rep);
+  if (r.unlist == nullptr) throw InvalidValue("'all' is written, not read: give the representation of the input");
+  check_values(r, v, conv);
+  std::vector<double> c(r.canonical_count);
+  r.unlist(v, conv, c.data());
+  return c;
+}
 
 Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
-  const Quat q = decode_in_frame(rep, v, conv, notes);
+  const RepInfo& r = info(rep);
+  if (r.decode == nullptr) throw InvalidValue("'all' is written, not read: give the representation of the input");
+  check_values(r, v, conv);
+  double c[kMaxListed];
+  r.unlist(v, conv, c);
+  const Quat q = r.decode(c, conv, notes);
   return conv.frame ? to_reference(*conv.frame, q) : q;
 }
 
 void encode(Rep rep, const Quat& in_reference, const Convention& conv, std::vector<double>& out,
             Notes& notes) {
   const Quat q = conv.frame ? from_reference(*conv.frame, in_reference) : in_reference;
-  switch (rep) {
-    case Rep::euler: {
-      const EulerAngles e = quat_to_euler(conv.order, q);
-      notes.gimbal_lock = notes.gimbal_lock || e.gimbal_lock;
-      const std::size_t base = out.size();
-      out.resize(base + 3);
-      for (int n = 0; n < 3; ++n) {
-        const std::size_t at = conv.xyz_angles ? static_cast<std::size_t>(conv.order.axes[static_cast<std::size_t>(n)])
-                                               : static_cast<std::size_t>(n);
-        out[base + at] = from_radians(e.angles[n], conv.unit);
-      }
-      return;
-    }
-    case Rep::quat: {
-      const Quat c = conv.canonical ? canonical(q) : q;
-      if (conv.scalar_last) {
-        out.insert(out.end(), {c.x, c.y, c.z, c.w});
-      } else {
-        out.insert(out.end(), {c.w, c.x, c.y, c.z});
-      }
-      return;
-    }
-    case Rep::mat: {
-      const Mat3 m = quat_to_mat(q);
-      const int n = conv.homogeneous ? 4 : 3;
-      const std::size_t base = out.size();
-      out.resize(base + static_cast<std::size_t>(n * n), 0.0);
-      for (int r = 0; r < n; ++r) {
-        for (int c = 0; c < n; ++c) {
-          const double value = (r < 3 && c < 3) ? element(m, r, c) : (r == c ? 1.0 : 0.0);
-          out[base + matrix_index(r, c, n, conv)] = value;
-        }
-      }
-      return;
-    }
-    case Rep::axis: {
-      const AxisAngle a = quat_to_axis_angle(q);
-      out.insert(out.end(), {a.axis.x, a.axis.y, a.axis.z, from_radians(a.angle, conv.unit)});
-      return;
-    }
-    case Rep::rotvec: {
-      const Vec3 r = quat_to_rotvec(q);
-      out.insert(out.end(), {r.x, r.y, r.z});
-      return;
-    }
-    case Rep::all: {
-      Convention in_frame = conv;  // q is in the output's frame already
-      in_frame.frame.reset();
-      for (Rep part : kAllParts) encode(part, q, in_frame, out, notes);
-      return;
-    }
+  if (rep == Rep::all) {
+    Convention in_frame = conv;  // q is in the output's frame already
+    in_frame.frame.reset();
+    for (Rep part : kAllParts) encode(part, q, in_frame, out, notes);
+    return;
   }
+  const RepInfo& r = info(rep);
+  double c[kMaxListed];
+  r.encode(q, conv, c, notes);
+  const std::size_t base = out.size();
+  out.resize(base + output_count(rep, conv));
+  r.list(c, conv, out.data() + base);
 }
 
 namespace {
@@ -444,10 +628,9 @@ Pose decode_pose(Rep rep, std::span<const double> v, const Convention& conv, Not
   for (std::size_t n = 0; n < v.size(); ++n) {
     if (!std::isfinite(v[n])) throw InvalidValue("not a finite number: " + number_text(v[n]), static_cast<int>(n));
   }
-  Convention rotation = conv;
-  rotation.pose = false;
+  Convention rotation = without_pose(conv);
   Pose p;
-  if (rep != Rep::mat) {
+  if (!info(rep).matrix) {
     p.t = Vec3(v[0], v[1], v[2]);
     p.q = decode_part(rep, v.subspan(3), rotation, notes, [](std::size_t k) { return k + 3; });
   } else {
@@ -478,17 +661,17 @@ Pose decode_pose(Rep rep, std::span<const double> v, const Convention& conv, Not
                          ": a pose is a rotation and a translation (divide the scale out)");
     }
     rotation.row_vectors = rotation.column_major = rotation.homogeneous = false;
-    p.q = decode_part(Rep::mat, r, rotation, notes, [&](std::size_t k) {
+    p.q = decode_part(rep, r, rotation, notes, [&](std::size_t k) {
       return pose_index(static_cast<int>(k / 3), static_cast<int>(k % 3), count, conv);
     });
-    p.t = Vec3(v[pose_index(0, 3, count, conv)], v[pose_index(1, 3, count, conv)], v[pose_index(2, 3, count, conv)]);
+    p.t = pose_translation_values(rep, v, conv);
   }
   if (conv.frame) p.t = conv.frame->to_reference * p.t;
   return p;
 }
 
 std::vector<double> pose_rotation_values(Rep rep, std::span<const double> v, const Convention& conv) {
-  if (rep != Rep::mat) return {v.begin() + 3, v.end()};
+  if (!info(rep).matrix) return {v.begin() + 3, v.end()};
   std::vector<double> r(9);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) r[matrix_index(i, j, 3, conv)] = v[pose_index(i, j, v.size(), conv)];
@@ -496,15 +679,20 @@ std::vector<double> pose_rotation_values(Rep rep, std::span<const double> v, con
   return r;
 }
 
+Vec3 pose_translation_values(Rep rep, std::span<const double> v, const Convention& conv) {
+  if (!info(rep).matrix) return Vec3(v[0], v[1], v[2]);
+  const std::size_t count = v.size();
+  return Vec3(v[pose_index(0, 3, count, conv)], v[pose_index(1, 3, count, conv)], v[pose_index(2, 3, count, conv)]);
+}
+
 void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<double>& out, Notes& notes) {
   if (!conv.pose) {  // the rotation alone
     encode(rep, p.q, conv, out, notes);
     return;
   }
-  Convention rotation = conv;
-  rotation.pose = false;
+  Convention rotation = without_pose(conv);
   const Vec3 t = conv.frame ? glm::transpose(conv.frame->to_reference) * p.t : p.t;
-  if (rep != Rep::mat) {
+  if (!info(rep).matrix) {
     out.insert(out.end(), {t.x, t.y, t.z});
     encode(rep, p.q, rotation, out, notes);
     return;
@@ -512,8 +700,8 @@ void encode_pose(Rep rep, const Pose& p, const Convention& conv, std::vector<dou
   rotation.row_vectors = rotation.column_major = rotation.homogeneous = false;
   std::vector<double> r;  // R row by row, for column vectors
   r.reserve(9);
-  encode(Rep::mat, p.q, rotation, r, notes);
-  const std::size_t count = output_count(Rep::mat, conv);
+  encode(rep, p.q, rotation, r, notes);
+  const std::size_t count = output_count(rep, conv);
   const std::size_t base = out.size();
   out.resize(base + count, 0.0);
   for (int i = 0; i < (count == 16 ? 4 : 3); ++i) {

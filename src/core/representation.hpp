@@ -1,5 +1,11 @@
 // The conversion hub: every representation to and from the unit quaternion, under the
 // conventions of the command line. `convert` and every <a>2<b> command are decode + encode.
+//
+// A representation is one entry of a descriptor table (RepInfo, reps()): what it is
+// called, how many values it takes and how they are named and listed, its conversion each
+// way, how its written values are kept continuous and what homework mistakes read them
+// otherwise. Everything that loops over representations (the commands and their help,
+// completions, field names, continuity, check's diagnoses) loops over that table.
 #pragma once
 
 #include <cmath>
@@ -20,10 +26,6 @@ namespace orient {
 /// `all` is written, never read: every representation at once (--to all), in the order
 /// quat, mat, euler, axis, rotvec.
 enum class Rep { euler, quat, mat, axis, rotvec, all };
-
-/// "euler", "quat", "mat", "axis", "rotvec"; nullopt for anything else.
-std::optional<Rep> parse_rep(std::string_view name);
-std::string_view rep_name(Rep rep);
 
 /// How values are written. A command has one for its input and one for its output: the
 /// flags set both, so one set serves a pipeline, and the --to- flags change the output's.
@@ -56,6 +58,82 @@ struct Notes {
   bool renormalised() const { return std::abs(quat_norm - 1) > kRoundingTolerance; }
   bool projected() const { return orthogonality_error > kRoundingTolerance; }
 };
+
+/// The most values one rotation is listed as (a 4x4 matrix), and one pose.
+inline constexpr std::size_t kMaxListed = 16;
+
+/// Values that stand for the same rotation in more than one way: q and -q; Euler angles
+/// up to whole turns (and a sequence's second solution). --continuous chooses among them,
+/// and check compares an answer with the expected value up to them.
+enum class Equivalence { none, sign, turns };
+
+/// What values must satisfy, beyond being finite, to be a rotation: a unit norm (a
+/// quaternion, normalised when it is near one), orthogonality (a matrix, projected), or
+/// nothing (every angle set, axis and vector is a rotation). check judges answers by it.
+enum class Constraint { none, unit_norm, orthogonal };
+
+/// A reading of an answer's numbers under another convention: the mistake that reads them
+/// so, and the convention and values that then hold (check's diagnoses).
+struct Misreading {
+  std::string mistake;
+  Convention conv;
+  std::vector<double> values;
+};
+
+/// One representation. Between the values as listed under a Convention and the
+/// representation's own values (canonical: Euler angles in sequence order, w x y z, the
+/// nine entries row by row for column vectors, ax ay az angle, rx ry rz), `unlist` and
+/// `list` do the listing; `decode` and `encode` the conversion (in the values' own frame
+/// and unit).
+struct RepInfo {
+  Rep rep;
+  std::string_view name;                 // "quat": --from, --to, the <a>2<b> commands
+  std::string_view title;                // "unit quaternions", for help
+  std::span<const std::size_t> counts;   // values read (mat: 9 or 16); written: counts[0],
+                                         // or the last with --4x4
+  std::size_t canonical_count;           // the representation's own values: 3, 4, 9
+  bool matrix;                           // entries of a matrix: a pose is [R|t]
+  Equivalence equivalence;
+  Constraint constraint;
+  /// listed -> canonical; throws InvalidValue (with the index) for a 4x4 that is no rotation.
+  void (*unlist)(std::span<const double> listed, const Convention& conv, double* canonical);
+  /// canonical -> listed (output_count values).
+  void (*list)(const double* canonical, const Convention& conv, double* listed);
+  /// The unit quaternion of the canonical values; throws InvalidValue for a zero
+  /// quaternion, a reflection, a matrix far from orthogonal, a zero axis with an angle.
+  Quat (*decode)(const double* canonical, const Convention& conv, Notes& notes);
+  /// The canonical values of unit quaternion q.
+  void (*encode)(const Quat& q, const Convention& conv, double* canonical, Notes& notes);
+  /// The field names of `count` listed values (see field_names).
+  std::vector<std::string> (*names)(const Convention& conv, std::size_t count);
+  /// Other families of names tools give the same fields, each a full list in the same
+  /// order, lower case (qw qx qy qz; roll pitch yaw; rvx rvy rvz); none: empty.
+  std::vector<std::vector<std::string>> (*families)(const Convention& conv);
+  /// "4 values (w x y z)": what the listed values are, for messages and help.
+  std::string (*describe)(const Convention& conv);
+  /// "quaternion (w x y z)": the label of its line in --to all's text.
+  std::string (*label)(const Convention& conv);
+  /// The scale of each listed value (types.hpp), for the cleaning of written numbers.
+  void (*scales)(const Convention& conv, std::vector<Scale>& out);
+  // Homework (core/diagnose): which flags change how the values read ...
+  bool uses_order, uses_unit, uses_scalar_order;  // (and `matrix`: the layout flags)
+  /// ... the single mistakes that read the same numbers otherwise ...
+  std::vector<Misreading> (*misreadings)(std::span<const double> values, const Convention& conv);
+  /// ... and how far (radians) rounding every value by `half` can move the rotation.
+  double (*rounding_radians)(double half, const Convention& conv);
+  /// 90 degrees about z, as listed by default: the <a>2<b> help examples.
+  std::string_view example;
+};
+
+/// Every representation that is read (the order of --help), then `all`.
+std::span<const RepInfo> reps();
+/// The representations that are read and written alone: reps() without `all`.
+std::span<const RepInfo> readable_reps();
+const RepInfo& info(Rep rep);
+
+/// "euler", "quat", "mat", "axis", "rotvec", "all"; nullopt for anything else.
+std::optional<Rep> parse_rep(std::string_view name);
+std::string_view rep_name(Rep rep);
 
 /// The numbers of values a representation takes: {3}, {4}, or {9, 16} for matrices.
 std::span<const std::size_t> value_counts(Rep rep);
@@ -92,20 +170,32 @@ std::string describe_values(Rep rep, const Convention& conv);
 /// or m11 ... m44 for count 16, column by column with --column-major; euler alpha beta
 /// gamma (the angles in sequence order), or x y z with xyz_angles, or roll pitch yaw
 /// (each angle named by its axis) with rpy_names; axis ax ay az angle;
-/// rotvec rx ry rz.
+/// rotvec rx ry rz. A pose's translation is tx ty tz, first (a matrix: its m14 m24 m34).
 std::vector<std::string> field_names(Rep rep, const Convention& conv, std::size_t count);
 
-/// Other names tools give the fields of field_names(rep, conv, count), in the same order,
-/// lower case: qw qx qy qz for a quaternion (a prefix such as q_, quat_ or orientation.
-/// is matched by the reader); roll pitch yaw and rx ry rz for the angles about x, y and z
-/// of a Tait-Bryan sequence (none for proper Euler, whose first and third axes are one);
-/// rvx rvy rvz for a rotation vector.
-std::vector<std::vector<std::string>> field_aliases(Rep rep, const Convention& conv);
+/// Other families of names tools give the rotation fields of field_names(rep, conv, count),
+/// each a full list in the same order, lower case: qw qx qy qz for a quaternion (a prefix
+/// such as q_, quat_ or orientation. is matched by the reader); roll pitch yaw and rx ry
+/// rz for the angles about x, y and z of a Tait-Bryan sequence (none for proper Euler,
+/// whose first and third axes are one); rvx rvy rvz for a rotation vector. Of a rotation
+/// alone (a pose's translation is a family of its own: position_families()).
+std::vector<std::vector<std::string>> field_families(Rep rep, const Convention& conv);
+
+/// The names tools give a position (a pose's translation), each family x y z in order:
+/// tx ty tz, px py pz, x y z (read with a prefix that says position: pos_, position.,
+/// p_RS_R_, translation.).
+std::vector<std::vector<std::string>> position_families();
 
 /// The 3x3 rotation part of 9 or 16 matrix values as listed under `conv` (row-major or
 /// --column-major, --row-vectors transposed), as the lecture's p' = M p matrix, before
 /// any check of orthogonality. Throws InvalidValue for a 4x4 that is not a pure rotation.
 Mat3 matrix_from_values(std::span<const double> values, const Convention& conv);
+
+/// The representation's own values (RepInfo) of `values` listed under `conv`: Euler
+/// angles in sequence order, w x y z, the nine entries for column vectors row by row. For
+/// explain, which shows each step of decode(). Throws InvalidValue as decode() does for a
+/// wrong count, a non-finite value or a 4x4 that is not a pure rotation.
+std::vector<double> canonical_values(Rep rep, std::span<const double> values, const Convention& conv);
 
 /// The unit quaternion of `values` read as `rep`. Throws InvalidValue (with the index of
 /// the offending value where there is one) for a wrong count, a NaN or infinity, a zero
@@ -132,6 +222,9 @@ Pose decode_pose(Rep rep, std::span<const double> values, const Convention& conv
 /// rotation alone under `conv`: after tx ty tz, or a matrix's 3x3 part as 9 values in the
 /// same layout. For what reads rotations' values (check's readings of mistakes).
 std::vector<double> pose_rotation_values(Rep rep, std::span<const double> values, const Convention& conv);
+
+/// The translation of a pose's `values` (conv.pose counts) as listed, in the values' frame.
+Vec3 pose_translation_values(Rep rep, std::span<const double> values, const Convention& conv);
 
 /// Appends pose p written as `rep` under `conv` (12 or, with --4x4, 16 matrix values);
 /// without conv.pose, encode() of its rotation alone.

@@ -271,7 +271,7 @@ class CsvReader : public Reader {
       }
       const std::vector<std::string>& out =
           spec_.layouts.empty() ? input : spec_.layouts.front().out;
-      group_layouts_.push_back({input, detail::group_output_names(input, out), false, "", 0});
+      group_layouts_.push_back(Layout::written(g.out.empty() ? detail::group_output_names(input, out) : g.out));
     }
     // Groups whose names came out alike (no common prefix or suffix) are numbered.
     for (std::size_t a = 0; a < group_layouts_.size(); ++a) {
@@ -285,6 +285,15 @@ class CsvReader : public Reader {
       }
     }
     for (const Layout& l : group_layouts_) layouts.push_back(&l);
+    if (header != nullptr) {  // no output name may be a field passed through
+      std::vector<std::string> out;
+      std::vector<std::size_t> used;
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        out.insert(out.end(), group_layouts_[g].out.begin(), group_layouts_[g].out.end());
+        for (std::size_t p : groups[g].positions) used.push_back(p - 1);
+      }
+      detail::check_output_names(out, *header, used);
+    }
     picker_.emplace(std::move(groups), std::move(layouts));
   }
 
@@ -420,6 +429,10 @@ class CsvReader : public Reader {
   void read_header(const std::vector<RawField>& fields, std::size_t line) {
     header_.clear();
     for (const RawField& f : fields) header_.push_back(value_text(f));
+    if (const std::string* twice = detail::repeated_name(header_)) {
+      fatal_ = true;  // which of the two is meant cannot be known
+      throw InputError({in_.name(), line, 1}, "the header names the field " + *twice + " twice: found " + joined(header_));
+    }
     if (grouped_) {
       start_groups(&header_);
       return;
@@ -433,16 +446,18 @@ class CsvReader : public Reader {
     }
     if (!match) {
       fatal_ = true;
+      const std::string hint = detail::names_hint(spec_, header_);
       throw InputError({in_.name(), line, 1}, "the header names no rotation fields: expected " +
                                                   detail::expected_names(spec_) +
                                                   " (or --columns with the names or positions "
                                                   "that hold them); found " + joined(header_) +
-                                                  detail::columns_example(spec_, header_));
+                                                  (hint.empty() ? detail::columns_example(spec_, header_) : "; " + hint));
     }
+    detail::check_output_names(match->out, header_, match->fields);
     layout_ = match->layout;
     if (!match->exact) {  // a family's names: the output keeps their prefix and suffix
       matched_ = *layout_;
-      matched_.out = detail::group_output_names(match->matched, layout_->out);
+      matched_.out = match->out;
       layout_ = &matched_;
     }
     slot_of_field_.assign(header_.size(), -1);
@@ -600,10 +615,7 @@ class CsvWriter : public Writer {
     for_each_part(
         in, out, [&](const Field& f) { name(f.name); },
         [&](const Layout* l, std::size_t, std::size_t count, const Group* g) {
-          const std::string path = g != nullptr ? g->path : std::string();
-          for (std::size_t n = 0; n < count && l != nullptr && n < l->out.size(); ++n) {
-            name(path.empty() ? l->out[n] : path + l->out[n]);
-          }
+          for (std::size_t n = 0; n < count && l != nullptr && n < l->out.size(); ++n) name(l->out[n]);
           if (g != nullptr && !g->rest.empty()) name(g->object_key);
         });
   }

@@ -37,6 +37,15 @@ class RecordRejected : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Field names the command line asks for that cannot be used (exit status 2, a usage
+/// error): an output name that is also a pass-through field of the input, two output
+/// fields of one name, --columns names that another flag would read. Names the field;
+/// nothing of the record is written.
+class NameError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A file that cannot be opened, read or written (exit status 4).
 class IoError : public std::runtime_error {
  public:

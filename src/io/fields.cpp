@@ -62,63 +62,217 @@ std::string family_key(std::string_view name) {
   return key;
 }
 
-}  // namespace
+bool separator(char c) {
+  return c == '.' || c == '_' || c == ' ';
+}
 
-std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector<std::string>& names) {
-  for (const Layout& l : spec.layouts) {  // the names as they are: today's fast answer
-    if (l.nested || l.in.empty()) continue;
-    LayoutMatch m{&l, {}, true, l.in};
-    for (const std::string& name : l.in) {
-      const auto it = std::find(names.begin(), names.end(), name);
-      if (it == names.end()) break;
-      m.fields.push_back(static_cast<std::size_t>(it - names.begin()));
+// A prefix that says its x y z are a position: none, or one with a word for it
+// (pos_, position., p_RS_R_, translation_, t_).
+bool says_position(std::string_view prefix) {
+  if (prefix.empty()) return true;
+  static constexpr std::string_view kWords[] = {"p", "pos", "position", "t", "trans", "translation", "location", "loc"};
+  std::size_t at = 0;
+  while (at < prefix.size()) {
+    std::size_t end = at;
+    while (end < prefix.size() && !separator(prefix[end])) ++end;
+    const std::string_view word = prefix.substr(at, end - at);
+    for (std::string_view w : kWords) {
+      if (word == w) return true;
     }
-    if (m.fields.size() == l.in.size()) return m;
+    at = end + 1;
   }
-  std::vector<std::string> keys;
-  for (const std::string& n : names) keys.push_back(family_key(n));
-  for (const Layout& l : spec.layouts) {
-    if (l.nested || l.in.empty()) continue;
-    // prefix -> the field of each layout name under it (names.size() when none yet)
-    std::vector<std::pair<std::string, std::vector<std::size_t>>> prefixes;
-    for (std::size_t f = 0; f < keys.size(); ++f) {
-      for (std::size_t i = 0; i < l.in.size(); ++i) {
-        std::vector<std::string> forms = {family_key(l.in[i])};
-        if (i < l.aliases.size()) forms.insert(forms.end(), l.aliases[i].begin(), l.aliases[i].end());
-        for (const std::string& form : forms) {
-          const std::string& k = keys[f];
-          if (k.size() < form.size() || k.compare(k.size() - form.size(), form.size(), form) != 0) continue;
-          const std::string prefix = k.substr(0, k.size() - form.size());
-          if (!prefix.empty() && prefix.back() != '.' && prefix.back() != '_' && prefix.back() != ' ') continue;
-          auto it = std::find_if(prefixes.begin(), prefixes.end(), [&](const auto& p) { return p.first == prefix; });
-          if (it == prefixes.end()) {
-            prefixes.push_back({prefix, std::vector<std::size_t>(l.in.size(), names.size())});
-            it = prefixes.end() - 1;
+  return false;
+}
+
+// A way the names hold a family: the prefix and form, and the field of each name.
+struct Candidate {
+  std::string prefix;
+  std::size_t form = 0;
+  std::vector<std::size_t> fields;
+  bool exact = false;  // the first form's names as they are, no prefix
+};
+
+std::vector<Candidate> candidates(const Family& f, const std::vector<std::string>& names,
+                                  const std::vector<std::string>& keys) {
+  std::vector<Candidate> out;
+  if (f.position != 0) {
+    if (f.position <= names.size()) out.push_back({"", 0, {f.position - 1}, true});
+    return out;
+  }
+  for (std::size_t k = 0; k < f.forms.size(); ++k) {
+    const std::vector<std::string>& form = f.forms[k];
+    std::vector<Candidate> found;  // one per prefix
+    for (std::size_t i = 0; i < form.size(); ++i) {
+      const std::string fk = family_key(form[i]);
+      for (std::size_t n = 0; n < keys.size(); ++n) {
+        const std::string& key = keys[n];
+        std::string prefix;
+        if (!f.prefixed) {
+          if (key != fk) continue;
+        } else {
+          if (key.size() < fk.size() || key.compare(key.size() - fk.size(), fk.size(), fk) != 0) continue;
+          prefix = key.substr(0, key.size() - fk.size());
+          if (!prefix.empty() && !separator(prefix.back())) continue;
+        }
+        auto it = std::find_if(found.begin(), found.end(), [&](const Candidate& c) { return c.prefix == prefix; });
+        if (it == found.end()) {
+          found.push_back({prefix, k, std::vector<std::size_t>(form.size(), names.size()), false});
+          it = found.end() - 1;
+        }
+        if (it->fields[i] == names.size()) it->fields[i] = n;
+      }
+    }
+    for (Candidate& c : found) {
+      if (std::find(c.fields.begin(), c.fields.end(), names.size()) != c.fields.end()) continue;
+      c.exact = k == 0 && c.prefix.empty();
+      for (std::size_t i = 0; c.exact && i < form.size(); ++i) c.exact = names[c.fields[i]] == form[i];
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+bool overlaps(const Candidate& c, const std::vector<bool>& used) {
+  return std::any_of(c.fields.begin(), c.fields.end(), [&](std::size_t f) { return used[f]; });
+}
+
+std::size_t common_length(std::string_view a, std::string_view b) {
+  std::size_t n = 0;
+  while (n < a.size() && n < b.size() && a[n] == b[n]) ++n;
+  return n;
+}
+
+std::string columns_of(const Candidate& c, const std::vector<std::string>& names) {
+  std::string cols;
+  for (std::size_t f : c.fields) cols += (cols.empty() ? "" : ",") + names[f];
+  return cols;
+}
+
+// The candidate of each family of flat layout `l` in `names`, or false when a family is
+// not held. Rotations are chosen first, then positions (nearest the rotation), then the rest.
+bool resolve(const Layout& l, const std::vector<std::string>& names, const std::vector<std::string>& keys,
+             std::vector<Candidate>& chosen) {
+  chosen.assign(l.families.size(), Candidate{});
+  std::vector<bool> used(names.size(), false);
+  std::string rotation_prefix;
+  for (Family::Role role : {Family::Role::rotation, Family::Role::position, Family::Role::time, Family::Role::value}) {
+    for (std::size_t k = 0; k < l.families.size(); ++k) {
+      const Family& f = l.families[k];
+      if (f.role != role) continue;
+      std::vector<Candidate> all = candidates(f, names, keys), free;
+      for (Candidate& c : all) {
+        const bool bare_axes = role == Family::Role::position && f.forms[c.form].front() == "x";
+        if (!overlaps(c, used) && (!bare_axes || says_position(c.prefix))) free.push_back(std::move(c));
+      }
+      if (free.empty()) return false;
+      if (free.size() > 1) {
+        const auto exact = std::count_if(free.begin(), free.end(), [](const Candidate& c) { return c.exact; });
+        if (exact == 1) {
+          free.erase(std::remove_if(free.begin(), free.end(), [](const Candidate& c) { return !c.exact; }), free.end());
+        } else if (role == Family::Role::position) {  // the nearest the rotation's prefix
+          std::size_t best = 0, count = 0;
+          for (const Candidate& c : free) best = std::max(best, common_length(c.prefix, rotation_prefix));
+          for (const Candidate& c : free) count += common_length(c.prefix, rotation_prefix) == best ? 1U : 0U;
+          if (count == 1) {
+            free.erase(std::remove_if(free.begin(), free.end(),
+                                      [&](const Candidate& c) { return common_length(c.prefix, rotation_prefix) != best; }),
+                       free.end());
           }
-          if (it->second[i] == names.size()) it->second[i] = f;
         }
       }
-    }
-    std::vector<const std::vector<std::size_t>*> complete;
-    for (const auto& p : prefixes) {
-      if (std::find(p.second.begin(), p.second.end(), names.size()) == p.second.end()) complete.push_back(&p.second);
-    }
-    if (complete.empty()) continue;
-    if (complete.size() > 1) {
-      std::string options;
-      for (const auto* c : complete) {
-        std::string cols;
-        for (std::size_t f : *c) cols += (cols.empty() ? "" : ",") + names[f];
-        options += (options.empty() ? "--columns " : ", or --columns ") + cols;
+      if (free.size() > 1) {
+        std::string options;
+        for (const Candidate& c : free) options += (options.empty() ? "--columns " : ", or --columns ") + columns_of(c, names);
+        throw InvalidNames("the names hold " + std::to_string(free.size()) + " sets of " +
+                           (role == Family::Role::position ? "position" : role == Family::Role::rotation ? "rotation" : "the same") +
+                           " fields; say which with " + options);
       }
-      throw InvalidNames("the names hold " + std::to_string(complete.size()) +
-                         " sets of rotation fields; say which with " + options);
+      for (std::size_t f : free.front().fields) used[f] = true;
+      if (role == Family::Role::rotation && rotation_prefix.empty()) rotation_prefix = free.front().prefix;
+      chosen[k] = std::move(free.front());
     }
-    LayoutMatch m{&l, *complete.front(), false, {}};
-    for (std::size_t f : m.fields) m.matched.push_back(names[f]);
+  }
+  return true;
+}
+
+}  // namespace
+
+const std::string* repeated_name(const std::vector<std::string>& names) {
+  for (std::size_t a = 1; a < names.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (names[a] == names[b] && !names[a].empty()) return &names[a];
+    }
+  }
+  return nullptr;
+}
+
+std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector<std::string>& names, bool every) {
+  std::vector<std::string> keys;
+  for (const std::string& n : names) keys.push_back(family_key(n));
+  std::vector<Candidate> chosen;
+  for (const Layout& l : spec.layouts) {
+    if (l.nested || l.families.empty()) continue;
+    if (!resolve(l, names, keys, chosen)) continue;
+    LayoutMatch m{&l, {}, {}, true};
+    for (const Candidate& c : chosen) {
+      m.fields.insert(m.fields.end(), c.fields.begin(), c.fields.end());
+      m.exact = m.exact && c.exact;
+    }
+    if (every && m.fields.size() != names.size()) continue;
+    for (const OutNames& o : l.outs) {
+      if (o.source < 0) {
+        m.out.insert(m.out.end(), o.forms.front().begin(), o.forms.front().end());
+        continue;
+      }
+      const Candidate& c = chosen[static_cast<std::size_t>(o.source)];
+      std::vector<std::string> matched;
+      for (std::size_t f : c.fields) matched.push_back(names[f]);
+      // The same names out as in (a position, a time, a rotation kept as it is): as the
+      // input spells them; else the output's, under the input's prefix and unit.
+      // The spelling matched is kept when the output is the same kind of thing (the same
+      // names, in another order: a quaternion written scalar-last); forms of other kinds
+      // do not correspond (qw qx qy qz read, alpha beta gamma written).
+      const std::vector<std::string>& in = l.families[static_cast<std::size_t>(o.source)].forms.front();
+      const bool same_kind = c.form < o.forms.size() && std::is_permutation(in.begin(), in.end(), o.forms.front().begin(), o.forms.front().end());
+      const std::vector<std::string> out =
+          l.families[static_cast<std::size_t>(o.source)].forms == o.forms
+              ? matched
+              : group_output_names(matched, same_kind ? o.forms[c.form] : o.forms.front());
+      m.out.insert(m.out.end(), out.begin(), out.end());
+    }
+    m.exact = m.exact && m.out == l.out;
     return m;
   }
   return std::nullopt;
+}
+
+std::string names_hint(const InputSpec& spec, const std::vector<std::string>& names) {
+  std::vector<std::string> keys;
+  for (const std::string& n : names) keys.push_back(family_key(n));
+  std::vector<Candidate> chosen;
+  for (const Hint& h : spec.hints) {
+    try {
+      if (resolve(h.layout, names, keys, chosen)) return h.advice;
+    } catch (const InvalidNames&) {
+      return h.advice;
+    }
+  }
+  return {};
+}
+
+void check_output_names(const std::vector<std::string>& out, const std::vector<std::string>& names,
+                        const std::vector<std::size_t>& used) {
+  for (std::size_t a = 0; a < out.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (out[a] == out[b]) throw NameError("the output would name two fields " + out[a]);
+    }
+    for (std::size_t n = 0; n < names.size(); ++n) {
+      if (names[n] == out[a] && std::find(used.begin(), used.end(), n) == used.end()) {
+        throw NameError("the output field " + out[a] + " is also a field of the input, passed through: "
+                        "give the output other names (--to-columns)");
+      }
+    }
+  }
 }
 
 std::string columns_example(const InputSpec& spec, const std::vector<std::string>& names) {
@@ -253,3 +407,75 @@ std::string field_text(const Field& f) {
 }
 
 }  // namespace orient::io::detail
+
+namespace orient::io {
+
+Family Family::named(std::string name, Role role) {
+  Family f;
+  f.forms = {{std::move(name)}};
+  f.role = role;
+  f.prefixed = false;
+  return f;
+}
+
+Layout Layout::flat(std::vector<Family> families, std::vector<OutNames> outs) {
+  Layout l;
+  for (const Family& f : families) l.in.insert(l.in.end(), f.forms.front().begin(), f.forms.front().end());
+  for (const OutNames& o : outs) l.out.insert(l.out.end(), o.forms.front().begin(), o.forms.front().end());
+  l.families = std::move(families);
+  l.outs = std::move(outs);
+  return l;
+}
+
+Layout Layout::written(std::vector<std::string> out) {
+  Layout l;
+  l.in = out;
+  l.outs = {OutNames{{out}, -1}};
+  l.out = std::move(out);
+  return l;
+}
+
+Layout Layout::nested_member(std::vector<std::string> members, std::vector<std::string> out,
+                             std::string nested_out, std::size_t group, std::size_t leading, std::size_t trailing) {
+  Layout l;
+  l.in = std::move(members);
+  l.outs = {OutNames{{out}, -1}};
+  l.out = std::move(out);
+  l.nested = true;
+  l.nested_out = std::move(nested_out);
+  l.group = group;
+  l.leading = leading;
+  l.trailing = trailing;
+  return l;
+}
+
+void resolve_columns(InputSpec& spec) {
+  auto joined = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+    return s;
+  };
+  for (ColumnGroup& g : spec.groups) {
+    if (g.names.empty()) continue;
+    if (const std::string* twice = detail::repeated_name(g.names)) {
+      throw NameError("--columns " + joined(g.names) + ": " + *twice + " is given twice");
+    }
+    std::optional<detail::LayoutMatch> m;
+    try {
+      m = detail::match_layout(spec, g.names, true);
+    } catch (const detail::InvalidNames& e) {
+      throw NameError("--columns " + joined(g.names) + ": " + e.what());
+    }
+    if (m) {  // a family of the command's: by name, in the command's order
+      std::vector<std::string> ordered;
+      for (std::size_t f : m->fields) ordered.push_back(g.names[f]);
+      g.names = std::move(ordered);
+      g.out = m->out;
+      continue;
+    }
+    const std::string hint = detail::names_hint(spec, g.names);
+    if (!hint.empty()) throw NameError("--columns " + joined(g.names) + ": " + hint);
+  }
+}
+
+}  // namespace orient::io

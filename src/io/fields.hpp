@@ -79,18 +79,37 @@ std::vector<std::string> group_output_names(const std::vector<std::string>& inpu
 /// The fields of a record's names that hold a layout's values.
 struct LayoutMatch {
   const Layout* layout = nullptr;
-  std::vector<std::size_t> fields;  // per layout name, the index of its field in `names`
-  bool exact = true;                // the names themselves, not a family's
-  std::vector<std::string> matched;  // the names matched, in the layout's order
+  std::vector<std::size_t> fields;  // per value, in the layout's order: its field in `names`
+  /// The output names: layout->out when `exact`, else each OutNames resolved against the
+  /// family it keeps the prefix and spelling of.
+  std::vector<std::string> out;
+  bool exact = true;                // the layout's own names, as they are
 };
 
 /// Which flat layout of `spec` the field names `names` hold (a CSV header, a JSON object's
-/// keys): the first whose names are all present as they are; else the first whose names
-/// or aliases are all present, case-insensitively, with one common prefix ending in '.',
-/// '_' or ' ' and with a unit in brackets ignored ("q_RS_w []", "field.orientation.x",
-/// "QW"). nullopt when none is; throws InvalidNames when a layout's family is there more
-/// than once (two prefixes), naming the --columns of each.
-std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector<std::string>& names);
+/// keys, the names given to --columns): the first each of whose families is there (see
+/// Family), preferring the names as they are. A family is held when every name of one of
+/// its forms is there under one prefix; of several, a position's is the one whose prefix
+/// says position (empty, pos, position, p, t, translation: x y z, p_RS_R_x [m],
+/// field.pose.position.x) nearest the rotation's. nullopt when no layout is held; throws
+/// InvalidNames when a family is held more than once (two prefixes), naming the
+/// --columns of each, and NameError when a name the layout reads is there twice.
+/// With `every`, a layout matches only when it uses every one of `names` (--columns).
+std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector<std::string>& names,
+                                        bool every = false);
+
+/// The advice of the first of spec.hints whose layout `names` hold, or empty: names that
+/// a flag would read ("x y z name the angles about x, y and z: give --xyz-angles").
+std::string names_hint(const InputSpec& spec, const std::vector<std::string>& names);
+
+/// Throws NameError when an output name is also a pass-through field's (`names` minus
+/// the `used` fields) or two output names are one: the output would name two fields alike.
+void check_output_names(const std::vector<std::string>& out, const std::vector<std::string>& names,
+                        const std::vector<std::size_t>& used);
+
+/// The first name given twice in `names` (a CSV header, a JSON object's keys), or
+/// nullptr: which of two fields of one name is meant cannot be known, so readers refuse it.
+const std::string* repeated_name(const std::vector<std::string>& names);
 
 /// Names that hold a rotation more than once: the message says which --columns to give.
 class InvalidNames : public std::runtime_error {

@@ -41,15 +41,25 @@ std::optional<char> parse_delimiter(std::string_view name);
 struct ColumnGroup {
   std::vector<std::string> names;
   std::vector<std::size_t> positions;
+  /// The output names when the names are a family of the command's (resolve_columns):
+  /// the family's prefix and spelling kept; empty: derived from the names.
+  std::vector<std::string> out;
 };
 
 /// "5-8", "2,3,4", "qw,qx,qy,qz": positions and ranges, or names, not both. nullopt with
 /// `error` set otherwise.
 std::optional<ColumnGroup> parse_column_group(std::string_view text, std::string& error);
 
+/// Names a command does not read as they stand, and the flag that would read them so.
+struct Hint {
+  Layout layout;
+  std::string advice;
+};
+
 /// What a command's records look like, for the readers.
 struct InputSpec {
   std::vector<Layout> layouts;       // tried in order against named records
+  std::vector<Hint> hints;           // for messages: names the layouts miss
   /// --columns, each a rotation: these fields hold the values, whatever the layouts say.
   /// Groups are placed in the record in the order their first fields appear.
   std::vector<ColumnGroup> groups;
@@ -68,6 +78,13 @@ class Reader {
   /// returns false.
   virtual bool next(Record& rec) = 0;
 };
+
+/// --columns names that hold one of the command's families (qx,qy,qz,qw: a quaternion by
+/// its names) are put in the command's order, each group's output names resolved; other
+/// names stay in the order given (the command's order, by position). Throws NameError for
+/// names a flag of the command would read (spec.hints: x,y,z for the angles about x, y, z,
+/// without --xyz-angles) and for a name given twice.
+void resolve_columns(InputSpec& spec);
 
 std::unique_ptr<Reader> make_reader(Format f, LineInput& in, const InputSpec& spec);
 

@@ -13,12 +13,6 @@
 
 namespace orient::io {
 
-/// How a command's values are named in a record with named fields (a CSV header, a JSON
-/// object). `in` lists the input fields in the order the command takes their values; a
-/// nested layout instead has one member holding them all as an array ({"quat": [...]}).
-/// `out` names the output values the same way (CSV headers, flat JSON members); a nested
-/// layout writes them as one member `nested_out`, in inner arrays of `group` values
-/// (matrix rows) when group is not 0.
 /// One of several representations written together (--to all): its member name in JSON,
 /// its number of values (rows of a matrix), and its label in text.
 struct Part {
@@ -28,15 +22,50 @@ struct Part {
   std::string label;
 };
 
+/// A family of fields read by name: the names of some of a command's values (a rotation's,
+/// a position's, a time), in the command's order, in each spelling tools use. A record's
+/// names hold the family when every name of one spelling (form) is there under one prefix,
+/// never a mix: w x y z, or qw qx qy qz, or field.orientation.w ..., or q_RS_w [] ...
+struct Family {
+  enum class Role { rotation, position, time, value };
+  std::vector<std::vector<std::string>> forms;  // forms[0]: orient's own names
+  Role role = Role::rotation;
+  /// A prefix ending in '.', '_' or ' ' ("field.pose.orientation.", "q_RS_") and a unit in
+  /// brackets ("[m]") allowed, case ignored; otherwise the name alone, its case and unit
+  /// ignored (a time: t, "timestamp [ns]"; a --lerp field).
+  bool prefixed = true;
+  /// Not 0: the field at this 1-based position of the record, whatever its name
+  /// (--time-column 1).
+  std::size_t position = 0;
+
+  /// A field of one name (a weight, a --lerp field, a time given by name).
+  static Family named(std::string name, Role role = Role::value);
+};
+
+/// The names of some of a command's output values: `forms` as Family::forms, for the
+/// output's conventions. With a `source` (an index into the layout's families), the names
+/// keep that family's prefix and unit, and its spelling when forms has the one it matched
+/// (a quaternion read as qw qx qy qz is written so); otherwise forms[0] as they are.
+struct OutNames {
+  std::vector<std::vector<std::string>> forms;
+  int source = -1;
+};
+
+/// How a command's values are named in a record with named fields (a CSV header, a JSON
+/// object). A flat layout reads `families` (in the order the command takes their values)
+/// and writes `outs`; `in` and `out` are their first forms, flat (in messages, and `out`
+/// as written once a reader has resolved the names a record has). A nested layout instead
+/// has one member holding the values as an array ({"quat": [...]}): `in` names the members
+/// read, `out` the output values in flat formats, and it writes them as one member
+/// `nested_out`, in inner arrays of `group` values (matrix rows) when group is not 0.
 struct Layout {
+  std::vector<Family> families;
+  std::vector<OutNames> outs;
   std::vector<std::string> in;
   std::vector<std::string> out;
   bool nested = false;
   std::string nested_out;
   std::size_t group = 0;
-  /// Other names of each `in` field in headers as tools write them (qw for w, roll for
-  /// the x angle), matched as detail::match_layout says; empty: none.
-  std::vector<std::vector<std::string>> aliases = {};
   /// A nested layout written flat under the `out` names (--to-columns).
   bool flat_out = false;
   /// A nested layout's first `leading` values are members of their own, named out[0...],
@@ -49,6 +78,15 @@ struct Layout {
   /// Several representations (--to all): JSON writes one member each, text one labelled
   /// line each (a matrix as its rows), CSV the `out` names.
   std::vector<Part> parts = {};
+
+  /// Fields read by name, written under `outs`.
+  static Layout flat(std::vector<Family> families, std::vector<OutNames> outs);
+  /// Output names only (a record that is written, not read: random, a mean).
+  static Layout written(std::vector<std::string> out);
+  /// One member holding the values ({"quat": [...]}); `leading` members before it.
+  static Layout nested_member(std::vector<std::string> members, std::vector<std::string> out,
+                              std::string nested_out, std::size_t group, std::size_t leading = 0,
+                              std::size_t trailing = 0);
 };
 
 /// A field that is not part of the rotation: kept, value and place, in the output.
@@ -61,6 +99,16 @@ struct Field {
   Kind kind = Kind::csv;
 };
 
+/// Where output values go inside a JSON object member's text: `count` of them from the
+/// group's output value `first`, at `at`, their names there without the object's `path`
+/// ("pose.orientation.").
+struct Hole {
+  std::size_t at = 0;
+  std::size_t first = 0;
+  std::size_t count = 0;
+  std::string path;
+};
+
 /// One rotation of a record that holds several (--columns given more than once: the
 /// joints of a BVH frame line), or one picked from other fields (--columns 5-8).
 struct Group {
@@ -68,16 +116,15 @@ struct Group {
   std::size_t count = 0;
   std::size_t at = 0;              // its output goes before passthrough[at]
   const Layout* layout = nullptr;  // the names of its output (named records); else none
-  /// A rotation inside a JSON object member (--columns pose.orientation.x,...): that
-  /// member's key, its text with the rotation's members cut out and `hole` where the
-  /// output members go, and the path of the rotation's object ("pose.orientation.") that
-  /// prefixes its output names in flat formats. `rest` is the member without the
-  /// rotation (JSON), written as a field of its own in flat formats; empty when the member
-  /// holds nothing else. Empty key: top level.
+  /// A rotation (or pose) inside a JSON object member ({"pose": {"orientation": {...}}},
+  /// --columns pose.orientation.x,...): that member's key, its text with the values'
+  /// members cut out and `holes` where the output members go, in the text's order. The layout's output names
+  /// are the full paths (pose.orientation.alpha), for flat formats. `rest` is the member
+  /// without the values (JSON), written as a field of its own in flat formats; empty when
+  /// the member holds nothing else. Empty key: top level.
   std::string object_key;
   std::string object_text;
-  std::size_t hole = 0;
-  std::string path;
+  std::vector<Hole> holes;
   std::string rest;
 };
 

@@ -161,9 +161,9 @@ TEST_CASE("keyframes: interp reads the records convert reads") {
   // A nested member, written back nested, with the time first.
   CHECK(run_orient(words("interp --at 0.5"), "{\"t\":0,\"quat\":[1,0,0,0]}\n{\"t\":1,\"quat\":[0,0,0,1]}\n").out ==
         "{\"t\":0.5,\"quat\":[0.7071067811865476,0,0,0.7071067811865475]}\n");
-  // timestamp, and the quaternion's qw qx qy qz family.
+  // timestamp, and the quaternion's qw qx qy qz family, written as it was read.
   CHECK(run_orient(words("interp --at 0.5"), "timestamp,qw,qx,qy,qz\n0,1,0,0,0\n1,0,0,0,1\n").out ==
-        "timestamp,w,x,y,z\n0.5,0.7071067811865476,0,0,0.7071067811865475\n");
+        "timestamp,qw,qx,qy,qz\n0.5,0.7071067811865476,0,0,0.7071067811865475\n");
   // --time-column by name with --columns for the rotation, and by position.
   CHECK(run_orient(words("interp --at 0.5 --time-column stamp --columns w,x,y,z"),
                    "a,stamp,w,x,y,z\n9,0,1,0,0,0\n9,1,0,0,0,1\n").out ==

@@ -43,10 +43,12 @@ io::InputSpec make_spec(std::vector<Rep>& rep_of_layout) {
   const Convention conv;
   for (Rep rep : {Rep::quat, Rep::mat, Rep::euler, Rep::axis, Rep::rotvec}) {
     const std::vector<std::string> names = field_names(rep, conv, value_counts(rep)[0]);
-    spec.layouts.push_back({names, names, false, "", 0});
+    std::vector<std::vector<std::string>> forms = {names};
+    for (std::vector<std::string>& f : field_families(rep, conv)) forms.push_back(std::move(f));
+    spec.layouts.push_back(io::Layout::flat({io::Family{forms}}, {io::OutNames{forms, 0}}));
     rep_of_layout.push_back(rep);
-    spec.layouts.push_back({{std::string(rep_name(rep))}, names, true, std::string(rep_name(rep)),
-                            rep == Rep::mat ? 3U : 0U});
+    spec.layouts.push_back(io::Layout::nested_member({std::string(rep_name(rep))}, names, std::string(rep_name(rep)),
+                                                     rep == Rep::mat ? 3U : 0U));
     rep_of_layout.push_back(rep);
   }
   return spec;

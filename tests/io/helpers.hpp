@@ -58,8 +58,9 @@ inline Converted convert(const std::string& input, const io::InputSpec& spec,
 /// The layouts of a quaternion in, quaternion out command (w x y z, or nested "quat").
 inline io::InputSpec quat_spec() {
   io::InputSpec s;
-  s.layouts.push_back({{"w", "x", "y", "z"}, {"w", "x", "y", "z"}, false, "", 0});
-  s.layouts.push_back({{"quat"}, {"w", "x", "y", "z"}, true, "quat", 0});
+  const io::Family q{{{"w", "x", "y", "z"}, {"qw", "qx", "qy", "qz"}}};
+  s.layouts.push_back(io::Layout::flat({q}, {io::OutNames{q.forms, 0}}));
+  s.layouts.push_back(io::Layout::nested_member({"quat"}, {"w", "x", "y", "z"}, "quat", 0));
   return s;
 }
 

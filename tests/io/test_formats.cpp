@@ -68,7 +68,7 @@ TEST_CASE("csv: a row with the wrong number of fields or a non-number names its 
 
 TEST_CASE("csv: --columns picks fields by name, in order") {
   io::InputSpec spec;
-  spec.layouts.push_back({{"qw", "qx", "qy", "qz"}, {"w", "x", "y", "z"}, false, "", 0});
+  spec.layouts.push_back(io::Layout::flat({io::Family{{{"qw", "qx", "qy", "qz"}}}}, {io::OutNames{{{"w", "x", "y", "z"}}, -1}}));
   const auto c = convert("t,qx,qy,qz,qw\n0.5,0,0,1,0\n", spec);
   CHECK(c.out == "t,w,x,y,z\n0.5,0,0,0,1\n");
 }

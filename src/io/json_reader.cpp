@@ -1,10 +1,9 @@
-// JSON Lines (one record a line) and JSON (one top-level array of records, read and
-// written as a stream). A record is an array of numbers (positional) or an object.
-//
-// Records are scanned by hand: nlohmann-json's DOM per line measured about ten times, and
-// its SAX interface about four times, slower than the CSV path (bench/README.md). The
-// scanner validates what it reads; nlohmann-json unescapes keys and strings that hold
-// escapes and escapes the strings written.
+// JSON Lines (one record a line) and JSON (one top-level array of records, read as a
+// stream). A record is an array of numbers (positional) or an object, whose members are
+// chosen by name as the CSV header's fields are (detail::match_layout): flat members, one
+// member holding an array ({"quat": [...]}), or members inside an object member
+// ({"pose": {"orientation": {...}}}), written back in place.
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -14,218 +13,32 @@
 #include <nlohmann/json.hpp>
 
 #include "io/fields.hpp"
+#include "io/json_scanner.hpp"
 #include "io/number.hpp"
 #include "io/text.hpp"
 
 namespace orient::io {
 
-namespace {
-
-constexpr int kMaxDepth = 256;  // deeper nesting is refused rather than risking the stack
-
-struct Member {
-  std::string key;
-  std::string_view raw;  // the value as written
-  std::size_t column = 0;
-  std::size_t first = 0, count = 0;  // numbers[first, first + count) when numeric
-  bool numeric = false;              // a number or an array of numbers
-  bool scalar = false;               // a single number
-};
-
-// One JSON value, held whole in memory (a line, or one element of a document).
-class Scanner {
- public:
-  Scanner(std::string_view s, const std::string& source, std::size_t line, std::size_t column0)
-      : s_(s), source_(source), line_(line), column0_(column0) {}
-
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError({source_, line_, column0_ + i_}, what);
-  }
-  [[noreturn]] void unexpected(const char* expected) const {
-    if (i_ >= s_.size()) fail(std::string("unexpected end of the record: expected ") + expected);
-    fail(std::string("expected ") + expected + ", found " + shown(s_.substr(i_, 12)));
-  }
-  void ws() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_;
-  }
-  int peek() const { return i_ < s_.size() ? static_cast<unsigned char>(s_[i_]) : -1; }
-  bool eat(char c) {
-    if (peek() != c) return false;
-    ++i_;
-    return true;
-  }
-  std::size_t column() const { return column0_ + i_; }
-  std::size_t at() const { return i_; }
-  std::string_view since(std::size_t from) const { return s_.substr(from, i_ - from); }
-  void end() {
-    ws();
-    if (i_ != s_.size()) unexpected("the end of the record");
-  }
-
-  // A string, checked as nlohmann-json and every other JSON reader will read it: valid
-  // escapes, \u surrogates in pairs, and valid UTF-8 (RFC 8259), so that whatever is
-  // copied to the output is valid too.
-  std::string_view string() {
-    const std::size_t from = i_;
-    if (!eat('"')) unexpected("a string");
-    for (;;) {
-      if (i_ >= s_.size()) fail("unterminated string");
-      const unsigned char c = static_cast<unsigned char>(s_[i_]);
-      if (c == '"') {
-        ++i_;
-        return since(from);
-      }
-      if (c < 0x20) fail("control character in a string");
-      if (c >= 0x80) {
-        const std::size_t n = detail::utf8_sequence(s_, i_);
-        if (n == 0) fail("invalid UTF-8 in a string: " + shown(s_.substr(i_, 4)));
-        i_ += n;
-        continue;
-      }
-      ++i_;
-      if (c != '\\') continue;
-      if (i_ >= s_.size()) fail("unterminated string");
-      const char e = s_[i_++];
-      if (e == 'u') {
-        const std::size_t at = i_ - 2;
-        const unsigned unit = hex4();
-        if (unit >= 0xDC00 && unit <= 0xDFFF) {
-          i_ = at;
-          fail("a lone low surrogate escape in a string: " + shown(s_.substr(at, 6)));
-        }
-        if (unit >= 0xD800 && unit <= 0xDBFF) {
-          const bool paired = s_.substr(i_).starts_with("\\u") && (i_ += 2, true);
-          const unsigned low = paired ? hex4() : 0;
-          if (low < 0xDC00 || low > 0xDFFF) {
-            i_ = at;
-            fail("a high surrogate escape not followed by a low one in a string: " +
-                 shown(s_.substr(at, 12)));
-          }
-        }
-      } else if (std::string_view("\"\\/bfnrt").find(e) == std::string_view::npos) {
-        fail("bad escape in a string");
-      }
-    }
-  }
-
-  // The four hex digits of a \u escape.
-  unsigned hex4() {
-    unsigned v = 0;
-    for (int n = 0; n < 4; ++n, ++i_) {
-      const int c = peek();
-      if (c < 0 || !std::isxdigit(c)) fail("bad \\u escape in a string");
-      v = v * 16 + static_cast<unsigned>(c <= '9' ? c - '0' : (c | 0x20) - 'a' + 10);
-    }
-    return v;
-  }
-
-  double number() {
-    const std::size_t from = i_;
-    while (i_ < s_.size() && std::string_view("+-.0123456789eE").find(s_[i_]) != std::string_view::npos) ++i_;
-    const std::string_view t = since(from);
-    const std::optional<double> v = detail::is_json_number(t) ? parse_number(t) : std::nullopt;
-    if (!v) {
-      i_ = from;
-      unexpected("a number");
-    }
-    if (!std::isfinite(*v)) {  // 1e400: JSON's grammar, but no reader's double
-      i_ = from;
-      fail("a number beyond the range of a double: " + shown(t));
-    }
-    return *v;
-  }
-
-  // An array of numbers, nested arrays flattened; false (position unchanged) if any
-  // element is not a number or an array of numbers.
-  bool numbers(std::vector<double>& out, std::vector<std::size_t>& columns, int depth = 0) {
-    const std::size_t from = i_, size = out.size();
-    if (depth > kMaxDepth) fail("nested too deeply");
-    if (!eat('[')) return false;
-    ws();
-    if (eat(']')) return true;
-    for (;;) {
-      ws();
-      const int c = peek();
-      if (c == '[') {
-        if (!numbers(out, columns, depth + 1)) break;
-      } else if (c == '-' || (c >= '0' && c <= '9')) {
-        columns.push_back(column());
-        out.push_back(number());
-      } else {
-        stopped(i_, "a number");
-        break;
-      }
-      ws();
-      if (eat(']')) return true;
-      if (!eat(',')) {
-        stopped(i_, "',' or ']'");
-        break;
-      }
-    }
-    i_ = from;
-    out.resize(size);
-    columns.resize(size);
-    return false;
-  }
-
-  // Where numbers() last found something else, as an error there.
-  [[noreturn]] void fail_at_stop() {
-    i_ = stop_;
-    unexpected(stop_expected_);
-  }
-
-  void skip_value(int depth = 0) {
-    if (depth > kMaxDepth) fail("nested too deeply");
-    ws();
-    const int c = peek();
-    if (c == '"') {
-      string();
-    } else if (c == '{' || c == '[') {
-      const char close = c == '{' ? '}' : ']';
-      ++i_;
-      ws();
-      if (eat(close)) return;
-      for (;;) {
-        if (c == '{') {
-          ws();
-          string();
-          ws();
-          if (!eat(':')) unexpected("':'");
-        }
-        skip_value(depth + 1);
-        ws();
-        if (eat(close)) return;
-        if (!eat(',')) unexpected(c == '{' ? "',' or '}'" : "',' or ']'");
-      }
-    } else if (c == '-' || (c >= '0' && c <= '9')) {
-      number();
-    } else {
-      for (const char* lit : {"true", "false", "null"}) {
-        if (s_.substr(i_).starts_with(lit)) {
-          i_ += std::char_traits<char>::length(lit);
-          return;
-        }
-      }
-      unexpected("a JSON value");
-    }
-  }
-
- private:
-  std::string_view s_;
-  const std::string& source_;
-  std::size_t line_, column0_;
-  std::size_t i_ = 0;
-  std::size_t stop_ = 0;  // where numbers() found what it did not expect
-  const char* stop_expected_ = "a number";
-  void stopped(std::size_t at, const char* expected) {
-    stop_ = at;
-    stop_expected_ = expected;
-  }
-};
+namespace json {
 
 std::string key_text(std::string_view raw) {
   if (raw.find('\\') == std::string_view::npos) return std::string(raw.substr(1, raw.size() - 2));
   return nlohmann::json::parse(raw).get<std::string>();
+}
+
+}  // namespace json
+
+namespace {
+
+using json::kMaxDepth;
+using json::key_text;
+using json::Member;
+using json::Scanner;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
 }
 
 // Parses one record (an array of numbers or an object) into `rec`.
@@ -254,7 +67,11 @@ class RecordParser {
       for (;;) {
         sc.ws();
         Member m;
+        const std::size_t key_column = sc.column();
         m.key = key_text(sc.string());
+        for (const Member& earlier : members_) {  // which of the two is meant cannot be known
+          if (earlier.key == m.key) throw InputError({source, line, key_column}, "the field " + m.key + " is given twice");
+        }
         sc.ws();
         if (!sc.eat(':')) sc.unexpected("':'");
         sc.ws();
@@ -273,7 +90,7 @@ class RecordParser {
         }
         m.count = numbers_.size() - m.first;
         m.raw = sc.since(from);
-        add(std::move(m));
+        members_.push_back(std::move(m));
         sc.ws();
         if (sc.eat('}')) break;
         if (!sc.eat(',')) sc.unexpected("',' or '}'");
@@ -296,13 +113,13 @@ class RecordParser {
     std::size_t first = 0, count = 0;  // numbers_[first, first + count)
     bool scalar = false, array = false;
   };
-  // A rotation inside object member `top`: its leaves (in the group's order), the member's
-  // text with them cut out and `hole` where they were, the path of their object.
+  // Values inside object member `top`: its leaves (in the values' order), the member's text
+  // with them cut out and the holes where the output goes, the text without them at all.
   struct Nested {
     std::size_t top = 0;
     std::vector<Leaf> leaves;
-    std::string text, path, rest;
-    std::size_t hole = 0;
+    std::string text, rest;
+    std::vector<Hole> holes;
     bool array = false;
   };
 
@@ -352,40 +169,37 @@ class RecordParser {
                          "--columns gives positions, but the record is an object: give member names");
       }
       ColumnGroup resolved;
-      bool array_member = false;
       const Member* first = member(cg.names.front());
       if (first == nullptr && cg.names.front().find('.') != std::string::npos) {
-        // A member path (orientation.x, pose.q): the rotation inside an object member.
-        nested_of_group[g] = nested_group(cg.names, source, line, column0);
+        // A member path (orientation.x, pose.q): the values inside an object member.
+        nested_of_group[g] = nested_group(cg.names, {cg.names.size()}, {out_count(cg)}, source, line, column0);
         const Nested& n = nested_of_group[g];
         resolved.positions.push_back(n.top + 1);
         layouts.push_back(n.array ? &group_layouts(g).leaf_nested : &group_layouts(g).leaf_flat);
         groups.push_back(std::move(resolved));
         continue;
-      } else {
-        // Numbers, and at most one member holding an array ({"t": 0, "q": [...]} with
-        // --columns t,q): the array's numbers in its place among them.
-        std::size_t array_at = cg.names.size();
-        for (std::size_t k = 0; k < cg.names.size(); ++k) {
-          const std::string& name = cg.names[k];
-          const Member* m = member(name);
-          const bool array = m != nullptr && m->numeric && !m->scalar;
-          if (m == nullptr || !(m->scalar || array)) not_a_value(name, m, source, line, column0);
-          if (array && array_at != cg.names.size()) {
-            throw InputError({source, line, m->column}, "--columns group " + cg.names[array_at] + "," + name +
-                                                            ": two members hold arrays; one group takes one");
-          }
-          if (array) array_at = k;
-          resolved.positions.push_back(static_cast<std::size_t>(m - members_.data()) + 1);
-        }
-        array_member = array_at != cg.names.size();
-        if (array_member && cg.names.size() > 1) {
-          layouts.push_back(&mixed_layout(g, array_at));
-          groups.push_back(std::move(resolved));
-          continue;
-        }
       }
-      layouts.push_back(array_member ? &group_layouts(g).nested : &group_layouts(g).flat);
+      // Numbers, and at most one member holding an array ({"t": 0, "q": [...]} with
+      // --columns t,q): the array's numbers in its place among them.
+      std::size_t array_at = cg.names.size();
+      for (std::size_t k = 0; k < cg.names.size(); ++k) {
+        const std::string& name = cg.names[k];
+        const Member* m = member(name);
+        const bool array = m != nullptr && m->numeric && !m->scalar;
+        if (m == nullptr || !(m->scalar || array)) not_a_value(name, m, source, line, column0);
+        if (array && array_at != cg.names.size()) {
+          throw InputError({source, line, m->column}, "--columns group " + cg.names[array_at] + "," + name +
+                                                          ": two members hold arrays; one group takes one");
+        }
+        if (array) array_at = k;
+        resolved.positions.push_back(static_cast<std::size_t>(m - members_.data()) + 1);
+      }
+      const bool array_member = array_at != cg.names.size();
+      if (array_member && cg.names.size() > 1) {
+        layouts.push_back(&mixed_layout(g, array_at));
+      } else {
+        layouts.push_back(array_member ? &group_layouts(g).nested : &group_layouts(g).flat);
+      }
       groups.push_back(std::move(resolved));
     }
     for (std::size_t g = 0; g < groups.size(); ++g) {  // one member holds one group at most
@@ -402,7 +216,7 @@ class RecordParser {
   }
 
   // Puts the resolved groups in the record: their values, the other members passed
-  // through, and for a rotation inside an object member, that member's text around it.
+  // through, and for values inside an object member, that member's text around them.
   void place(std::vector<ColumnGroup> groups, std::vector<const Layout*> layouts,
              std::vector<Nested>& nested_of_group, Record& rec) {
     detail::PositionPicker picker(std::move(groups), std::move(layouts));
@@ -434,14 +248,13 @@ class RecordParser {
       Group& g = rec.groups[k];
       g.object_key = members_[n.top].key;
       g.object_text = std::move(n.text);
-      g.hole = n.hole;
-      g.path = std::move(n.path);
+      g.holes = std::move(n.holes);
       g.rest = std::move(n.rest);
     }
   }
 
-  // A rotation whose names a tool's family matches inside an object member, without
-  // --columns ({"pose": {"orientation": {"x": ...}}}): written back in its place.
+  // Values whose names a family matches inside an object member, without --columns
+  // ({"pose": {"orientation": {"x": ...}}}): written back in their places.
   bool pick_nested_family(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
     std::vector<Leaf> leaves;
     std::vector<std::size_t> tops;
@@ -451,12 +264,18 @@ class RecordParser {
     for (const Leaf& leaf : leaves) keys_.push_back(leaf.path);
     const std::optional<detail::LayoutMatch> match = match_keys({source, line, column0});
     if (!match) return false;
+    std::vector<std::string> paths;
+    for (std::size_t f : match->fields) paths.push_back(keys_[f]);
+    // A hole for each family: the output values that keep its names go where its fields
+    // were (a pose's position in its object, the rotation in its; the others with the first).
+    const Layout& l = *match->layout;
+    std::vector<std::size_t> runs, counts(l.families.size(), 0);
+    for (const Family& f : l.families) runs.push_back(f.position != 0 ? 1 : f.forms.front().size());
+    for (const OutNames& o : l.outs) counts[o.source < 0 ? 0 : static_cast<std::size_t>(o.source)] += o.forms.front().size();
     std::vector<Nested> nested(1);
-    nested.front() = nested_group(match->matched, source, line, column0);
-    const std::vector<std::string> last = last_parts(match->matched);
+    nested.front() = nested_group(paths, runs, counts, source, line, column0);
     family_ = *match->layout;
-    family_.in = last;
-    family_.out = detail::group_output_names(last, match->layout->out);
+    family_.out = match->out;
     std::vector<ColumnGroup> group(1);
     group.front().positions.push_back(nested.front().top + 1);
     place(std::move(group), {&family_}, nested, rec);
@@ -535,9 +354,13 @@ class RecordParser {
     }
   }
 
-  // The group of member paths `names`, which must all lie in one object member.
-  Nested nested_group(const std::vector<std::string>& names, const std::string& source,
-                      std::size_t line, std::size_t column0) {
+  // The values of member paths `names`, which must all lie in one object member. `runs`
+  // says how many of the names are each of the input's families, `counts` how many output
+  // values go in each family's place (its hole: where the family's first field in the text
+  // was); a family with no output values leaves no hole.
+  Nested nested_group(const std::vector<std::string>& names, const std::vector<std::size_t>& runs,
+                      const std::vector<std::size_t>& counts, const std::string& source, std::size_t line,
+                      std::size_t column0) {
     std::vector<Leaf> leaves;
     std::vector<std::size_t> tops;
     flatten_members(source, line, leaves, tops);
@@ -561,57 +384,115 @@ class RecordParser {
       n.leaves.push_back(leaf);
     }
     for (std::size_t k = 0; k < leaves.size(); ++k) in_top += tops[k] == n.top ? 1U : 0U;
-    const bool rest = in_top > n.leaves.size();
-    // Cut the leaves out of the member's text, the last first so that offsets hold; the
-    // first (in the text) leaves the hole, the others go with the comma before them.
-    std::vector<const Leaf*> by_place;
-    for (const Leaf& leaf : n.leaves) by_place.push_back(&leaf);
-    std::sort(by_place.begin(), by_place.end(), [](const Leaf* a, const Leaf* b) { return a->begin < b->begin; });
-    n.text = std::string(members_[n.top].raw);
-    for (std::size_t k = by_place.size(); k-- > 0;) {
-      const Leaf& leaf = *by_place[k];
-      std::size_t from = leaf.begin;
-      if (k != 0) {
-        while (from > 0 && n.text[from - 1] != ',') --from;
-        if (from > 0) --from;
+    // Each leaf's family; the first of a family in the text leaves its hole.
+    std::vector<Cut> cuts;
+    std::size_t k = 0, value = 0;
+    for (std::size_t r = 0; r < runs.size() && k < n.leaves.size(); ++r) {
+      const std::size_t start = k;
+      k = std::min(k + runs[r], n.leaves.size());
+      std::size_t first = start;
+      for (std::size_t j = start; j < k; ++j) {
+        if (n.leaves[j].begin < n.leaves[first].begin) first = j;
       }
-      n.text.erase(from, leaf.end - from);
-      if (k == 0) n.hole = from;
+      const bool hole = counts[r] != 0 && first < k;
+      for (std::size_t j = start; j < k; ++j) {
+        cuts.push_back({n.leaves[j].begin, hole && j == first ? n.holes.size() : std::string::npos});
+      }
+      if (hole) {
+        const std::string& path = n.leaves[first].path;
+        n.holes.push_back(Hole{0, value, counts[r], path.substr(0, path.rfind('.') + 1)});
+        value += counts[r];
+      }
     }
-    const std::string& path = n.leaves.front().path;
-    n.path = path.substr(0, path.rfind('.') + 1);
-    if (rest) {  // the text without the hole, and without the comma beside it
-      n.rest = n.text;
-      std::size_t before = n.hole, after = n.hole;
-      while (before > 0 && (n.rest[before - 1] == ' ' || n.rest[before - 1] == '\t')) --before;
-      while (after < n.rest.size() && (n.rest[after] == ' ' || n.rest[after] == '\t')) ++after;
-      if (before > 0 && n.rest[before - 1] == ',') {
-        n.rest.erase(before - 1, n.hole - before + 1);
-      } else if (after < n.rest.size() && n.rest[after] == ',') {
-        n.rest.erase(n.hole, after - n.hole + 1);
-      }
+    const std::string_view raw = members_[n.top].raw;
+    Scanner sc(raw, source, line, members_[n.top].column);
+    rebuild(sc, cuts, n.text, &n.holes, 0);
+    std::sort(n.holes.begin(), n.holes.end(), [](const Hole& a, const Hole& b) { return a.at < b.at; });
+    if (in_top > n.leaves.size()) {  // the member holds other things: it without the values
+      Scanner again(raw, source, line, members_[n.top].column);
+      rebuild(again, cuts, n.rest, nullptr, 0);
     }
     return n;
   }
 
+  // A leaf cut out of an object member's text: at `begin`; `hole` the index of the hole
+  // it leaves, or npos.
+  struct Cut {
+    std::size_t begin;
+    std::size_t hole;
+  };
+
+  // The object at sc (its text from '{') written again into `out`, compactly, without the
+  // leaves of `cuts`, and where a cut leaves a hole, the hole (its place in `out`, when
+  // `holes` is given; otherwise it is left out too). Every other member as written.
+  void rebuild(Scanner& sc, const std::vector<Cut>& cuts, std::string& out, std::vector<Hole>* holes, int depth) {
+    if (depth > kMaxDepth) sc.fail("nested too deeply");
+    sc.eat('{');
+    out += '{';
+    bool first = true;
+    auto separate = [&] {
+      if (!first) out += ',';
+      first = false;
+    };
+    sc.ws();
+    if (!sc.eat('}')) {
+      for (;;) {
+        sc.ws();
+        const std::size_t begin = sc.at();
+        const std::string_view key = sc.string();
+        sc.ws();
+        sc.eat(':');
+        sc.ws();
+        const auto cut = std::find_if(cuts.begin(), cuts.end(), [&](const Cut& c) { return c.begin == begin; });
+        if (cut != cuts.end()) {
+          sc.skip_value();
+          if (holes != nullptr && cut->hole != std::string::npos) {
+            separate();
+            (*holes)[cut->hole].at = out.size();
+          }
+        } else if (sc.peek() == '{') {
+          separate();
+          out.append(key).append(":");
+          rebuild(sc, cuts, out, holes, depth + 1);
+        } else {
+          const std::size_t from = sc.at();
+          sc.skip_value();
+          separate();
+          out.append(key).append(":").append(sc.since(from));
+        }
+        sc.ws();
+        if (sc.eat('}')) break;
+        sc.eat(',');
+      }
+    }
+    out += '}';
+  }
+
   struct GroupLayouts {
     Layout flat, nested;
-    Layout leaf_flat, leaf_nested;  // of member paths: named by their last parts
+    Layout leaf_flat, leaf_nested;  // of member paths: named by the paths
     std::map<std::size_t, Layout> mixed;  // numbers around the array at the key's place
   };
-  // The output layouts of --columns group g: flat names derived from its member names, or
-  // (one member holding an array) the same member, nested.
+  // The number of output values of a --columns group.
+  std::size_t out_count(const ColumnGroup& cg) const {
+    return !cg.out.empty() ? cg.out.size() : spec_.layouts.empty() ? cg.names.size() : spec_.layouts.front().out.size();
+  }
+
+  // The output layouts of --columns group g: flat names derived from its member names (or
+  // resolved from their family), or (one member holding an array) the same member, nested.
   GroupLayouts& group_layouts(std::size_t g) {
     while (group_layouts_.size() <= g) {
       const ColumnGroup& cg = spec_.groups[group_layouts_.size()];
       const std::vector<std::string> out = spec_.layouts.empty() ? cg.names : spec_.layouts.front().out;
       GroupLayouts l;
-      l.flat = {cg.names, detail::group_output_names(cg.names, out), false, "", 0};
+      l.flat = Layout::written(cg.out.empty() ? detail::group_output_names(cg.names, out) : cg.out);
       const std::size_t rows = out.size() == 9 ? 3U : out.size() == 16 ? 4U : 0U;
-      l.nested = {cg.names, out, true, cg.names.front(), rows};
-      const std::vector<std::string> leaves = last_parts(cg.names);
-      l.leaf_flat = {leaves, detail::group_output_names(leaves, out), false, "", 0};
-      l.leaf_nested = {leaves, out, true, leaves.front(), rows};
+      l.nested = Layout::nested_member(cg.names, out, cg.names.front(), rows);
+      l.leaf_flat = Layout::written(cg.out.empty() ? detail::group_output_names(cg.names, out) : cg.out);
+      const std::string path = cg.names.front().substr(0, cg.names.front().rfind('.') + 1);
+      std::vector<std::string> in_object;
+      for (const std::string& o : out) in_object.push_back(path + o);
+      l.leaf_nested = Layout::nested_member(cg.names, in_object, last_parts(cg.names).front(), rows);
       group_layouts_.push_back(std::move(l));
     }
     return group_layouts_[g];
@@ -633,49 +514,45 @@ class RecordParser {
       middle.erase(middle.end() - static_cast<std::ptrdiff_t>(trailing), middle.end());
       middle.erase(middle.begin(), middle.begin() + static_cast<std::ptrdiff_t>(at));
     }
-    Layout l;
-    l.in = names;
-    l.out.assign(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(at));
-    l.out.insert(l.out.end(), middle.begin(), middle.end());
-    l.out.insert(l.out.end(), names.end() - static_cast<std::ptrdiff_t>(trailing), names.end());
-    l.nested = true;
-    l.nested_out = names[at];
-    l.group = middle.size() == 9 ? 3U : middle.size() == 16 ? 4U : 0U;
-    l.leading = at;
-    l.trailing = trailing;
+    std::vector<std::string> out(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(at));
+    out.insert(out.end(), middle.begin(), middle.end());
+    out.insert(out.end(), names.end() - static_cast<std::ptrdiff_t>(trailing), names.end());
+    Layout l = Layout::nested_member(names, std::move(out), names[at],
+                                     middle.size() == 9 ? 3U : middle.size() == 16 ? 4U : 0U, at, trailing);
     return gl.mixed.emplace(at, std::move(l)).first->second;
   }
 
-  // Members named as tools name them (qw, orientation_w, roll): detail::match_layout. The
-  // output keeps their prefix and suffix.
-  bool pick_family(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
+  // Flat members chosen by name (detail::match_layout): the names as they are or as tools
+  // write them (qw, orientation_w, roll), resolved once for each set of keys.
+  bool pick_flat(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
     keys_.clear();
     for (const Member& m : members_) keys_.push_back(m.key);
-    const std::optional<detail::LayoutMatch> match = match_keys({source, line, column0});
-    if (!match) return false;
-    if (match->matched != family_.in) {
-      family_ = *match->layout;
-      family_.in = match->matched;
-      family_.out = detail::group_output_names(match->matched, match->layout->out);
+    if (keys_ != cached_keys_) {
+      cached_keys_ = keys_;
+      cached_ = match_keys({source, line, column0});
+      if (cached_) {
+        detail::check_output_names(cached_->out, keys_, cached_->fields);
+        if (!cached_->exact) {
+          resolved_ = *cached_->layout;
+          resolved_.out = cached_->out;
+        }
+      }
     }
-    std::vector<ColumnGroup> group(1);
-    for (std::size_t f : match->fields) {
-      if (!members_[f].scalar) not_a_value(members_[f].key, &members_[f], source, line, column0);
-      group.front().positions.push_back(f + 1);
+    if (!cached_) return false;
+    std::size_t first_used = members_.size();
+    for (std::size_t f : cached_->fields) {
+      const Member& m = members_[f];
+      if (!m.scalar) not_a_value(m.key, &m, source, line, column0);
+      rec.values.push_back(numbers_[m.first]);
+      rec.columns.push_back(number_columns_[m.first]);
+      first_used = std::min(first_used, f);
     }
-    // One group, written as the record's only rotation (values_at, layout).
-    detail::PositionPicker picker(std::move(group), {&family_});
-    picker.pick(
-        members_.size(), rec,
-        [&](std::size_t i) {
-          rec.values.push_back(numbers_[members_[i].first]);
-          rec.columns.push_back(number_columns_[members_[i].first]);
-        },
-        [&](std::size_t i) { return Field{members_[i].key, std::string(members_[i].raw), Field::Kind::json}; },
-        [](std::size_t) {});
-    rec.layout = &family_;
-    rec.values_at = rec.groups.front().at;
-    rec.groups.clear();
+    for (std::size_t n = 0; n < members_.size(); ++n) {
+      if (n == first_used) rec.values_at = rec.passthrough.size();
+      if (std::find(cached_->fields.begin(), cached_->fields.end(), n) != cached_->fields.end()) continue;
+      rec.passthrough.push_back({members_[n].key, std::string(members_[n].raw), Field::Kind::json});
+    }
+    rec.layout = cached_->exact ? cached_->layout : &resolved_;
     return true;
   }
 
@@ -699,35 +576,21 @@ class RecordParser {
     return nullptr;
   }
 
-  // A key given twice keeps its first place and its last value, as jq and Miller read it.
-  void add(Member&& m) {
-    for (Member& earlier : members_) {
-      if (earlier.key.size() == m.key.size() && earlier.key == m.key) {
-        m.key = std::move(earlier.key);
-        earlier = std::move(m);
-        return;
-      }
-    }
-    members_.push_back(std::move(m));
-  }
-
-  const Member* find(const std::string& key, bool scalar) const {
-    for (const Member& m : members_) {
-      if (m.key == key) return (scalar ? m.scalar : m.numeric) ? &m : nullptr;
-    }
-    return nullptr;
-  }
-
-  void pick(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
+  // A nested layout ({"quat": [...]}, {"t": 0, "quat": [...]}): every member it names is
+  // there, and holds numbers.
+  bool pick_nested(Record& rec) {
     for (const Layout& l : spec_.layouts) {
+      if (!l.nested) continue;
       bool all = !l.in.empty();
-      for (const std::string& name : l.in) all = all && find(name, !l.nested) != nullptr;
+      for (const std::string& name : l.in) {
+        const Member* m = member(name);
+        all = all && m != nullptr && m->numeric;
+      }
       if (!all) continue;
       rec.layout = &l;
       std::size_t first_used = members_.size();
       for (const std::string& name : l.in) {
-        const Member* m = find(name, !l.nested);
-        if (m == nullptr) continue;  // (found above)
+        const Member* m = member(name);
         first_used = std::min(first_used, static_cast<std::size_t>(m - members_.data()));
         for (std::size_t n = m->first; n < m->first + m->count; ++n) {
           rec.values.push_back(numbers_[n]);
@@ -740,9 +603,14 @@ class RecordParser {
         if (std::find(l.in.begin(), l.in.end(), m.key) != l.in.end()) continue;
         rec.passthrough.push_back({m.key, std::string(m.raw), Field::Kind::json});
       }
-      return;
+      return true;
     }
-    if (pick_family(rec, source, line, column0)) return;
+    return false;
+  }
+
+  void pick(Record& rec, const std::string& source, std::size_t line, std::size_t column0) {
+    if (pick_flat(rec, source, line, column0)) return;
+    if (pick_nested(rec)) return;
     if (pick_nested_family(rec, source, line, column0)) return;
     // The flat layout with the most of its names present says which field is wrong.
     const Layout* closest = nullptr;
@@ -761,16 +629,22 @@ class RecordParser {
         if (m == nullptr || !m->scalar) not_a_value(name, m, source, line, column0);
       }
     }
+    keys_.clear();
+    for (const Member& m : members_) keys_.push_back(m.key);
+    const std::string hint = detail::names_hint(spec_, keys_);
     throw InputError({source, line, column0},
                      "the object names no rotation fields: expected " +
-                         detail::expected_names(spec_) + " (or --columns)");
+                         detail::expected_names(spec_) + " (or --columns)" + (hint.empty() ? "" : "; " + hint));
   }
 
   const InputSpec& spec_;
   std::optional<detail::PositionPicker> positions_;  // --columns by position
   std::deque<GroupLayouts> group_layouts_;           // --columns by name
-  Layout family_;                                    // the layout of pick_family's last match
+  Layout family_;                                    // the layout of pick_nested_family's last match
   std::vector<std::string> keys_;
+  std::vector<std::string> cached_keys_;             // pick_flat's last keys ...
+  std::optional<detail::LayoutMatch> cached_;        // ... their match ...
+  Layout resolved_;                                  // ... and its output names
   std::vector<Member> members_;
   std::vector<double> numbers_;
   std::vector<std::size_t> number_columns_;
@@ -945,171 +819,6 @@ class JsonDocumentReader : public Reader {
   std::string element_;
 };
 
-class JsonWriter : public Writer {
- public:
-  JsonWriter(Output& out, int precision, bool document)
-      : out_(out), precision_(precision), document_(document) {}
-
-  void write(const Record& in, std::span<const double> values) override {
-    check_text(in);
-    std::string& b = out_.buffer();
-    if (document_) b += count_++ == 0 ? "[\n" : ",\n";
-    const bool named = in.layout != nullptr || (!in.groups.empty() && in.groups.front().layout != nullptr);
-    if (!named && in.passthrough.empty()) {
-      array(values, 0);
-    } else if (!named) {
-      positional(in, values);
-    } else {
-      object(in, values);
-    }
-    if (!document_) b += '\n';
-    out_.end_record();
-  }
-
-  void finish() override {
-    if (!document_) return;
-    out_.buffer() += count_ == 0 ? "[]\n" : "\n]\n";
-  }
-
- private:
-  // JSON text is UTF-8 (RFC 8259): a CSV field or header name that is not (Latin-1 from an
-  // old spreadsheet) is refused before anything of the record is written. Names and values
-  // from JSON input were checked by its reader.
-  static void check_text(const Record& in) {
-    for (const Field& f : in.passthrough) {
-      if (f.kind == Field::Kind::json) continue;
-      if (!detail::is_valid_utf8(f.name)) {
-        throw RecordRejected("the field name " + shown(f.name) + " is not valid UTF-8, as JSON requires");
-      }
-      if (!detail::is_valid_utf8(f.text)) {
-        throw RecordRejected("field " + shown(f.name) + " is not valid UTF-8, as JSON requires: " +
-                             shown(f.text));
-      }
-    }
-  }
-
-  // A number JSON readers read as the number it says: 1e400 is JSON's grammar but no
-  // reader's double, so it is written as a string.
-  static bool is_finite_json_number(const std::string& text) {
-    if (!detail::is_json_number(text)) return false;
-    const std::optional<double> v = parse_number(text);
-    return v && std::isfinite(*v);
-  }
-
-  void array(std::span<const double> values, std::size_t group) {
-    std::string& b = out_.buffer();
-    b += '[';
-    for (std::size_t n = 0; n < values.size(); ++n) {
-      if (n != 0) b += ',';
-      if (group != 0 && n % group == 0) b += '[';
-      append_number(b, values[n], precision_);
-      if (group != 0 && n % group == group - 1) b += ']';
-    }
-    b += ']';
-  }
-
-  // A pass-through field's value: JSON as it came, or a CSV field as a number when it is
-  // one JSON can read, else as a string.
-  void field_value(const Field& f) {
-    std::string& b = out_.buffer();
-    if (f.kind == Field::Kind::json) {
-      b.append(f.text);  // checked by the JSON reader
-      return;
-    }
-    const std::string text = detail::field_text(f);
-    if (is_finite_json_number(text)) {
-      b.append(text);
-    } else {
-      detail::append_json_string(b, text);
-    }
-  }
-
-  // An array whose other elements (--columns by position) stay in place.
-  void positional(const Record& in, std::span<const double> values) {
-    std::string& b = out_.buffer();
-    b += '[';
-    bool first = true;
-    for_each_part(
-        in, values.size(),
-        [&](const Field& f) {
-          if (!first) b += ',';
-          first = false;
-          field_value(f);
-        },
-        [&](const Layout*, std::size_t from, std::size_t count, const Group*) {
-          for (std::size_t n = from; n < from + count; ++n) {
-            if (!first) b += ',';
-            first = false;
-            append_number(b, values[n], precision_);
-          }
-        });
-    b += ']';
-  }
-
-  void object(const Record& in, std::span<const double> values) {
-    std::string& b = out_.buffer();
-    b += '{';
-    bool first = true;
-    auto key = [&](std::string_view k) {
-      if (!first) b += ',';
-      first = false;
-      detail::append_json_string(b, k);
-      b += ':';
-    };
-    for_each_part(
-        in, values.size(),
-        [&](const Field& f) {
-          key(f.name);
-          field_value(f);
-        },
-        [&](const Layout* l, std::size_t from, std::size_t count, const Group* g) {
-          if (l == nullptr) return;
-          const bool inside = g != nullptr && !g->object_key.empty();
-          if (inside) {  // the object that held the rotation, with the output in its place
-            key(g->object_key);
-            b.append(g->object_text, 0, g->hole);
-            first = true;
-          }
-          if (!l->parts.empty() && !l->flat_out) {  // --to all: a member a representation
-            std::size_t at = from;
-            for (const Part& p : l->parts) {
-              key(p.name);
-              array(values.subspan(at, p.count), p.rows);
-              at += p.count;
-            }
-          } else if (l->nested && !l->flat_out) {
-            const std::size_t lead = std::min(l->leading, count);
-            const std::size_t trail = std::min(l->trailing, count - lead);
-            for (std::size_t n = 0; n < lead; ++n) {
-              key(l->out[n]);
-              append_number(b, values[from + n], precision_);
-            }
-            key(l->nested_out);
-            array(values.subspan(from + lead, count - lead - trail), l->group);
-            for (std::size_t n = count - trail; n < count; ++n) {
-              key(l->out[l->out.size() - (count - n)]);
-              append_number(b, values[from + n], precision_);
-            }
-          } else {
-            for (std::size_t n = 0; n < count && n < l->out.size(); ++n) {
-              key(l->out[n]);
-              append_number(b, values[from + n], precision_);
-            }
-          }
-          if (inside) {
-            b.append(g->object_text, g->hole);
-            first = false;
-          }
-        });
-    b += '}';
-  }
-
-  Output& out_;
-  int precision_;
-  bool document_;
-  std::size_t count_ = 0;
-};
-
 }  // namespace
 
 std::unique_ptr<Reader> make_jsonl_reader(LineInput& in, const InputSpec& spec) {
@@ -1117,9 +826,6 @@ std::unique_ptr<Reader> make_jsonl_reader(LineInput& in, const InputSpec& spec) 
 }
 std::unique_ptr<Reader> make_json_reader(LineInput& in, const InputSpec& spec) {
   return std::make_unique<JsonDocumentReader>(in, spec);
-}
-std::unique_ptr<Writer> make_json_writer(Output& out, int precision, bool document) {
-  return std::make_unique<JsonWriter>(out, precision, document);
 }
 
 }  // namespace orient::io
