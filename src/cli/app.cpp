@@ -2,6 +2,7 @@
 // messages and exit statuses.
 #include "cli/app.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/errors.hpp"
+#include "cli/options.hpp"
 #include "core/representation.hpp"
 #include "io/errors.hpp"
 
@@ -94,26 +96,26 @@ int run(int argc, char** argv) {
   if (std::string_view(ORIENT_COMMIT).size() != 0) version.append(" (commit ").append(ORIENT_COMMIT).append(")");
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
-  int status = kSuccess;
-  setup_convert(app, status);
-  setup_compose(app, status);
-  setup_inverse(app, status);
-  setup_rotate(app, status);
-  setup_interp(app, status);
-  setup_check(app, status);
-  setup_identify(app, status);
-  setup_explain(app, status);
-  setup_presets(app, status);
-  setup_mean(app, status);
-  setup_align(app, status);
-  setup_distance(app, status);
-  setup_random(app, status);
-  setup_completions(app, status);
+  Context ctx;
+  setup_convert(app, ctx);
+  setup_compose(app, ctx);
+  setup_inverse(app, ctx);
+  setup_rotate(app, ctx);
+  setup_interp(app, ctx);
+  setup_check(app, ctx);
+  setup_identify(app, ctx);
+  setup_explain(app, ctx);
+  setup_presets(app, ctx);
+  setup_mean(app, ctx);
+  setup_align(app, ctx);
+  setup_distance(app, ctx);
+  setup_random(app, ctx);
+  setup_completions(app, ctx);
   // orient help [COMMAND]: the same text as --help.
   std::string help_for;
   CLI::App* help = app.add_subcommand("help", "Show the help of orient, or of a command (as --help)");
   help->add_option("command", help_for, "The command")->type_name("COMMAND");
-  help->callback([&app, &help_for, &status] {
+  help->callback([&app, &help_for, &ctx] {
     if (help_for.empty()) {  // (app.help() would show the selected command's: this one)
       std::fputs(app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal).c_str(), stdout);
       return;
@@ -125,7 +127,7 @@ int run(int argc, char** argv) {
       throw UsageError("no command '" + help_for + "'" + did_you_mean(help_for, command_names(app)));
     }
     std::fputs(cmd->help("orient").c_str(), stdout);
-    status = kSuccess;
+    ctx.status = kSuccess;
   });
 
   // "--" ends the options, as everywhere: what follows is values (orient euler2quat -- 0 0
@@ -140,6 +142,27 @@ int run(int argc, char** argv) {
   argc = static_cast<int>(args.size());
   argv = args.data();
 
+  // orient explain COMMAND ...: COMMAND runs with its own options and values, and shows the
+  // worked steps of its path before its output (cli/explain.hpp).
+  if (args.size() > 2 && std::string_view(args[1]) == "explain" && args[2][0] != '-') {
+    const std::string target = args[2];
+    const bool conversion = target.find('2') != std::string::npos;
+    static constexpr std::string_view kExplained[] = {"convert", "inverse", "compose", "rotate", "interp", "check"};
+    const std::vector<std::string> names = command_names(app);
+    const bool command = std::find(names.begin(), names.end(), target) != names.end();
+    const bool known = std::find(std::begin(kExplained), std::end(kExplained), target) != std::end(kExplained);
+    if (!known && !(conversion && command)) {
+      return usage_error(command ? "explain does not take " + target +
+                                       ": it explains convert and every <a>2<b>, inverse, compose, rotate, interp and check"
+                                 : "explain: no command '" + target + "'" + did_you_mean(target, command_names(app)),
+                         "explain");
+    }
+    ctx.explain = true;
+    args.erase(args.begin() + 1);
+    argc = static_cast<int>(args.size());
+    argv = args.data();
+  }
+
   auto command = [&app]() -> std::string {
     const auto subs = app.get_subcommands();
     return subs.empty() ? std::string() : subs.front()->get_name();
@@ -147,7 +170,7 @@ int run(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-    return status;
+    return ctx.status;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -161,9 +184,14 @@ int run(int argc, char** argv) {
     return usage_error(e.what(), command());
   } catch (const UsageError& e) {
     std::string what = e.what();
-    // An unknown option: the nearest of the command's.
+    // An unknown option: one of orient's that the command does not take, and why; or the
+    // nearest of the command's.
     if (what.starts_with("unknown option ") && !command().empty()) {
-      what += did_you_mean(what.substr(15), option_names(*app.get_subcommand(command())));
+      std::string flag = what.substr(15);
+      flag = flag.substr(0, flag.find('='));
+      const std::string why = not_taken(flag);
+      what = !why.empty() ? command() + " does not take " + flag + ": " + why
+                          : what + did_you_mean(flag, option_names(*app.get_subcommand(command())));
     }
     return usage_error(what, command());
   } catch (const io::NameError& e) {  // (found when the input's names are read)

@@ -74,20 +74,20 @@ int run_align(const AlignOptions& o, const std::vector<std::string>& args) {
 
 }  // namespace
 
-void setup_align(CLI::App& app, int& status) {
+void setup_align(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<AlignOptions>();
   CLI::App* cmd = app.add_subcommand("align", "The rotation taking vectors a onto vectors b (Kabsch), and the RMS residual");
   cmd->allow_extras();
   add_rep_option(*cmd, "--to", opts->to, "Representation written (default quat)");
   cmd->add_option("--weights", opts->weights, "The field holding each pair's weight (by name)")->type_name("NAME");
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kRecordsIn | kRecordsOut | kErrors);
   cmd->footer(
       "Values: pairs of vectors, ax ay az bx by bz (a record each, or several on the command\n"
       "line). Written: the rotation R minimising sum w |b - R a|^2, then the RMS residual.\n\n"
       "Example (x to y and y to -x: 90 degrees about z):\n"
       "  $ orient align --to euler 1 0 0 0 1 0  0 1 0 -1 0 0\n"
       "  0 0 90 0\n");
-  cmd->callback([cmd, opts, &status] { status = run_align(*opts, cmd->remaining()); });
+  cmd->callback([cmd, opts, &ctx] { ctx.status = run_align(*opts, command_values(*cmd)); });
 }
 
 }  // namespace orient::cli

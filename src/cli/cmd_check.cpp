@@ -6,10 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "cli/check.hpp"
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "cli/explain.hpp"
+#include "cli/files.hpp"
 #include "core/diagnose.hpp"
 #include "core/errors.hpp"
 #include "core/pose.hpp"
@@ -255,9 +256,16 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
   };
   if (!args.empty()) {
     int status = kSuccess;
-    std::fputs(command_line_verdict(o, args, status).c_str(), stdout);
+    std::string text = command_line_verdict(o, args, status);
+    if (o.common.explain) {  // both rotations as quaternions, the angle, then the verdict
+      const Args a = parse_args(args, o.from, o.given, conv);
+      const std::size_t split = split_point(o.from, o.given, a.rec.values.size(), conv);
+      text = explain_check(o.from, o.given, {o.common, conv, conv}, a.rec.values, split) + text;
+    }
+    write_text(o.common.output, text);
     return status;
   }
+  if (o.common.explain) throw UsageError("explain shows the steps for values given on the command line");
 
   // A stream: each record holds the expected rotation, then the given one.
   bool all_same = true;
@@ -342,7 +350,7 @@ int run_identify(const CheckOptions& o, const std::vector<std::string>& args) {
     out = "no interpretation reproduces the answer within " + fixed(tol, 4) + " degrees" +
           (plain.pose ? " and " + fixed(dtol, 4) : "") + "\n";
     if (!all.empty()) out += "closest: " + line(all.front());
-    std::fputs(out.c_str(), stdout);
+    write_text(o.common.output, out);
     return kMismatch;
   }
   out = "interpretations that reproduce the answer within " + fixed(tol, 4) + " degrees" +
@@ -350,7 +358,7 @@ int run_identify(const CheckOptions& o, const std::vector<std::string>& args) {
         (o.tolerance < 0 && rounding > kCheckToleranceDegrees ? " (the rounding of the values given)" : "") +
         ", best first:\n";
   for (const Interpretation& i : found) out += line(i);
-  std::fputs(out.c_str(), stdout);
+  write_text(o.common.output, out);
   return kSuccess;
 }
 
@@ -367,22 +375,13 @@ CLI::Option* add_given(CLI::App& cmd, CheckOptions& o) {
 
 }  // namespace
 
-std::string check_verdict(Rep from, Rep given, const CommonOptions& common, const std::vector<std::string>& args,
-                          int& status) {
-  CheckOptions o;
-  o.common = common;
-  o.from = from;
-  o.given = given;
-  return command_line_verdict(o, args, status);
-}
-
-void setup_check(CLI::App& app, int& status) {
+void setup_check(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<CheckOptions>();
   CLI::App* cmd = app.add_subcommand(
       "check", "Is an answer the expected rotation? If not, which convention mix-up explains it");
   cmd->allow_extras();
   CLI::Option* given = add_given(*cmd, *opts);
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kConventions | kPose | kRecordsIn | kRecordsOut | kErrors | kTextOut);
   cmd->footer(
       "Values: the expected rotation (as --from), then the answer (as --given). Status 0 when\n"
       "they are the same rotation within --tolerance degrees (default 0.15: answers rounded\n"
@@ -401,19 +400,20 @@ void setup_check(CLI::App& app, int& status) {
       "(p' = M p) convention, or column-major (OpenGL) memory order; or the inverse "
       "(conjugate) of the rotation (read so, 0.0000 degrees apart)\n"
       "  expected, as the matrix row by row: 0 -1 0 1 0 0 0 0 1\n");
-  cmd->callback([cmd, opts, given, &status] {
+  cmd->callback([cmd, opts, given, &ctx] {
     if (given->count() == 0) opts->given = opts->from;
-    status = run_check(*opts, cmd->remaining());
+    opts->common.explain = ctx.explain;
+    ctx.status = run_check(*opts, command_values(*cmd));
   });
 }
 
-void setup_identify(CLI::App& app, int& status) {
+void setup_identify(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<CheckOptions>();
   CLI::App* cmd = app.add_subcommand(
       "identify", "Which conventions turn an input into an answer? Every interpretation tried");
   cmd->allow_extras();
   CLI::Option* given = add_given(*cmd, *opts);
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kPose | kTextOut);
   cmd->footer(
       "Values: the input (as --from), then the answer (as --given). Every interpretation of\n"
       "both is tried (24 Euler conventions, degrees and radians, both quaternion orders,\n"
@@ -427,9 +427,9 @@ void setup_identify(CLI::App& app, int& status) {
       "  interpretations that reproduce the answer within 1.7536 degrees (the rounding of "
       "the values given), best first:\n"
       "  --scalar-last: 1.0439 degrees apart\n");
-  cmd->callback([cmd, opts, given, &status] {
+  cmd->callback([cmd, opts, given, &ctx] {
     if (given->count() == 0) opts->given = opts->from;
-    status = run_identify(*opts, cmd->remaining());
+    ctx.status = run_identify(*opts, command_values(*cmd));
   });
 }
 

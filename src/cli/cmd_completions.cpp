@@ -118,12 +118,12 @@ std::string fish(CLI::App& app) {
 
 }  // namespace
 
-void setup_completions(CLI::App& app, int& status) {
+void setup_completions(CLI::App& app, Context& ctx) {
   auto shell = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("completions", "Print a shell completion script: bash, zsh or fish");
   cmd->add_option("shell", *shell, "bash, zsh or fish")->type_name("SHELL")->required();
   cmd->group("");  // (installed with orient; not a command people type)
-  cmd->callback([&app, shell, &status] {
+  cmd->callback([&app, shell, &ctx] {
     std::string script;
     if (*shell == "bash") {
       script = bash(app);
@@ -135,7 +135,7 @@ void setup_completions(CLI::App& app, int& status) {
       throw UsageError("completions " + *shell + ": give bash, zsh or fish" + did_you_mean(*shell, {"bash", "zsh", "fish"}));
     }
     std::fputs(script.c_str(), stdout);
-    status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
+    ctx.status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
   });
 }
 

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "cli/explain.hpp"
 #include "core/errors.hpp"
 #include "core/pose.hpp"
 #include "core/quaternion.hpp"
@@ -89,12 +90,15 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   if (fixed_count != 0) m.layouts.insert(m.layouts.end(), single.begin(), single.end());
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
   m.scales = value_scales(o.to, out_conv);
+  m.explain = [&](std::span<const double> v) {
+    return explain_compose(o.from, o.to, {o.common, conv, out_conv}, v, factor_size(o.from, v.size(), conv), left, right);
+  };
   return run_mapping(o.common, args, m);
 }
 
 }  // namespace
 
-void setup_compose(CLI::App& app, int& status) {
+void setup_compose(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<ComposeOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compose", "Compose rotations: A B C is the product A*B*C, the rightmost applied first");
@@ -105,15 +109,16 @@ void setup_compose(CLI::App& app, int& status) {
   cmd->add_option("--left", opts->left, "A factor applied last, on the left of every product")->type_name("VALUES");
   cmd->add_option("--right", opts->right, "A factor applied first, on the right of every product")
       ->type_name("VALUES");
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kRotationStream);
   cmd->footer(
       "Values: the factors one after another (two quaternions = 8 values). A rotation by q\n"
       "followed by q' is q'' = q' q: `orient compose q' q`.\n\nExample (i j = k):\n"
       "  $ orient compose 0 1 0 0  0 0 1 0\n"
       "  0 0 0 1\n");
-  cmd->callback([cmd, opts, to, &status] {
+  cmd->callback([cmd, opts, to, &ctx] {
     if (to->count() == 0) opts->to = opts->from;
-    status = run_compose(*opts, cmd->remaining());
+    opts->common.explain = ctx.explain;
+    ctx.status = run_compose(*opts, command_values(*cmd));
   });
 }
 

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "cli/explain.hpp"
 #include "cli/options.hpp"
 #include "io/number.hpp"
 
@@ -39,6 +40,7 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   if (o.to == Rep::all) m.positional = m.layouts.front();  // every record labelled, named
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
   m.scales = value_scales(o.to, out_conv, Scale{});  // (a translation is copied: exact)
+  m.explain = [&](std::span<const double> v) { return explain_conversion(o.from, o.to, {o.common, conv, out_conv}, v); };
   return run_mapping(o.common, args, m);
 }
 
@@ -63,8 +65,8 @@ std::string example(Rep from, Rep to) {
 
 }  // namespace
 
-void setup_convert(CLI::App& app, int& status) {
-  auto add = [&app, &status](const std::string& name, const std::string& summary, Rep from,
+void setup_convert(CLI::App& app, Context& ctx) {
+  auto add = [&app, &ctx](const std::string& name, const std::string& summary, Rep from,
                              Rep to, bool choose_reps, const std::string& footer) {
     auto opts = std::make_shared<ConvertOptions>();
     opts->from = from;
@@ -78,9 +80,12 @@ void setup_convert(CLI::App& app, int& status) {
                      "Representation written: euler quat mat axis rotvec, or all (default quat)",
                      true);
     }
-    add_common_options(*cmd, opts->common);
+    add_options(*cmd, opts->common, kRotationStream);
     if (!footer.empty()) cmd->footer(footer);
-    cmd->callback([cmd, opts, &status] { status = run_convert(*opts, cmd->remaining()); });
+    cmd->callback([cmd, opts, &ctx] {
+      opts->common.explain = ctx.explain;
+      ctx.status = run_convert(*opts, command_values(*cmd));
+    });
   };
 
   std::string values = "Values: as --from says:";

@@ -68,20 +68,20 @@ int run_distance(const DistanceOptions& o, const std::vector<std::string>& args)
 
 }  // namespace
 
-void setup_distance(CLI::App& app, int& status) {
+void setup_distance(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<DistanceOptions>();
   CLI::App* cmd = app.add_subcommand("distance", "The angle between two rotations (degrees; --radians)");
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the rotations (default quat)");
   cmd->add_option("--to-reference", opts->reference, "Measure every record from this rotation")->type_name("VALUES");
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kConventions | kRecordsIn | kRecordsOut | kErrors);
   cmd->footer(
       "Values: two rotations (or, with --to-reference, one), as --from says. The angle of\n"
       "the rotation from one to the other, 2 atan2(|v|, |w|) of q1^-1 q2, in [0, 180].\n\n"
       "Example (the identity and 90 degrees about z):\n"
       "  $ orient distance 1 0 0 0  0.7071067811865476 0 0 0.7071067811865476\n"
       "  90\n");
-  cmd->callback([cmd, opts, &status] { status = run_distance(*opts, cmd->remaining()); });
+  cmd->callback([cmd, opts, &ctx] { ctx.status = run_distance(*opts, command_values(*cmd)); });
 }
 
 }  // namespace orient::cli

@@ -1,14 +1,17 @@
-// explain COMMAND VALUES: the worked steps of a conversion in the lecture's notation, with
-// the numbers substituted. The steps are computed here with the lecture's formulas; the
-// results are the core's, so what is explained is what orient computes.
-#include <cmath>
+// explain: the worked steps of a command (cli/explain.hpp), in the lecture's notation with
+// the numbers substituted. Each step is a step of the command's own path: the values as
+// listed under its conventions turned into the representation's own order, the
+// conversion (the lecture's formulas, evaluated, and the core's result), the frames, the
+// output's listing; the command then writes its output as always.
+#include "cli/explain.hpp"
+
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 
-#include "cli/check.hpp"
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
@@ -19,19 +22,10 @@
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
 #include "io/number.hpp"
-#include "io/text.hpp"
 
 namespace orient::cli {
 
 namespace {
-
-struct ExplainOptions {
-  CommonOptions common;
-  std::string command;
-  Rep from = Rep::quat;  // convert and check
-  Rep to = Rep::quat;
-  Rep given = Rep::quat;  // check: the answer's (default: the --from)
-};
 
 // A number for reading: at most 6 decimals, trailing zeros dropped, never -0.
 std::string n(double v) {
@@ -54,11 +48,28 @@ std::string q4(const Quat& q) {
 std::string v3(const Vec3& v) {
   return "(" + n(v.x) + ", " + n(v.y) + ", " + n(v.z) + ")";
 }
+std::string list(std::span<const double> v) {
+  std::string s;
+  for (double x : v) {  // (appended: GCC 12 warns falsely, -Wrestrict, on " " + string)
+    if (!s.empty()) s += ' ';
+    s += n(x);
+  }
+  return s;
+}
 const char* kAxis[3] = {"x", "y", "z"};
+
+// The convention of a representation's own values (RepInfo): the sequence and the unit of
+// `c`, nothing listed otherwise, no frame, no pose.
+Convention own(const Convention& c) {
+  Convention k;
+  k.order = c.order;
+  k.unit = c.unit;
+  return k;
+}
 
 class Explainer {
  public:
-  Explainer(const Convention& conv) : c_(conv) {}
+  explicit Explainer(const Convention& conv) : c_(own(conv)) {}
   std::string text;
 
   void line(const std::string& s) { text += s + "\n"; }
@@ -106,7 +117,6 @@ class Explainer {
     rows(right);
     line("R = R" + std::string(kAxis[o.axes[at[0]]]) + " (R" + kAxis[o.axes[at[1]]] + " R" + kAxis[o.axes[at[2]]] + ") =");
     rows(mul(f[at[0]], right));
-    if (c_.row_vectors) line("--row-vectors writes the transpose (P' = P M^T)");
   }
 
   // The textbook extraction of Tait-Bryan angles from matrix entries: for the extrinsic
@@ -173,8 +183,7 @@ class Explainer {
   Quat quat(std::span<const double> v) {
     const Quat raw = c_.scalar_last ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
     const double len = norm(raw);
-    line(std::string("quaternion q = (w, x, y, z) = ") + q4(raw) +
-         (c_.scalar_last ? " (given x y z w, --scalar-last)" : ""));
+    line(std::string("quaternion q = (w, x, y, z) = ") + q4(raw));
     const Quat q = normalize(raw);
     if (std::abs(len - 1) > 1e-12) {
       line("|q| = sqrt(w^2 + x^2 + y^2 + z^2) = " + n(len) + ": a rotation needs |q| = 1, so q / |q| = " + q4(q));
@@ -210,8 +219,7 @@ class Explainer {
     const Quat q = decode(Rep::mat, v, c_, notes);
     Mat3 m = quat_to_mat(q);  // the rotation used (after any projection)
     const Mat3 given = matrix_from_values(v, c_);
-    line("matrix M (acting on column vectors, p' = M p)" +
-         std::string(c_.row_vectors ? ", the transpose of the row-vector matrix given" : "") + ":");
+    line("matrix M (acting on column vectors, p' = M p):");
     for (int r = 0; r < 3; ++r) {
       line("  [" + n(element(given, r, 0)) + ", " + n(element(given, r, 1)) + ", " +
            n(element(given, r, 2)) + "]");
@@ -296,7 +304,6 @@ class Explainer {
     line("  m31 = 2xz - 2wy = 2(" + n(x) + ")(" + n(z) + ") - 2(" + n(w) + ")(" + n(y) + ") = " + n(2 * x * z - 2 * w * y));
     line("  m32 = 2yz + 2wx = 2(" + n(y) + ")(" + n(z) + ") + 2(" + n(w) + ")(" + n(x) + ") = " + n(2 * y * z + 2 * w * x));
     line("  m33 = 1 - 2x^2 - 2y^2 = 1 - 2(" + n(x) + ")^2 - 2(" + n(y) + ")^2 = " + n(1 - 2 * x * x - 2 * y * y));
-    if (c_.row_vectors) line("--row-vectors writes the transpose (P' = P M^T)");
   }
 
   void write_euler(const Quat& q) {
@@ -336,18 +343,8 @@ class Explainer {
     for (const auto& row : m) line("    [" + n(row[0]) + ", " + n(row[1]) + ", " + n(row[2]) + "]");
   }
 
-  // The values of q written as `rep`: the last line of every explanation.
-  void result(Rep rep, const Quat& q) {
-    std::vector<double> out;
-    Notes notes;
-    encode(rep, q, c_, out, notes);
-    std::string s(rep_name(rep));  // (appended: GCC 12 warns falsely, -Wrestrict, on " " + string)
-    s += " =";
-    for (double v : out) s.append(" ").append(n(v));
-    line(s);
-  }
-
-  void write(Rep rep, const Quat& q) {
+  // The representation's own values of q, the derivation shown; returns them.
+  std::vector<double> write(Rep rep, const Quat& q) {
     switch (rep) {
       case Rep::mat: write_matrix(q); break;
       case Rep::euler: write_euler(q); break;
@@ -363,126 +360,295 @@ class Explainer {
       case Rep::quat:
       case Rep::all: break;
     }
-    result(rep, q);
+    std::vector<double> out;
+    Notes notes;
+    encode(rep, q, c_, out, notes);
+    if (rep != Rep::all) line(std::string(rep_name(rep)) + " = " + list(out));
+    return out;
   }
+
+  const Convention& convention() const { return c_; }
 
  private:
-  const Convention& c_;
+  Convention c_;
 };
 
-struct Explained {
-  Rep from, to;
-  bool compose = false, rotate = false, interp = false, check = false;
-};
-
-Explained parse_command(const ExplainOptions& o) {
-  const std::string& c = o.command;
-  if (c == "convert") return {o.from, o.to};
-  if (c == "compose") return {Rep::quat, Rep::quat, true, false};
-  if (c == "rotate") return {Rep::quat, Rep::quat, false, true};
-  if (c == "interp") return {Rep::quat, Rep::quat, false, false, true};
-  if (c == "check") return {o.from, o.given, false, false, false, true};
-  const std::size_t two = c.find('2');
-  if (two != std::string::npos) {
-    const auto a = parse_rep(c.substr(0, two)), b = parse_rep(c.substr(two + 1));
-    if (a && b) return {*a, *b};
-  }
-  throw UsageError("explain: no such conversion '" + c +
-                   "': give convert, compose, rotate, interp, check or one of euler2quat quat2mat mat2quat "
-                   "euler2mat quat2euler mat2euler axis2quat quat2axis");
+// Which option set a convention: a flag given, else the preset's, for the steps' words.
+std::string why(const CommonOptions& o, bool output, const std::string& flag) {
+  if (output && !o.to_preset.empty()) return "--to-preset " + o.to_preset;
+  if (!o.preset.empty()) return "--preset " + o.preset;
+  return flag;
 }
 
-// explain check: both rotations as quaternions, the angle between them, then the verdict.
-int explain_check(const ExplainOptions& o, const std::vector<std::string>& args) {
-  const Convention conv = o.common.convention();
-  int status = kSuccess;
-  const std::string verdict = check_verdict(o.from, o.given, o.common, args, status);  // (validates)
-  const io::Record rec = command_line_record(args, conv.unit);
-  std::size_t split = 0;
-  for (std::size_t c : value_counts(o.from, conv)) {
-    if (c < rec.values.size() && takes_count(o.given, rec.values.size() - c, conv)) split = c;
+// A matrix's 3x3 rows as text.
+void matrix_lines(Explainer& ex, std::span<const double> nine) {
+  for (std::size_t r = 0; r < 3; ++r) ex.line("    [" + n(nine[r * 3]) + ", " + n(nine[r * 3 + 1]) + ", " + n(nine[r * 3 + 2]) + "]");
+}
+
+// How values listed under `c` (as written) stand against the representation's own (as
+// RepInfo orders them): the step between, when there is one.
+void listing(Explainer& ex, Rep rep, const Convention& c, std::span<const double> listed, std::span<const double> own_values,
+             const CommonOptions& o, bool output) {
+  const std::string dir = output ? "written" : "given";
+  switch (rep) {
+    case Rep::euler:
+      if (c.xyz_angles) {
+        std::string s = "the angles are " + dir + " x y z (" + why(o, output, output ? "--to-preset" : "--xyz-angles") +
+                        ": listed by axis); in the sequence's order (" + c.order.name() + "):";
+        for (std::size_t k = 0; k < 3; ++k) s += std::string(k ? "," : "") + " theta" + kAxis[c.order.axes[k]] + " = " + n(own_values[k]);
+        ex.line(s);
+      }
+      break;
+    case Rep::quat:
+      if (c.scalar_last) {
+        ex.line("the quaternion is " + dir + " x y z w (" + why(o, output, output ? "--to-scalar-last" : "--scalar-last") +
+                "): " + list(listed) + (output ? " from (w, x, y, z) = (" : " is (w, x, y, z) = (") + list(own_values) + ")");
+      }
+      if (output && c.canonical) ex.line("--canonical: the sign with w >= 0 (q and -q are one rotation)");
+      break;
+    case Rep::mat:
+      if (c.row_vectors || c.column_major || listed.size() == 16) {
+        std::string how;
+        if (listed.size() == 16) how += "as a 4x4 homogeneous matrix, ";
+        if (c.row_vectors) how += "for row vectors (P' = P M: the transpose, " + why(o, output, output ? "--to-row-vectors" : "--row-vectors") + "), ";
+        if (c.column_major) how += "column by column (" + why(o, output, output ? "--to-column-major" : "--column-major") + "), ";
+        how.resize(how.size() - 2);
+        ex.line("the matrix is " + dir + " " + how + ": " + list(listed) + (output ? "; it is, for column vectors:" : "; for column vectors it is:"));
+        matrix_lines(ex, own_values);
+      }
+      break;
+    case Rep::axis:
+    case Rep::rotvec:
+    case Rep::all: break;
   }
-  const std::span<const double> v = rec.values;
+}
+
+std::string frame_words(const Frame& f) {
+  std::string s = f.code + " (+x, +y, +z pointing";
+  for (int k = 0; k < 3; ++k) s += std::string(k ? "," : "") + " " + f.code[static_cast<std::size_t>(k)];
+  return s + ")";
+}
+
+// A rotation (or pose) of `values` read as `rep` under `conv`, as decode_pose() reads it,
+// each step shown: in the reference frame when `conv` has a frame.
+Pose read(Explainer& ex, Rep rep, std::span<const double> values, const Convention& conv, const CommonOptions& o) {
   Notes notes;
-  const Quat a = decode(o.from, v.first(split), conv, notes);
-  std::string text = "the expected rotation (" + std::string(rep_name(o.from)) + ") as a quaternion: q1 = " + q4(a) + "\n";
-  Quat b;
-  bool rotation = true;
-  try {
-    b = decode(o.given, v.subspan(split), conv, notes);
-  } catch (const InvalidValue& e) {
-    rotation = false;
-    text += std::string("the answer (") + std::string(rep_name(o.given)) + ") is no rotation: " + e.what() + "\n";
+  const Pose result = decode_pose(rep, values, conv, notes);  // (refuses what the command refuses)
+  Convention rotation = conv;
+  rotation.pose = false;
+  std::vector<double> listed(values.begin(), values.end());
+  Vec3 t(0.0);
+  if (conv.pose) {
+    t = pose_translation_values(rep, values, conv);
+    listed = pose_rotation_values(rep, values, conv);
+    if (info(rep).matrix) rotation.row_vectors = rotation.column_major = rotation.homogeneous = false;
+    ex.line("pose p' = R p + t: the translation t = " + v3(t) + ", then the rotation R:");
   }
-  if (rotation) {
-    const double dot = glm::dot(a, b);
-    text += "the answer (" + std::string(rep_name(o.given)) + ") as a quaternion: q2 = " + q4(b) + "\n";
-    text += "<q1, q2> = " + n(dot) + "; q and -q are the same rotation, so the angle between them is\n";
-    text += "angle = 2 acos |<q1, q2>| = " + n(2 * std::acos(std::min(1.0, std::abs(dot))) * 180 / kPi) +
-            " degrees\n";
+  const std::vector<double> mine = canonical_values(rep, listed, rotation);
+  listing(ex, rep, rotation, listed, mine, o, false);
+  Quat q = ex.read(rep, mine);
+  if (conv.frame) {
+    const Frame& f = *conv.frame;
+    const Mat3& m = f.to_reference;
+    ex.line(why(o, false, "--frame") + ": the values are in the frame " + frame_words(f) + "; in the reference frame RFU the rotation is M R M^T, for the");
+    ex.line("  quaternion (w, P v) with P = det(M) M, M = [" + v3(m * Vec3(1, 0, 0)) + " " + v3(m * Vec3(0, 1, 0)) + " " +
+            v3(m * Vec3(0, 0, 1)) + "] (columns): q = " + q4(result.q));
+    if (conv.pose) ex.line("  and the translation M t = " + v3(result.t));
+    q = result.q;
   }
-  text += "the verdict:\n" + verdict;
-  std::fputs(text.c_str(), stdout);
-  return status;
+  return Pose{q, result.t};
 }
 
-int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
-  const Convention conv = o.common.convention();
-  const Explained what = parse_command(o);
-  if (conv.pose && (what.compose || what.rotate || what.interp)) {
-    throw UsageError("explain " + o.command + " does not take --pose yet: explain a conversion with it");
+// Pose p (in the reference frame) written as `rep` under `out`, each step shown: what
+// encode_pose() computes. The command writes the values themselves.
+void write(Explainer& ex, Rep rep, const Pose& p, const Convention& out, const CommonOptions& o) {
+  Quat q = p.q;
+  Vec3 t = p.t;
+  if (out.frame) {
+    const Frame& f = *out.frame;
+    q = from_reference(f, p.q);
+    t = glm::transpose(f.to_reference) * p.t;
+    const std::string source = !o.to_frame.empty() ? "--to-frame" : why(o, true, "--frame");
+    ex.line(source + ": the output is in the frame " + frame_words(f) + ", out of the reference frame M^T R M: q = " + q4(q) +
+            (out.pose ? ", t = M^T t = " + v3(t) : ""));
   }
-  if (what.check) return explain_check(o, args);
-  const io::Record rec = command_line_record(args, conv.unit);
-  const std::vector<double>& v = rec.values;
-  const bool ok = what.rotate    ? v.size() == 7
-                  : what.interp  ? v.size() == 9
-                  : what.compose ? v.size() >= 8 && v.size() % 4 == 0
-                                 : takes_count(what.from, v.size(), conv);
-  if (!ok) {
-    throw UsageError("explain " + o.command + ": expected " +
-                     (what.rotate    ? std::string("a quaternion then a point (7 values)")
-                      : what.interp  ? std::string("two quaternions, then t (9 values)")
-                      : what.compose ? std::string("two or more quaternions")
-                                     : describe_values(what.from, conv)) +
-                     ", found " + std::to_string(v.size()) + " values");
-  }
-  Convention rotation = conv;  // the Explainer speaks of rotations; a pose's t is said here
+  Convention rotation = out;
   rotation.pose = false;
-  Explainer ex(rotation);
-  try {
-    for (double x : v) {
-      if (!std::isfinite(x)) throw InvalidValue("not a finite number: " + n(x));
+  rotation.frame.reset();
+  Explainer written(rotation);
+  if (rep == Rep::all) {  // every representation in turn
+    for (Rep r : kAllParts) written.write(r, q);
+    ex.text += written.text;
+    return;
+  }
+  const std::vector<double> mine = written.write(rep, q);
+  ex.text += written.text;
+  if (out.pose && info(rep).matrix) rotation.row_vectors = rotation.column_major = rotation.homogeneous = false;
+  std::vector<double> listed;
+  Notes notes;
+  encode(rep, q, rotation, listed, notes);
+  listing(ex, rep, rotation, listed, mine, o, true);
+  if (out.pose) ex.line("with the translation t = " + v3(t) + ", as the pose's values:");
+}
+
+Quat rotation_of(Explainer& ex, Rep rep, std::span<const double> values, const Convention& conv,
+                 const CommonOptions& o) {
+  return read(ex, rep, values, conv, o).q;
+}
+
+}  // namespace
+
+std::string explain_conversion(Rep from, Rep to, const Sides& s, std::span<const double> values) {
+  Explainer ex(s.in);
+  const bool plain = !s.in.frame && !s.out.frame && !s.in.pose && !s.out.pose;
+  if (from == Rep::euler && to == Rep::mat && plain) {  // the lecture's matrix route
+    Notes notes;
+    const std::vector<double> mine = canonical_values(from, values, s.in);
+    listing(ex, from, s.in, values, mine, s.options, false);
+    ex.euler_matrix(mine);
+    const Quat q = decode(from, values, s.in, notes);
+    std::vector<double> own_out, listed;
+    Convention out = s.out;
+    encode(Rep::mat, q, own(out), own_out, notes);
+    encode(Rep::mat, q, out, listed, notes);
+    ex.line("mat = " + list(own_out));
+    listing(ex, to, out, listed, own_out, s.options, true);
+    return ex.text;
+  }
+  if (to == Rep::euler && !s.out.order.proper() && (from == Rep::mat || from == Rep::quat) && plain) {
+    // Tait-Bryan angles from the matrix entries the textbook way, then orient's own route.
+    Explainer out(s.out);
+    const std::vector<double> mine = canonical_values(from, values, s.in);
+    if (from == Rep::quat) {
+      Notes notes;
+      const Mat3 m = quat_to_mat(decode(from, values, s.in, notes));
+      out.line("the matrix of q (the lecture's formula) has the entries:");
+      for (int i = 0; i < 3; ++i) {
+        out.line("  [" + n(element(m, i, 0)) + ", " + n(element(m, i, 1)) + ", " + n(element(m, i, 2)) + "]");
+      }
+      out.extraction(m);
+    } else {
+      out.extraction(matrix_from_values(mine, own(s.in)));
     }
-    if (what.compose) {
-      Quat q = ex.quat(std::span<const double>(v).first(4));
-      for (std::size_t at = 4; at < v.size(); at += 4) {
-        const Quat r = ex.quat(std::span<const double>(v).subspan(at, 4));
-        const Vec3 u1(q.x, q.y, q.z), u2(r.x, r.y, r.z);
-        ex.line("q1 q2 = (s1 s2 - u1.u2, s1 u2 + s2 u1 + u1 x u2) with s1 = " + n(q.w) + ", u1 = " +
-                v3(u1) + ", s2 = " + n(r.w) + ", u2 = " + v3(u2) + ":");
-        ex.line("  s1 s2 - u1.u2 = " + n(q.w * r.w) + " - " + n(glm::dot(u1, u2)) + " = " +
-                n(q.w * r.w - glm::dot(u1, u2)));
-        ex.line("  s1 u2 + s2 u1 + u1 x u2 = " + v3(q.w * u2) + " + " + v3(r.w * u1) + " + " +
-                v3(glm::cross(u1, u2)));
-        q = product(q, r);
-        ex.line("  = " + q4(q) + " (the rightmost rotation is applied first)");
-      }
-      ex.write(Rep::quat, normalize(q));
-    } else if (what.interp) {  // slerp, the lecture's formula
-      const Quat a = ex.quat(std::span<const double>(v).first(4));
-      Quat b = ex.quat(std::span<const double>(v).subspan(4, 4));
-      const double t = v[8];
-      double dot = glm::dot(a, b);
-      ex.line("q1.q2 = w1 w2 + x1 x2 + y1 y2 + z1 z2 = " + n(dot));
-      if (dot < 0) {
-        b = -b;
-        dot = -dot;
-        ex.line("q1.q2 < 0: q2 and -q2 are the same rotation, and -q2 is the shorter arc: q2 = " + q4(b) +
-                ", q1.q2 = " + n(dot));
-      } else if (dot == 0) {
-        ex.line("q1.q2 = 0: the two are 180 degrees apart and neither arc is shorter; q2 is kept (three.js, glTF)");
-      }
+    out.line("the quaternion route, as orient computes it:");
+    ex.text += out.text;
+  }
+  write(ex, to, read(ex, from, values, s.in, s.options), s.out, s.options);
+  return ex.text;
+}
+
+std::string explain_inverse(Rep from, Rep to, const Sides& s, std::span<const double> values) {
+  Explainer ex(s.in);
+  const Pose p = read(ex, from, values, s.in, s.options);
+  const Pose inv = inverse(p);
+  ex.line("the inverse of q = " + q4(p.q) + " is its conjugate q* = (w, -x, -y, -z) = " + q4(inv.q) +
+          " (R^T: the rotation undone)");
+  if (s.in.pose) ex.line("and of the pose (R, t): (R^T, -R^T t), -R^T t = " + v3(inv.t));
+  write(ex, to, inv, s.out, s.options);
+  return ex.text;
+}
+
+std::string explain_compose(Rep from, Rep to, const Sides& s, std::span<const double> values, std::size_t size,
+                            const std::optional<Pose>& left, const std::optional<Pose>& right) {
+  Explainer ex(s.in);
+  std::vector<Pose> factors;
+  if (left) {
+    ex.line("--left: q = " + q4(left->q));
+    factors.push_back(*left);
+  }
+  for (std::size_t at = 0; at < values.size(); at += size) {
+    ex.line("factor " + std::to_string(factors.size() + 1) + ":");
+    factors.push_back(read(ex, from, values.subspan(at, size), s.in, s.options));
+  }
+  if (right) {
+    ex.line("--right: q = " + q4(right->q));
+    factors.push_back(*right);
+  }
+  Pose t = factors.front();
+  for (std::size_t k = 1; k < factors.size(); ++k) {
+    const Quat& q = t.q;
+    const Quat& r = factors[k].q;
+    const Vec3 u1(q.x, q.y, q.z), u2(r.x, r.y, r.z);
+    ex.line("q1 q2 = (s1 s2 - u1.u2, s1 u2 + s2 u1 + u1 x u2) with s1 = " + n(q.w) + ", u1 = " + v3(u1) + ", s2 = " +
+            n(r.w) + ", u2 = " + v3(u2) + ":");
+    ex.line("  s1 s2 - u1.u2 = " + n(q.w * r.w) + " - " + n(glm::dot(u1, u2)) + " = " + n(q.w * r.w - glm::dot(u1, u2)));
+    ex.line("  s1 u2 + s2 u1 + u1 x u2 = " + v3(q.w * u2) + " + " + v3(r.w * u1) + " + " + v3(glm::cross(u1, u2)));
+    t = compose(t, factors[k]);
+    ex.line("  = " + q4(t.q) + " (the rightmost rotation is applied first)");
+    if (s.in.pose) ex.line("  and t = R1 t2 + t1 = " + v3(t.t));
+  }
+  t.q = normalize(t.q);
+  write(ex, to, t, s.out, s.options);
+  return ex.text;
+}
+
+std::string explain_rotate(Rep from, const Sides& s, std::span<const double> values, const std::optional<Pose>& by) {
+  Explainer ex(s.in);
+  const std::size_t rot = values.size() - 3;
+  const Pose t = by ? *by : read(ex, from, values.first(rot), s.in, s.options);
+  if (by) ex.line("--by: q = " + q4(t.q));
+  Vec3 p(values[rot], values[rot + 1], values[rot + 2]);
+  if (s.in.frame) {
+    p = s.in.frame->to_reference * p;
+    ex.line("the point in the reference frame: M p = " + v3(p));
+  }
+  const Quat& q = t.q;
+  const Vec3 u(q.x, q.y, q.z);
+  const double w = q.w;
+  ex.line("R_q(p) = q p q^-1 = (0, (s^2 - u.u) v + 2u (u.v) + 2s (u x v)) with s = " + n(w) + ", u = " + v3(u) +
+          ", p = (0, v), v = " + v3(p) + ":");
+  ex.line("  s^2 - u.u = " + n(w * w) + " - " + n(glm::dot(u, u)) + " = " + n(w * w - glm::dot(u, u)));
+  ex.line("  u.v = " + n(glm::dot(u, p)) + ", u x v = " + v3(glm::cross(u, p)));
+  ex.line("  (s^2 - u.u) v = " + v3((w * w - glm::dot(u, u)) * p) + ", 2u (u.v) = " + v3(2 * glm::dot(u, p) * u) +
+          ", 2s (u x v) = " + v3(2 * w * glm::cross(u, p)));
+  Vec3 r = transform(t, p);
+  ex.line("v' = " + v3(rotate(q, p)) + (s.in.pose ? ", plus t = " + v3(t.t) + ": " + v3(r) : ""));
+  if (s.out.frame) {
+    r = glm::transpose(s.out.frame->to_reference) * r;
+    ex.line("in the output's frame " + s.out.frame->code + ": M^T v' = " + v3(r));
+  }
+  return ex.text;
+}
+
+std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const double> values, double t,
+                           const std::string& method) {
+  Explainer ex(s.in);
+  const std::size_t half = values.size() / 2;
+  ex.line("keyframe A (at time 0):");
+  const Pose a = read(ex, from, values.first(half), s.in, s.options);
+  ex.line("keyframe B (at time 1):");
+  Pose b = read(ex, from, values.subspan(half), s.in, s.options);
+  Pose result{a.q, a.t + t * (b.t - a.t)};
+  if (method == "step") {
+    ex.line("--method step: each keyframe held until the next: at t = " + n(t) + ", " + (t < 1 ? "A" : "B"));
+    result.q = t < 1 ? a.q : b.q;
+  } else if (method == "euler") {
+    const std::vector<double> ea = canonical_values(from, values.first(half), s.in),
+                              eb = canonical_values(from, values.subspan(half), s.in);
+    std::vector<double> e(3);
+    for (std::size_t k = 0; k < 3; ++k) e[k] = ea[k] + t * (eb[k] - ea[k]);
+    ex.line("--method euler: each angle linearly, the lecture's way: (1 - t) A + t B = " + list(e) + " at t = " + n(t));
+    Notes notes;
+    Convention rotation = s.in;
+    rotation.pose = false;
+    rotation.xyz_angles = false;
+    result.q = decode(Rep::euler, e, rotation, notes);
+  } else {
+    double dot = glm::dot(a.q, b.q);
+    ex.line("q1.q2 = w1 w2 + x1 x2 + y1 y2 + z1 z2 = " + n(dot));
+    if (dot < 0) {
+      b.q = -b.q;
+      dot = -dot;
+      ex.line("q1.q2 < 0: q2 and -q2 are the same rotation, and -q2 is the shorter arc: q2 = " + q4(b.q) +
+              ", q1.q2 = " + n(dot));
+    } else if (dot == 0) {
+      ex.line("q1.q2 = 0: the two are 180 degrees apart and neither arc is shorter; q2 is kept (three.js, glTF)");
+    }
+    if (method == "nlerp") {
+      ex.line("nlerp(q1, q2, t) = ((1 - t) q1 + t q2) / |(1 - t) q1 + t q2| with t = " + n(t) + ": " +
+              q4((1 - t) * a.q + t * b.q) + " normalised");
+      result.q = nlerp(a.q, b.q, t);
+    } else {
       const double omega = std::acos(std::min(1.0, dot));
       ex.line("Omega = acos(q1.q2) = " + ex.deg(omega) + " (half the angle between the rotations)");
       if (std::sin(omega) < 1e-9) {
@@ -491,92 +657,58 @@ int run_explain(const ExplainOptions& o, const std::vector<std::string>& args) {
         const double w1 = std::sin((1 - t) * omega) / std::sin(omega), w2 = std::sin(t * omega) / std::sin(omega);
         ex.line("slerp(q1, q2, t) = sin((1 - t) Omega)/sin Omega q1 + sin(t Omega)/sin Omega q2 with t = " + n(t) + ":");
         ex.line("  weights " + n(w1) + " and " + n(w2));
-        ex.line("  = " + q4(w1 * a + w2 * b));
+        ex.line("  = " + q4(w1 * a.q + w2 * b.q));
       }
-      ex.result(Rep::quat, slerp(a, b, t));
-    } else if (what.rotate) {
-      const Quat q = ex.quat(std::span<const double>(v).first(4));
-      const Vec3 p(v[4], v[5], v[6]);
-      const Vec3 u(q.x, q.y, q.z);
-      const double s = q.w;
-      ex.line("R_q(p) = q p q^-1 = (0, (s^2 - u.u) v + 2u (u.v) + 2s (u x v)) with s = " + n(s) +
-              ", u = " + v3(u) + ", p = (0, v), v = " + v3(p) + ":");
-      ex.line("  s^2 - u.u = " + n(s * s) + " - " + n(glm::dot(u, u)) + " = " + n(s * s - glm::dot(u, u)));
-      ex.line("  u.v = " + n(glm::dot(u, p)) + ", u x v = " + v3(glm::cross(u, p)));
-      ex.line("  (s^2 - u.u) v = " + v3((s * s - glm::dot(u, u)) * p) + ", 2u (u.v) = " +
-              v3(2 * glm::dot(u, p) * u) + ", 2s (u x v) = " + v3(2 * s * glm::cross(u, p)));
-      ex.line("v' = " + v3(rotate(q, p)));
-    } else if (conv.pose) {
-      Notes notes;
-      const Pose p = decode_pose(what.from, v, conv, notes);  // (checks the last row, a scale)
-      const std::vector<double> r = pose_rotation_values(what.from, v, conv);
-      ex.line("pose p' = R p + t: translation t = " + v3(p.t) + ", carried unchanged; the rotation:");
-      const Quat q = ex.read(what.from, r);
-      ex.write(what.to, q);
-      std::vector<double> out;
-      encode_pose(what.to, Pose{q, p.t}, conv, out, notes);
-      std::string all;
-      for (double x : out) all += (all.empty() ? "" : " ") + n(x);
-      ex.line("pose = " + all);
-    } else if (what.from == Rep::euler && what.to == Rep::mat) {  // the lecture's matrix route
-      ex.euler_matrix(v);
-      Notes notes;
-      ex.result(Rep::mat, decode(Rep::euler, v, rotation, notes));
-    } else if (what.to == Rep::euler && !rotation.order.proper() && (what.from == Rep::mat || what.from == Rep::quat)) {
-      // Tait-Bryan angles from the matrix entries the textbook way, then orient's own route.
-      Notes notes;
-      const Quat q = decode(what.from, v, rotation, notes);
-      if (what.from == Rep::quat) {
-        ex.line("the matrix of q (the lecture's formula) has the entries:");
-        const Mat3 m = quat_to_mat(q);
-        for (int i = 0; i < 3; ++i) {
-          ex.line("  [" + n(element(m, i, 0)) + ", " + n(element(m, i, 1)) + ", " + n(element(m, i, 2)) + "]");
-        }
-        ex.extraction(m);
-      } else {
-        ex.extraction(matrix_from_values(v, rotation));
-      }
-      ex.line("the quaternion route, as orient computes it:");
-      ex.write(what.to, ex.read(what.from, v));
-    } else {
-      const Quat q = ex.read(what.from, v);
-      ex.write(what.to, q);
+      result.q = slerp(a.q, b.q, t);
     }
-  } catch (const InvalidValue& e) {
-    throw io::InputError({"command line", 0, 0}, e.what());
   }
-  std::fputs(ex.text.c_str(), stdout);
-  return kSuccess;
+  if (s.in.pose) ex.line("the translation linearly: (1 - t) t1 + t t2 = " + v3(result.t));
+  write(ex, to, result, s.out, s.options);
+  ex.line("interp writes the time, then the rotation:");
+  return ex.text;
 }
 
-}  // namespace
+std::string explain_check(Rep expected, Rep given, const Sides& s, std::span<const double> values, std::size_t split) {
+  Explainer ex(s.in);
+  ex.line("the expected rotation (" + std::string(rep_name(expected)) + "):");
+  const Quat a = rotation_of(ex, expected, values.first(split), s.in, s.options);
+  ex.line("as a quaternion: q1 = " + q4(a));
+  Convention rotation = s.in;
+  rotation.pose = false;
+  Notes notes;
+  try {
+    ex.line("the answer (" + std::string(rep_name(given)) + "):");
+    const Quat b = rotation_of(ex, given, values.subspan(split), s.in, s.options);
+    const double dot = glm::dot(a, b);
+    ex.line("as a quaternion: q2 = " + q4(b));
+    ex.line("<q1, q2> = " + n(dot) + "; q and -q are the same rotation, so the angle between them is");
+    ex.line("angle = 2 acos |<q1, q2>| = " + n(2 * std::acos(std::min(1.0, std::abs(dot))) * 180 / kPi) + " degrees");
+  } catch (const InvalidValue& e) {
+    ex.line(std::string("it is no rotation: ") + e.what());
+  }
+  ex.line("the verdict:");
+  return ex.text;
+}
 
-void setup_explain(CLI::App& app, int& status) {
-  auto opts = std::make_shared<ExplainOptions>();
+void setup_explain(CLI::App& app, Context&) {
   CLI::App* cmd = app.add_subcommand(
-      "explain", "Show the worked steps of a conversion, the lecture's formulas with the numbers");
+      "explain", "Show the worked steps of a command, the lecture's formulas with the numbers");
   cmd->allow_extras();
-  cmd->add_option("command", opts->command,
-                  "convert, compose, rotate, interp (two quaternions, then t), check, or euler2quat "
-                  "quat2mat ... (any A2B)")
-      ->type_name("COMMAND")
-      ->required();
-  add_rep_option(*cmd, "--from", opts->from, "convert, check: representation read (default quat)");
-  CLI::Option* given = add_rep_option(*cmd, "--given", opts->given, "check: the answer's representation (default: the --from)");
-  add_rep_option(*cmd, "--to", opts->to, "convert: representation written (default quat)");
-  add_common_options(*cmd, opts->common);
   cmd->footer(
-      "Values: those of the command explained, with the same convention flags.\n\n"
+      "Usage: orient explain COMMAND [its options and values]: the command runs as it always\n"
+      "does, with its own options, after the worked steps of its path: the values as listed\n"
+      "under its conventions (--preset, --xyz-angles, --scalar-last, the matrix flags), the\n"
+      "conversion by the lecture's formulas, the frames, the output's listing. Its last line\n"
+      "is the command's output. COMMAND: convert and every <a>2<b>, inverse, compose, rotate,\n"
+      "interp (two rotations and one --at time), check.\n\n"
       "Example (the lecture's pitch: 45 degrees about x):\n"
       "  $ orient explain axis2quat 1 0 0 45\n"
       "  axis (1, 0, 0), angle theta = 45 degrees\n"
       "  unit axis u = axis / |axis| = (1, 0, 0); theta/2: cos = 0.92388, sin = 0.382683\n"
       "  q = (cos(theta/2), sin(theta/2) u)\n"
-      "  quat = 0.92388 0.382683 0 0\n");
-  cmd->callback([cmd, opts, given, &status] {
-    if (given->count() == 0) opts->given = opts->from;
-    status = run_explain(*opts, cmd->remaining());
-  });
+      "  quat = 0.92388 0.382683 0 0\n"
+      "  0.9238795325112867 0.3826834323650898 0 0\n");
+  cmd->callback([] { throw UsageError("explain takes a command and its values: orient explain euler2quat 30 45 60"); });
 }
 
 }  // namespace orient::cli

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "cli/explain.hpp"
 #include "core/continuity.hpp"
 #include "core/errors.hpp"
 #include "core/interpolate.hpp"
@@ -439,6 +440,14 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     interp.add(v[0], p, given, v.last(n_extra), in, out);
   };
   flow.end = [&](Sink& out) { interp.finish(out); };
+  flow.explain = [&](std::span<const double> v) {
+    static const char* const kMethods[] = {"slerp", "nlerp", "euler", "squad", "step"};
+    const std::string method = kMethods[static_cast<int>(o.method)];
+    if (o.at.empty() || o.at.find_first_of(", ") != std::string::npos || o.method == Method::squad) {
+      throw UsageError("explain interp shows one time between two rotations: give --at T (slerp, nlerp, euler, step)");
+    }
+    return explain_interp(o.from, o.to, {o.common, conv, out_conv}, v, to_double(time_value("--at", o.at)), method);
+  };
 
   // Named records: a time field (t, time, timestamp, or --time-column's name or position),
   // kept by name, then the rotation's fields as convert reads them: flat names and their
@@ -496,7 +505,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
 
 }  // namespace
 
-void setup_interp(CLI::App& app, int& status) {
+void setup_interp(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<InterpOptions>();
   CLI::App* cmd = app.add_subcommand(
       "interp", "Interpolate keyframes: slerp, nlerp, the lecture's Euler method, squad");
@@ -560,7 +569,7 @@ void setup_interp(CLI::App& app, int& status) {
       ->type_name("NAME|N");
   cmd->add_flag("--extrapolate", opts->extrapolate,
                 "Allow times outside the keyframes: the first or last segment's curve continues");
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kRotationStream | kTime);
   cmd->footer(
       "Values: two rotations A and B on the command line, or, on standard input, one\n"
       "keyframe per record: a time, then a rotation (named fields: t or time, then the\n"
@@ -569,9 +578,10 @@ void setup_interp(CLI::App& app, int& status) {
       "  $ orient interp --from euler --to quat 0 0 0  90 90 0 --at 0.5\n"
       "  0.5 0.8660254037844387 0.28867513459481287 0.28867513459481287 "
       "-0.28867513459481287\n");
-  cmd->callback([cmd, opts, to, &status] {
+  cmd->callback([cmd, opts, to, &ctx] {
     if (to->count() == 0) opts->to = opts->from;
-    status = run_interp(*opts, cmd->remaining());
+    opts->common.explain = ctx.explain;
+    ctx.status = run_interp(*opts, command_values(*cmd));
   });
 }
 

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "cli/explain.hpp"
 #include "core/pose.hpp"
 
 namespace orient::cli {
@@ -31,26 +32,28 @@ int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
   if (o.to == Rep::all) m.positional = m.layouts.front();
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
   m.scales = value_scales(o.to, out_conv);
+  m.explain = [&](std::span<const double> v) { return explain_inverse(o.from, o.to, {o.common, conv, out_conv}, v); };
   return run_mapping(o.common, args, m);
 }
 
 }  // namespace
 
-void setup_inverse(CLI::App& app, int& status) {
+void setup_inverse(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<InverseOptions>();
   CLI::App* cmd = app.add_subcommand("inverse", "Invert rotations (R^T) or, with --pose, rigid motions");
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation read: euler quat mat axis rotvec (default quat)");
   CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation written, or all (default: the --from)", true);
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kRotationStream);
   cmd->footer(
       "Values: one rotation (or pose) as --from says. The inverse of a pose p' = R p + t is\n"
       "p = R^T p' - R^T t.\n\nExample (90 degrees about z, then t = (1, 2, 3)):\n"
       "  $ orient inverse --pose 1 2 3 0.7071067811865476 0 0 0.7071067811865476\n"
       "  -2 1 -3 0.7071067811865476 0 0 -0.7071067811865476\n");
-  cmd->callback([cmd, opts, to, &status] {
+  cmd->callback([cmd, opts, to, &ctx] {
     if (to->count() == 0) opts->to = opts->from;
-    status = run_inverse(*opts, cmd->remaining());
+    opts->common.explain = ctx.explain;
+    ctx.status = run_inverse(*opts, command_values(*cmd));
   });
 }
 

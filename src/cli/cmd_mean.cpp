@@ -106,7 +106,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
 
 }  // namespace
 
-void setup_mean(CLI::App& app, int& status) {
+void setup_mean(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<MeanOptions>();
   CLI::App* cmd = app.add_subcommand("mean", "The average rotation of a stream (Markley's method, as scipy's mean)");
   cmd->allow_extras();
@@ -114,7 +114,7 @@ void setup_mean(CLI::App& app, int& status) {
   CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation written (default: the --from)");
   cmd->add_option("--weights", opts->weights, "The field holding each record's weight: a name, or a 1-based position")
       ->type_name("NAME|N");
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors);
   cmd->footer(
       "Values: rotations, one a record (or several on the command line). The mean is the\n"
       "rotation whose quaternion maximises sum w (q . q_i)^2: the largest eigenvector of\n"
@@ -122,9 +122,9 @@ void setup_mean(CLI::App& app, int& status) {
       "Example (30 and 90 degrees about z: 60):\n"
       "  $ orient mean --from euler --precision 3 0 0 30  0 0 90\n"
       "  0.000 0.000 60.000\n");
-  cmd->callback([cmd, opts, to, &status] {
+  cmd->callback([cmd, opts, to, &ctx] {
     if (to->count() == 0) opts->to = opts->from;
-    status = run_mean(*opts, cmd->remaining());
+    ctx.status = run_mean(*opts, command_values(*cmd));
   });
 }
 

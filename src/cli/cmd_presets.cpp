@@ -23,7 +23,7 @@ void print(const Preset& p) {
 
 }  // namespace
 
-void setup_presets(CLI::App& app, int& status) {
+void setup_presets(CLI::App& app, Context& ctx) {
   auto name = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("presets", "List the tool conventions of --preset and --to-preset");
   cmd->add_option("name", *name, "Show only this preset")->type_name("NAME");
@@ -32,7 +32,7 @@ void setup_presets(CLI::App& app, int& status) {
       "named, the quaternion order, the matrix layout, the coordinate frame. Any flag given\n"
       "with it overrides it; --to-preset sets the output's, and --to- flags override that.\n"
       "Unreal is left out: its rotator negates pitch and roll (see orient(1)).");
-  cmd->callback([name, &status] {
+  cmd->callback([name, &ctx] {
     if (!name->empty()) {
       const Preset* p = find_preset(*name);
       if (p == nullptr) throw UsageError("no preset " + *name + " (orient presets lists them)");
@@ -40,7 +40,7 @@ void setup_presets(CLI::App& app, int& status) {
     } else {
       for (const Preset& p : presets()) print(p);
     }
-    status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
+    ctx.status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
   });
 }
 

@@ -54,7 +54,7 @@ int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
 
 }  // namespace
 
-void setup_random(CLI::App& app, int& status) {
+void setup_random(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<RandomOptions>();
   CLI::App* cmd = app.add_subcommand("random", "Uniformly distributed random rotations, reproducible from a seed");
   add_rep_option(*cmd, "--to", opts->to, "Representation written (default quat)", true);
@@ -62,7 +62,7 @@ void setup_random(CLI::App& app, int& status) {
   cmd->add_option("--seed", opts->seed, "The generator's seed (default 1): the same seed, the same rotations")
       ->type_name("S");
   cmd->allow_extras();
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kRecordsOut);
   cmd->footer(
       "Shoemake's method on splitmix64's numbers: every rotation equally likely, the angle's\n"
       "distribution (theta - sin theta)/pi, written with w >= 0.\n\n"
@@ -70,7 +70,7 @@ void setup_random(CLI::App& app, int& status) {
       "  $ orient random --seed 7 --precision 3 --count 2\n"
       "  0.082 0.777 -0.365 0.507\n"
       "  0.190 -0.617 0.763 0.003\n");
-  cmd->callback([cmd, opts, &status] { status = run_random(*opts, cmd->remaining()); });
+  cmd->callback([cmd, opts, &ctx] { ctx.status = run_random(*opts, command_values(*cmd)); });
 }
 
 }  // namespace orient::cli

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "cli/explain.hpp"
 #include "core/errors.hpp"
 #include "core/pose.hpp"
 #include "core/quaternion.hpp"
@@ -64,24 +65,28 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     if (by) break;
   }
   m.scales.assign(3, Scale{Scale::Kind::vector, 0.0});  // the point's length
+  m.explain = [&](std::span<const double> v) { return explain_rotate(o.from, {o.common, conv, out_conv}, v, by); };
   return run_mapping(o.common, args, m);
 }
 
 }  // namespace
 
-void setup_rotate(CLI::App& app, int& status) {
+void setup_rotate(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<RotateOptions>();
   CLI::App* cmd = app.add_subcommand("rotate", "Rotate points: p' = q p q^-1");
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the rotation (default quat)");
   cmd->add_option("--by", opts->by, "A rotation fixed for every record; records are points")->type_name("VALUES");
-  add_common_options(*cmd, opts->common);
+  add_options(*cmd, opts->common, kConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors);
   cmd->footer(
       "Values: the rotation's values, then the point's x y z.\n\n"
       "Example (90 degrees about z takes x to y):\n"
       "  $ orient rotate 0.7071067811865476 0 0 0.7071067811865476  1 0 0\n"
       "  0 1 0\n");
-  cmd->callback([cmd, opts, &status] { status = run_rotate(*opts, cmd->remaining()); });
+  cmd->callback([cmd, opts, &ctx] {
+    opts->common.explain = ctx.explain;
+    ctx.status = run_rotate(*opts, command_values(*cmd));
+  });
 }
 
 }  // namespace orient::cli

@@ -6,19 +6,25 @@
 
 namespace orient::cli {
 
-void setup_convert(CLI::App& app, int& status);  // convert and every <a>2<b>
-void setup_compose(CLI::App& app, int& status);
-void setup_rotate(CLI::App& app, int& status);
-void setup_interp(CLI::App& app, int& status);
-void setup_check(CLI::App& app, int& status);     // check and identify
-void setup_identify(CLI::App& app, int& status);
-void setup_explain(CLI::App& app, int& status);
-void setup_presets(CLI::App& app, int& status);
-void setup_inverse(CLI::App& app, int& status);
-void setup_distance(CLI::App& app, int& status);
-void setup_random(CLI::App& app, int& status);
-void setup_mean(CLI::App& app, int& status);
-void setup_align(CLI::App& app, int& status);
-void setup_completions(CLI::App& app, int& status);  // (after every other command)
+/// What every command's callback shares with the top of the program.
+struct Context {
+  int status = 0;        // the exit status of the command run
+  bool explain = false;  // orient explain COMMAND ...: its worked steps, then its output
+};
+
+void setup_convert(CLI::App& app, Context& ctx);  // convert and every <a>2<b>
+void setup_compose(CLI::App& app, Context& ctx);
+void setup_rotate(CLI::App& app, Context& ctx);
+void setup_interp(CLI::App& app, Context& ctx);
+void setup_check(CLI::App& app, Context& ctx);     // check and identify
+void setup_identify(CLI::App& app, Context& ctx);
+void setup_explain(CLI::App& app, Context& ctx);
+void setup_presets(CLI::App& app, Context& ctx);
+void setup_inverse(CLI::App& app, Context& ctx);
+void setup_distance(CLI::App& app, Context& ctx);
+void setup_random(CLI::App& app, Context& ctx);
+void setup_mean(CLI::App& app, Context& ctx);
+void setup_align(CLI::App& app, Context& ctx);
+void setup_completions(CLI::App& app, Context& ctx);  // (after every other command)
 
 }  // namespace orient::cli

@@ -218,6 +218,13 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
                       output, opts.precision);
   const std::string source = "command line";
   RecordSink sink(*writer, source, opts.strict, diag, opts.cleaner(flow.scales));
+  if (opts.explain) {  // the worked steps, then the output as always
+    try {
+      output.buffer() += flow.explain(rec.values);
+    } catch (const InvalidValue& e) {
+      throw io::InputError(record_position(source, rec), e.what());
+    }
+  }
   std::size_t accepted = std::numeric_limits<std::size_t>::max();  // (checked above)
   flow_record(flow, rec, source, sink, accepted);
   sink.start(nullptr, nullptr);
@@ -371,6 +378,8 @@ std::vector<double> parse_values(const std::string& flag, const std::string& tex
 
 int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow) {
   Diagnostics diag;
+  if (opts.explain && !flow.explain) throw UsageError("explain does not take this command (orient explain --help)");
+  if (opts.explain && args.empty()) throw UsageError("explain shows the steps for values given on the command line");
   if (!args.empty()) return run_command_line(opts, args, flow, diag);
 
   Fd in_fd(STDIN_FILENO);
@@ -504,6 +513,7 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.layouts = mapping.layouts;
   flow.groups = true;
   flow.scales = mapping.scales;
+  flow.explain = mapping.explain;
   if (mapping.continuity) {  // continuous angles leave their ranges: -180 stays -180
     for (Scale& s : flow.scales) s.half_open = false;
   }

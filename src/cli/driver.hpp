@@ -34,6 +34,9 @@ struct Mapping {
   /// The scale of each output value of one rotation (value_scales), for the default
   /// output's cleaning (io::Cleaner); empty: every value written exactly.
   std::vector<Scale> scales;
+  /// orient explain: the worked steps for one record's values (cli/explain.hpp), written
+  /// before its output; empty: the command cannot be explained.
+  std::function<std::string(std::span<const double> in)> explain;
 };
 
 /// Where a flow writes its output records.
@@ -68,6 +71,8 @@ struct Flow {
   bool groups = false;
   /// The scale of each value of an output record, as Mapping::scales.
   std::vector<Scale> scales;
+  /// orient explain: as Mapping::explain, for the command line's one record.
+  std::function<std::string(std::span<const double> in)> explain;
 };
 
 /// Runs `flow` over the command-line values or the input stream, like run_mapping.

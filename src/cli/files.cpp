@@ -9,6 +9,7 @@
 
 #include "cli/errors.hpp"
 #include "io/errors.hpp"
+#include "io/output.hpp"
 
 namespace orient::cli {
 
@@ -22,6 +23,14 @@ void Fd::open(const std::string& path, int flags, const char* purpose) {
     throw io::IoError("cannot open " + path + " for " + purpose + ": " + std::strerror(errno));
   }
   owned_ = true;
+}
+
+void write_text(const std::string& output_path, const std::string& text) {
+  Fd fd(STDOUT_FILENO);
+  if (!output_path.empty()) fd.open(output_path, O_WRONLY | O_CREAT | O_TRUNC, "writing");
+  io::Output out(fd.get(), false);
+  out.buffer() = text;
+  out.flush();
 }
 
 void refuse_output_is_input(int input_fd, const std::string& input_name,

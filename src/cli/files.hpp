@@ -23,6 +23,12 @@ class Fd {
   bool owned_ = false;
 };
 
+/// Writes `text` to the file `output_path` (created or truncated), or to standard output
+/// when it is empty: the text a command writes of its own (check's verdict, identify's
+/// list, help). Throws io::IoError when it cannot be written (a full disk: status 4),
+/// io::BrokenPipe when nobody reads it.
+void write_text(const std::string& output_path, const std::string& text);
+
 /// Throws UsageError when the output (the file `output_path`, or standard output when it is
 /// empty) is the same file as the open input `input_fd` (same device and inode, so hard
 /// and symbolic links are caught), as `cat` refuses "input file is output file". Called

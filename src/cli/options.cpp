@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "cli/driver.hpp"
 #include "cli/errors.hpp"
 #include "core/preset.hpp"
 #include "io/format.hpp"
@@ -120,100 +121,174 @@ Convention CommonOptions::output_convention() const {
   return c;
 }
 
-void add_common_options(CLI::App& cmd, CommonOptions& o) {
+namespace {
+
+// Each shared option's capability, and why a command without it does not take it.
+struct Taken {
+  const char* flag;
+  Capability capability;
+};
+constexpr Taken kTaken[] = {
+    {"--preset", kConventions}, {"--order", kConventions}, {"--radians", kConventions},
+    {"--scalar-last", kConventions}, {"--scalar-first", kConventions}, {"--row-vectors", kConventions},
+    {"--column-vectors", kConventions}, {"--column-major", kConventions}, {"--row-major", kConventions},
+    {"--4x4", kConventions}, {"--canonical", kConventions}, {"--xyz-angles", kConventions},
+    {"--frame", kConventions}, {"--to-preset", kOutputConventions}, {"--to-order", kOutputConventions},
+    {"--to-radians", kOutputConventions}, {"--to-degrees", kOutputConventions},
+    {"--to-scalar-last", kOutputConventions}, {"--to-scalar-first", kOutputConventions},
+    {"--to-row-vectors", kOutputConventions}, {"--to-column-vectors", kOutputConventions},
+    {"--to-column-major", kOutputConventions}, {"--to-row-major", kOutputConventions},
+    {"--to-frame", kOutputFrame}, {"--pose", kPose}, {"--input", kRecordsIn}, {"--format", kRecordsIn},
+    {"--delimiter", kRecordsIn}, {"--columns", kRecordsIn}, {"--output", kRecordsOut},
+    {"--output-format", kRecordsOut}, {"--to-columns", kRecordsOut}, {"--unbuffered", kRecordsOut},
+    {"--precision", kRecordsOut}, {"--exact", kRecordsOut}, {"--keep-going", kErrors}, {"--strict", kErrors},
+    {"--continuous", kContinuity}, {"--time-column", kTime},
+};
+
+const char* reason(Capability c) {
+  switch (c) {
+    case kConventions: return "it reads and writes no rotations";
+    case kOutputConventions: return "it writes no rotations";
+    case kOutputFrame: return "it writes nothing in a frame";
+    case kPose: return "it takes rotations only, not poses";
+    case kRecordsIn: return "it reads no records (its values are given on the command line)";
+    case kRecordsOut:
+    case kTextOut: return "it writes no records";
+    case kErrors: return "it reads no stream of records";
+    case kContinuity: return "it writes no stream of rotations to keep continuous";
+    case kTime: return "its records have no times";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string not_taken(const std::string& flag) {
+  for (const Taken& t : kTaken) {
+    if (flag == t.flag) return reason(t.capability);
+  }
+  return {};
+}
+
+std::vector<std::string> command_values(CLI::App& cmd) {
+  std::vector<std::string> values = cmd.remaining();
+  for (const std::string& v : values) {
+    if (looks_like_option(v)) throw UsageError("unknown option " + v);
+  }
+  return values;
+}
+
+void add_options(CLI::App& cmd, CommonOptions& o, unsigned caps) {
+  const auto has = [caps](unsigned c) { return (caps & c) != 0; };
   const std::string conventions = "Conventions";
-  cmd.add_option("--preset", o.preset,
-                 "A tool's conventions: blender maya three unity godot ros aerospace gltf opengl "
-                 "scipy (orient presets); the flags below override it")
-      ->type_name("NAME")
-      ->group(conventions);
-  cmd.add_option("--order", o.order,
-                 "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; "
-                 "lower case extrinsic (fixed axes), upper case intrinsic (moving axes)")
-      ->type_name("SEQ")
-      ->group(conventions);
-  cmd.add_flag("--radians", o.radians,
-               "Angles in radians (default degrees); a rotation vector is always radians")
-      ->group(conventions);
-  cmd.add_flag("--scalar-last", o.scalar_last, "Quaternions as x y z w (default w x y z)")
-      ->group(conventions);
-  cmd.add_flag("--scalar-first", o.scalar_first, "Quaternions as w x y z (the default)")
-      ->group(conventions);
-  cmd.add_flag("--row-vectors", o.row_vectors,
-               "Matrices act on row vectors, P' = P M: read and write the transpose")
-      ->group(conventions);
-  cmd.add_flag("--column-vectors", o.column_vectors, "Matrices act on column vectors, P' = M P (the default)")
-      ->group(conventions);
-  cmd.add_flag("--column-major", o.column_major,
-               "Matrix entries listed column by column (OpenGL memory order)")
-      ->group(conventions);
-  cmd.add_flag("--row-major", o.row_major, "Matrix entries listed row by row (the default)")
-      ->group(conventions);
-  cmd.add_flag("--4x4", o.homogeneous, "Write matrices as 4x4 homogeneous (16 values)")
-      ->group(conventions);
-  cmd.add_flag("--canonical", o.canonical, "Write quaternions with w >= 0")->group(conventions);
-  cmd.add_flag("--pose", o.pose,
-               "Each rotation with a translation: tx ty tz then the rotation, or a 3x4 [R|t] "
-               "(KITTI) or 4x4 matrix")
-      ->group(conventions);
-  cmd.add_flag("--xyz-angles", o.xyz_angles,
-               "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, "
-               "Godot), not in sequence order")
-      ->group(conventions);
+  if (has(kConventions)) {
+    cmd.add_option("--preset", o.preset,
+                   "A tool's conventions: blender maya three unity godot ros aerospace gltf opengl "
+                   "scipy (orient presets); the flags below override it")
+        ->type_name("NAME")
+        ->group(conventions);
+    cmd.add_option("--order", o.order,
+                   "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; "
+                   "lower case extrinsic (fixed axes), upper case intrinsic (moving axes)")
+        ->type_name("SEQ")
+        ->group(conventions);
+    cmd.add_flag("--radians", o.radians,
+                 "Angles in radians (default degrees); a rotation vector is always radians")
+        ->group(conventions);
+    cmd.add_flag("--scalar-last", o.scalar_last, "Quaternions as x y z w (default w x y z)")
+        ->group(conventions);
+    cmd.add_flag("--scalar-first", o.scalar_first, "Quaternions as w x y z (the default)")
+        ->group(conventions);
+    cmd.add_flag("--row-vectors", o.row_vectors,
+                 "Matrices act on row vectors, P' = P M: read and write the transpose")
+        ->group(conventions);
+    cmd.add_flag("--column-vectors", o.column_vectors, "Matrices act on column vectors, P' = M P (the default)")
+        ->group(conventions);
+    cmd.add_flag("--column-major", o.column_major,
+                 "Matrix entries listed column by column (OpenGL memory order)")
+        ->group(conventions);
+    cmd.add_flag("--row-major", o.row_major, "Matrix entries listed row by row (the default)")
+        ->group(conventions);
+    cmd.add_flag("--4x4", o.homogeneous, "Write matrices as 4x4 homogeneous (16 values)")
+        ->group(conventions);
+    cmd.add_flag("--canonical", o.canonical, "Write quaternions with w >= 0")->group(conventions);
+    cmd.add_flag("--xyz-angles", o.xyz_angles,
+                 "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, "
+                 "Godot), not in sequence order")
+        ->group(conventions);
+    cmd.add_option("--frame", o.frame,
+                   "Coordinate frame of the values: where +x +y +z point (FLU, RUF, RDF, ENU, NED)")
+        ->type_name("CODE")
+        ->group(conventions);
+  }
+  if (has(kPose)) {
+    cmd.add_flag("--pose", o.pose,
+                 "Each rotation with a translation: tx ty tz then the rotation, or a 3x4 [R|t] "
+                 "(KITTI) or 4x4 matrix")
+        ->group(conventions);
+  }
 
   const std::string output_side = "Conventions of the output (default: as the input's)";
-  cmd.add_option("--to-preset", o.to_preset, "The output's tool conventions (orient presets)")
-      ->type_name("NAME")
-      ->group(output_side);
-  cmd.add_option("--to-order", o.to_order, "Euler sequence of the output")
-      ->type_name("SEQ")
-      ->group(output_side);
-  cmd.add_flag("--to-radians", o.to_radians, "Output angles in radians")->group(output_side);
-  cmd.add_flag("--to-degrees", o.to_degrees, "Output angles in degrees")->group(output_side);
-  cmd.add_flag("--to-scalar-last", o.to_scalar_last, "Output quaternions as x y z w")->group(output_side);
-  cmd.add_flag("--to-scalar-first", o.to_scalar_first, "Output quaternions as w x y z")->group(output_side);
-  cmd.add_flag("--to-row-vectors", o.to_row_vectors, "Output matrices for row vectors (the transpose)")
-      ->group(output_side);
-  cmd.add_flag("--to-column-vectors", o.to_column_vectors, "Output matrices for column vectors")
-      ->group(output_side);
-  cmd.add_flag("--to-column-major", o.to_column_major, "Output matrix entries column by column")
-      ->group(output_side);
-  cmd.add_flag("--to-row-major", o.to_row_major, "Output matrix entries row by row")->group(output_side);
-  cmd.add_option("--frame", o.frame,
-                 "Coordinate frame of the values: where +x +y +z point (FLU, RUF, RDF, ENU, NED)")
-      ->type_name("CODE")
-      ->group(conventions);
-  cmd.add_option("--to-frame", o.to_frame, "The output's coordinate frame (needs --frame)")
-      ->type_name("CODE")
-      ->group(output_side);
-  cmd.add_option("--to-columns", o.to_columns,
-                 "Output field names (CSV header, JSON members) of the output values, in order")
-      ->type_name("LIST")
-      ->group(output_side);
+  if (has(kOutputConventions)) {
+    cmd.add_option("--to-preset", o.to_preset, "The output's tool conventions (orient presets)")
+        ->type_name("NAME")
+        ->group(output_side);
+    cmd.add_option("--to-order", o.to_order, "Euler sequence of the output")
+        ->type_name("SEQ")
+        ->group(output_side);
+    cmd.add_flag("--to-radians", o.to_radians, "Output angles in radians")->group(output_side);
+    cmd.add_flag("--to-degrees", o.to_degrees, "Output angles in degrees")->group(output_side);
+    cmd.add_flag("--to-scalar-last", o.to_scalar_last, "Output quaternions as x y z w")->group(output_side);
+    cmd.add_flag("--to-scalar-first", o.to_scalar_first, "Output quaternions as w x y z")->group(output_side);
+    cmd.add_flag("--to-row-vectors", o.to_row_vectors, "Output matrices for row vectors (the transpose)")
+        ->group(output_side);
+    cmd.add_flag("--to-column-vectors", o.to_column_vectors, "Output matrices for column vectors")
+        ->group(output_side);
+    cmd.add_flag("--to-column-major", o.to_column_major, "Output matrix entries column by column")
+        ->group(output_side);
+    cmd.add_flag("--to-row-major", o.to_row_major, "Output matrix entries row by row")->group(output_side);
+  }
+  if (has(kOutputFrame)) {
+    cmd.add_option("--to-frame", o.to_frame, "The output's coordinate frame (needs --frame)")
+        ->type_name("CODE")
+        ->group(output_side);
+  }
 
   const std::string output = "Input and output";
-  cmd.add_option("--precision", o.precision,
-                 "Digits after the point, rounded once from the double computed")
-      ->type_name("N")
-      ->check(CLI::Validator(
-          [](std::string& v) -> std::string {
-            return v.size() <= 2 && v.find_first_not_of("0123456789") == std::string::npos && !v.empty() &&
-                           std::stoi(v) <= 17
-                       ? std::string()
-                       : "give 0 to 17 digits, not '" + v + "'";
-          },
-          "", ""))
-      ->group(output);
-  cmd.add_flag("--exact", o.exact,
-               "Write each double as computed, shortest round trip (default: a result within "
-               "7.1e-15 of its scale of a short decimal is written as it: 30, not 29.999999999999993)")
-      ->group(output);
-  cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
-      ->type_name("FILE")
-      ->group(output);
-  cmd.add_option("--output", o.output, "Write records to FILE (default standard output)")
-      ->type_name("FILE")
-      ->group(output);
+  if (has(kRecordsOut)) {
+    cmd.add_option("--to-columns", o.to_columns,
+                   "Output field names (CSV header, JSON members) of the output values, in order")
+        ->type_name("LIST")
+        ->group(output);
+    cmd.add_option("--precision", o.precision,
+                   "Digits after the point, rounded once from the double computed")
+        ->type_name("N")
+        ->check(CLI::Validator(
+            [](std::string& v) -> std::string {
+              return v.size() <= 2 && v.find_first_not_of("0123456789") == std::string::npos && !v.empty() &&
+                             std::stoi(v) <= 17
+                         ? std::string()
+                         : "give 0 to 17 digits, not '" + v + "'";
+            },
+            "", ""))
+        ->group(output);
+    cmd.add_flag("--exact", o.exact,
+                 "Write each double as computed, shortest round trip (default: a result within "
+                 "7.1e-15 of its scale of a short decimal is written as it: 30, not 29.999999999999993)")
+        ->group(output);
+  }
+  if (has(kRecordsIn)) {
+    cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
+        ->type_name("FILE")
+        ->group(output);
+  }
+  if (has(kRecordsOut) || has(kTextOut)) {
+    cmd.add_option("--output", o.output,
+                   has(kRecordsOut) ? "Write records to FILE (default standard output)"
+                                    : "Write to FILE (default standard output)")
+        ->type_name("FILE")
+        ->group(output);
+  }
   const std::vector<std::string> formats = {"csv", "jsonl", "json", "text"};
   auto format_check = CLI::Validator(
       [formats](std::string& v) -> std::string {
@@ -221,43 +296,55 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
         return "unknown format '" + v + "'; one of csv, jsonl, json, text" + did_you_mean(v, formats);
       },
       "", "");
-  cmd.add_option("--format", o.format, "Input format: csv jsonl json text (default: detected)")
-      ->type_name("FORMAT")
-      ->check(format_check)
-      ->group(output);
-  cmd.add_option("--output-format", o.output_format,
-                 "Output format: csv jsonl json text (default: the input's)")
-      ->type_name("FORMAT")
-      ->check(format_check)
-      ->group(output);
-  cmd.add_option("--delimiter", o.delimiter,
-                 "CSV field delimiter: a character, tab, or space for whitespace-separated "
-                 "text (default: detected among , tab ; and spaces)")
-      ->type_name("CHAR")
-      ->check([](const std::string& d) {
-        return io::parse_delimiter(d) ? std::string()
-                                      : "--delimiter " + d + ": give one character, tab or space";
-      })
-      ->group(output);
-  cmd.add_option("--columns", o.columns,
-                 "Input fields holding a rotation's values, in order: names (qx,qy,qz,qw), "
-                 "1-based positions or ranges (5-8); once per rotation of a record")
-      ->allow_extra_args(false)
-      ->type_name("LIST")
-      ->group(output);
-  cmd.add_flag("--continuous", o.continuous,
-               "Keep written streams continuous: each quaternion the sign, each Euler triple "
-               "the angles (whole turns, second solution) nearest the previous record's")
-      ->group(output);
-  cmd.add_flag("--unbuffered", o.unbuffered,
-               "Write each record as soon as it is converted (always so on a terminal)")
-      ->group(output);
-  cmd.add_flag("--keep-going", o.keep_going,
-               "Report each invalid record, skip it and go on (exit status still 3)")
-      ->group(output);
-  cmd.add_flag("--strict", o.strict,
-               "Reject quaternions and matrices that need more than rounding to be a rotation")
-      ->group(output);
+  if (has(kRecordsIn)) {
+    cmd.add_option("--format", o.format, "Input format: csv jsonl json text (default: detected)")
+        ->type_name("FORMAT")
+        ->check(format_check)
+        ->group(output);
+  }
+  if (has(kRecordsOut)) {
+    cmd.add_option("--output-format", o.output_format,
+                   "Output format: csv jsonl json text (default: the input's)")
+        ->type_name("FORMAT")
+        ->check(format_check)
+        ->group(output);
+  }
+  if (has(kRecordsIn)) {
+    cmd.add_option("--delimiter", o.delimiter,
+                   "CSV field delimiter: a character, tab, or space for whitespace-separated "
+                   "text (default: detected among , tab ; and spaces)")
+        ->type_name("CHAR")
+        ->check([](const std::string& d) {
+          return io::parse_delimiter(d) ? std::string()
+                                        : "--delimiter " + d + ": give one character, tab or space";
+        })
+        ->group(output);
+    cmd.add_option("--columns", o.columns,
+                   "Input fields holding a rotation's values: names (qx,qy,qz,qw, read by name "
+                   "when they are a rotation's), 1-based positions or ranges (5-8) in order; once per rotation of a record")
+        ->allow_extra_args(false)
+        ->type_name("LIST")
+        ->group(output);
+  }
+  if (has(kContinuity)) {
+    cmd.add_flag("--continuous", o.continuous,
+                 "Keep written streams continuous: each quaternion the sign, each Euler triple "
+                 "the angles (whole turns, second solution) nearest the previous record's")
+        ->group(output);
+  }
+  if (has(kRecordsOut)) {
+    cmd.add_flag("--unbuffered", o.unbuffered,
+                 "Write each record as soon as it is converted (always so on a terminal)")
+        ->group(output);
+  }
+  if (has(kErrors)) {
+    cmd.add_flag("--keep-going", o.keep_going,
+                 "Report each invalid record, skip it and go on (exit status still 3)")
+        ->group(output);
+    cmd.add_flag("--strict", o.strict,
+                 "Reject quaternions and matrices that need more than rounding to be a rotation")
+        ->group(output);
+  }
 }
 
 std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& columns) {

@@ -47,6 +47,7 @@ struct CommonOptions {
   std::string output_format;  // empty: the input's (text for command-line values)
   std::vector<std::string> columns;  // --columns, once per rotation: its fields (names or positions)
   std::string delimiter;      // --delimiter: csv's field delimiter (empty: detected)
+  bool explain = false;       // orient explain COMMAND: the worked steps, then the output
 
   /// The input's Convention: the --preset's, then the flags. Throws UsageError for a bad
   /// --order, --preset or --frame, or for two flags that contradict each other.
@@ -59,8 +60,50 @@ struct CommonOptions {
   std::optional<io::Cleaner> cleaner(std::vector<Scale> scales) const;
 };
 
-/// Adds the shared options to a command; `opts` must outlive the parse.
-void add_common_options(CLI::App& cmd, CommonOptions& opts);
+/// The capabilities a command has options for. Each is a group of the shared options; a
+/// command declares the groups it takes (add_options), and an option of another group is
+/// a usage error that says why (not_taken) and is not in its --help.
+enum Capability : unsigned {
+  /// How rotations are written, both sides (SPEC: every command that reads or writes
+  /// rotations takes them, so one set serves a pipeline): --preset --order --radians
+  /// --scalar-last/--scalar-first --row-vectors/--column-vectors --column-major/--row-major
+  /// --xyz-angles --frame --4x4 --canonical.
+  kConventions = 1U << 0,
+  /// The output's own (--to-preset --to-order --to-radians ... --to-row-major).
+  kOutputConventions = 1U << 1,
+  /// --to-frame: the frame the output is written in (rotations, or rotate's points).
+  kOutputFrame = 1U << 2,
+  /// --pose: rotations with translations.
+  kPose = 1U << 3,
+  /// Records read: --input --format --delimiter --columns.
+  kRecordsIn = 1U << 4,
+  /// Records written: --output --output-format --to-columns --unbuffered --precision --exact.
+  kRecordsOut = 1U << 5,
+  /// A stream's errors: --keep-going; --strict for what needs more than rounding.
+  kErrors = 1U << 6,
+  /// --continuous: a written stream kept continuous.
+  kContinuity = 1U << 7,
+  /// --time-column: the time of each record.
+  kTime = 1U << 8,
+  /// --output alone, for a command that writes text of its own (check's verdict, identify).
+  kTextOut = 1U << 9,
+};
+
+/// The groups of a command that maps a stream of rotations to rotations (convert, inverse,
+/// compose).
+inline constexpr unsigned kRotationStream = kConventions | kOutputConventions | kOutputFrame | kPose |
+                                            kRecordsIn | kRecordsOut | kErrors | kContinuity;
+
+/// Adds the shared options of `capabilities` to a command; `opts` must outlive the parse.
+void add_options(CLI::App& cmd, CommonOptions& opts, unsigned capabilities);
+
+/// Why a command without the capability of orient's option `flag` does not take it ("it
+/// reads no records"); empty when `flag` is no shared option of orient's.
+std::string not_taken(const std::string& flag);
+
+/// The values given to a command (CLI11's remaining arguments). Throws UsageError
+/// "unknown option --x" for an option among them: a command takes only its own.
+std::vector<std::string> command_values(CLI::App& cmd);
 
 /// The --columns groups. Throws UsageError for a malformed one, or for groups that share
 /// a field.

@@ -203,7 +203,7 @@ TEST_CASE("explain mat2euler: the textbook extraction, each formula evaluated ag
 TEST_CASE("explain interp: slerp's dot product, Omega and weights, evaluated again here") {
   // From the identity to 90 degrees about z given as its negative: the sign is flipped,
   // Omega = 45 degrees, and at t = 1/4 the weights are sin(33.75)/sin(45), sin(11.25)/sin(45).
-  const auto r = run_orient(words("explain interp 1 0 0 0  -0.7071067811865476 0 0 -0.7071067811865476  0.25"));
+  const auto r = run_orient(words("explain interp --at 0.25 1 0 0 0  -0.7071067811865476 0 0 -0.7071067811865476"));
   REQUIRE(r.status == 0);
   CHECK(has(r.out, "q1.q2 < 0: q2 and -q2 are the same rotation"));
   const double d = 3.14159265358979323846 / 180;
@@ -218,7 +218,7 @@ TEST_CASE("explain check: both as quaternions, the angle 2 acos|<q1, q2>|, then 
   // q1 of R(45, 45, 45) = qz(45) qy(45) qx(45), closed form: c = cos 22.5, s = sin 22.5.
   const double c = std::cos(3.14159265358979323846 / 8), s = std::sin(3.14159265358979323846 / 8);
   const double q1[4] = {c * c * c + s * s * s, c * c * s - s * s * c, c * s * c + s * c * s, s * c * c - c * s * s};
-  near6(numbers_of_line(r.out, "the expected rotation (euler) as a quaternion: q1 "), {q1[0], q1[1], q1[2], q1[3]});
+  near6(numbers_of_line(r.out, "as a quaternion: q1 "), {q1[0], q1[1], q1[2], q1[3]});
   const double n2 = std::sqrt(0.845 * 0.845 + 0.191 * 0.191 + 0.462 * 0.462 + 0.191 * 0.191);
   const double q2[4] = {0.845 / n2, 0.191 / n2, 0.462 / n2, 0.191 / n2};
   double dot = 0;

@@ -60,7 +60,8 @@ TEST_CASE("cli: every command's --help shows an example whose output is exactly 
     const auto help = run_orient({c, "--help"});
     INFO(c << "\n" << help.out);
     REQUIRE(help.status == 0);
-    CHECK(help.out.find("--order") != std::string::npos);
+    // identify tries every convention itself; every other command takes them (SPEC).
+    CHECK((help.out.find("--order") != std::string::npos) == (c != "identify"));
     const std::size_t at = help.out.find("  $ orient ");
     REQUIRE(at != std::string::npos);
     const std::size_t eol = help.out.find('\n', at);

@@ -245,8 +245,14 @@ TEST_CASE("poses: --to all writes the translation, then every representation") {
 TEST_CASE("poses: explain says where the translation goes, then explains the rotation") {
   const auto r = run_orient(words("explain mat2quat --pose 0 -1 0 1 1 0 0 2 0 0 1 3"));
   CHECK(r.status == 0);
-  CHECK(r.out.rfind("pose p' = R p + t: translation t = (1, 2, 3), carried unchanged; the rotation:\n", 0) == 0);
+  CHECK(r.out.rfind("pose p' = R p + t: the translation t = (1, 2, 3), then the rotation R:\n", 0) == 0);
   CHECK(has(r.out, "z = (m21 - m12)/4w = (1 - (-1))/2.828427 = 0.707107\n"));
-  CHECK(has(r.out, "\npose = 1 2 3 0.707107 0 0 0.707107\n"));
-  CHECK(run_orient(words("explain rotate --pose 1 2 3 1 0 0 0 1 1 1")).status == 2);
+  // The steps end with what the command writes: its own line.
+  CHECK(has(r.out, "\nwith the translation t = (1, 2, 3), as the pose's values:\n1 2 3 0.7071067811865476 0 0 0.7071067811865475\n"));
+  CHECK(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1) ==
+        run_orient(words("mat2quat --pose 0 -1 0 1 1 0 0 2 0 0 1 3")).out);
+  // rotate --pose: the rotation, the point rotated, then t added.
+  const auto p = run_orient(words("explain rotate --pose 1 2 3 0.7071067811865476 0 0 0.7071067811865476 1 0 0"));
+  CHECK(p.status == 0);
+  CHECK(has(p.out, "v' = (0, 1, 0), plus t = (1, 2, 3): (1, 3, 3)\n1 3 3\n"));
 }
