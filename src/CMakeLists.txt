@@ -5,6 +5,7 @@ add_library(orient_core STATIC
   core/matrix.cpp
   core/axis_angle.cpp
   core/interpolate.cpp
+  core/keyframes.cpp
   core/frame.cpp
   core/preset.cpp
   core/pose.cpp

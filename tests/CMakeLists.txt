@@ -12,6 +12,7 @@ add_executable(orient_core_tests
   core/test_matrix.cpp
   core/test_axis_angle.cpp
   core/test_interpolate.cpp
+  core/test_keyframes.cpp
   core/test_representation.cpp
   core/test_properties.cpp
   core/test_diagnose.cpp

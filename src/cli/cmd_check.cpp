@@ -15,7 +15,6 @@
 #include "core/errors.hpp"
 #include "core/pose.hpp"
 #include "io/number.hpp"
-#include "io/fields.hpp"
 #include "io/text.hpp"
 
 namespace orient::cli {
@@ -84,71 +83,13 @@ Pose decode_or_throw(Rep rep, std::span<const double> v, const Convention& conv,
   }
 }
 
-// The verdict on one pair: how far apart, and the first reading that explains a mismatch.
-struct Verdict {
-  double degrees;
-  bool same;
-  std::string mistake;  // empty when none explains it
-  double mistake_degrees = 0;
-  double distance = 0;  // --pose: between the translations
-};
-
-// The mistake may be in reading the answer's numbers, or the question's: both are tried.
-// Then the slips no convention explains, when exactly one of them does: a sign, a swap,
-// one value wrong.
-Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
-              std::span<const double> given, const Convention& conv, double tolerance) {
-  const std::vector<Reading> answer = readings(given_rep, given, conv);
-  const std::vector<Reading> question = readings(expected_rep, expected, conv);
-  const Quat want = question.at(0).q;
-  Verdict v{answer.empty() ? 180 : degrees_apart(want, answer[0].q), false, "", 0};
-  v.same = v.degrees <= tolerance;
-  if (v.same) return v;
-  auto note = [&](const std::string& mistake, double d) {
-    if (v.mistake.empty()) {
-      v.mistake = mistake;
-      v.mistake_degrees = d;
-    } else {
-      v.mistake += "; or " + mistake;
-    }
-  };
-  for (std::size_t k = 1; k < answer.size(); ++k) {  // every mistake that explains it
-    const double d = degrees_apart(want, answer[k].q);
-    if (d <= tolerance) note(answer[k].mistake, d);
-  }
-  for (std::size_t k = 1; !answer.empty() && k + 1 < question.size(); ++k) {  // (the inverse is tried)
-    const double d = degrees_apart(question[k].q, answer[0].q);
-    if (d <= tolerance) note("in the question's values, " + question[k].mistake, d);
-  }
-  if (!v.mistake.empty()) return v;
-  std::vector<Reading> explains;  // (slips that make the same numbers count once)
-  for (const Reading& r : slips(given_rep, given, conv)) {
-    const bool seen = std::any_of(explains.begin(), explains.end(),
-                                  [&](const Reading& e) { return degrees_apart(e.q, r.q) < 1e-9; });
-    if (degrees_apart(want, r.q) <= tolerance && !seen) explains.push_back(r);
-  }
-  if (explains.size() == 1) {
-    note("a slip: " + explains.front().mistake, degrees_apart(want, explains.front().q));
-  } else if (explains.empty()) {
-    // In the values' own unit: degrees or radians for angles, else about radians.
-    const bool angles = given_rep == Rep::euler;
-    const double value_tolerance =
-        angles && conv.unit == AngleUnit::degrees ? tolerance : tolerance * kPi / 180;
-    if (const auto wrong = one_value_wrong(given_rep, given, want, conv, value_tolerance)) {
-      v.mistake = "a slip: " + *wrong;
-      v.mistake_degrees = -1;  // (not a reading: no distance)
-    }
-  }
-  return v;
-}
-
 // What the answer should have been, in its representation and conventions.
 std::string expected_line(Rep given_rep, std::span<const double> expected, Rep expected_rep, const Convention& conv) {
   Notes notes;
   const Quat want = decode(expected_rep, expected, conv, notes);
   std::vector<double> v;
   encode(given_rep, want, conv, v, notes);
-  const std::string as = given_rep != Rep::mat ? describe_values(given_rep, conv)
+  const std::string as = !info(given_rep).matrix ? describe_values(given_rep, conv)
                         : conv.column_major ? "the matrix column by column"
                                             : "the matrix row by row";
   std::string s = "expected, as " + as + ":";
@@ -159,29 +100,6 @@ std::string expected_line(Rep given_rep, std::span<const double> expected, Rep e
     s += " " + n;
   }
   return s + "\n";
-}
-
-// Poses: the rotations judged as rotations, and the translations by their distance. An
-// answer that is the whole inverse pose (world-to-camera for camera-to-world) says so.
-Verdict judge_pose(Rep expected_rep, std::span<const double> expected, Rep given_rep,
-                   std::span<const double> given, const Convention& conv, double tolerance,
-                   double distance_tolerance) {
-  Convention rotation = conv;
-  rotation.pose = false;
-  Verdict v = judge(expected_rep, pose_rotation_values(expected_rep, expected, conv), given_rep,
-                    pose_rotation_values(given_rep, given, conv), rotation, tolerance);
-  Notes notes;
-  const Pose e = decode_pose(expected_rep, expected, conv, notes), g = decode_pose(given_rep, given, conv, notes);
-  v.distance = length(e.t - g.t);
-  v.same = v.same && v.distance <= distance_tolerance;
-  if (v.same) return v;
-  const Pose inv = inverse(g);
-  const double d = degrees_apart(e.q, inv.q), dist = length(e.t - inv.t);
-  if (d <= tolerance && dist <= distance_tolerance && v.distance > distance_tolerance) {
-    v.mistake = "the inverse pose, (R^T, -R^T t): world-to-camera for camera-to-world, or back";
-    v.mistake_degrees = d;
-  }
-  return v;
 }
 
 // The verdict on values given on the command line, as text; `status` gets the exit status.
@@ -212,7 +130,7 @@ std::string command_line_verdict(const CheckOptions& o, const std::vector<std::s
     if (not_rotation) {
       out = "wrong answer: " + *not_rotation + "\n";
       if (verdict.degrees < 180 || verdict.same) {  // (a reflection has no nearest rotation)
-        out += std::string(o.given == Rep::quat ? "normalised" : "replaced by the nearest rotation") +
+        out += std::string(info(o.given).constraint == Constraint::unit_norm ? "normalised" : "replaced by the nearest rotation") +
                ", it would be " + (verdict.same ? "the expected rotation (" : "") + fixed(verdict.degrees, 4) +
                (verdict.same ? " degrees apart)\n" : " degrees from the expected\n");
       }
@@ -300,9 +218,7 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
     }
     result = in;
     if (in.layout != nullptr) {
-      std::string text;
-      io::detail::append_json_string(text, verdict.mistake);
-      result.passthrough.push_back({"mistake", text, io::Field::Kind::json});
+      result.passthrough.push_back({"mistake", verdict.mistake, io::Field::Kind::text});
     }
     out.emit(result, values);
   };

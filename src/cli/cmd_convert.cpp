@@ -90,7 +90,7 @@ void setup_convert(CLI::App& app, Context& ctx) {
 
   std::string values = "Values: as --from says:";
   for (const RepInfo& r : readable_reps()) {
-    values += std::string(r.rep == Rep::euler ? " " : ", ") + std::string(r.name) + " " + r.describe(Convention{});
+    values += std::string(&r == readable_reps().data() ? " " : ", ") + std::string(r.name) + " " + r.describe(Convention{});
   }
   add("convert", "Convert between any two representations (every <a>2<b> is convert)",
       Rep::quat, Rep::quat, true,

@@ -17,6 +17,7 @@
 #include "core/continuity.hpp"
 #include "core/errors.hpp"
 #include "core/interpolate.hpp"
+#include "core/keyframes.hpp"
 #include "core/pose.hpp"
 #include "core/quaternion.hpp"
 #include "core/rational.hpp"
@@ -26,7 +27,7 @@ namespace orient::cli {
 
 namespace {
 
-enum class Method { slerp, nlerp, euler, squad, step };
+using Method = InterpMethod;
 
 struct InterpOptions {
   CommonOptions common;
@@ -40,15 +41,6 @@ struct InterpOptions {
   int steps = 0;
   Method method = Method::slerp;
   bool extrapolate = false;
-};
-
-struct Key {
-  double t;
-  Quat given;    // as decoded, for output at the keyframe itself
-  Quat aligned;  // sign chosen for the shorter arc from the previous keyframe
-  Vec3 angles;   // Euler angles in sequence order, in the input's unit: as given, or of q
-  Vec3 pos;      // --pose: the translation (reference frame); else 0
-  std::vector<double> extra;  // --lerp's fields (empty without it)
 };
 
 std::string num(double v) {
@@ -119,7 +111,7 @@ class Interpolator {
       throw InvalidValue("times must strictly increase: " + num(t) + " after " +
                          num(window_.back().t), 0);
     }
-    Key k{t, q, q, given_angles != nullptr ? *given_angles : in_unit(quat_to_euler(conv_.order, q).angles), p.t,
+    Keyframe k{t, q, q, given_angles != nullptr ? *given_angles : in_unit(quat_to_euler(conv_.order, q).angles), p.t,
           std::vector<double>(extra.begin(), extra.end())};
     if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
     if (window_.empty()) {
@@ -131,7 +123,7 @@ class Interpolator {
     window_.push_back(k);
     const std::size_t n = window_.size();
     if (n >= 3) segment(n - 3, /*last=*/false, out);  // its far tangent needs the next key
-    if (n == 4) window_.pop_front();
+    if (n == 4) window_.erase(window_.begin());
   }
 
   void finish(Sink& out) {
@@ -147,25 +139,21 @@ class Interpolator {
  private:
   // Samples of the segment from window_[i] to window_[i + 1].
   void segment(std::size_t i, bool last, Sink& out) {
-    const Key& a = window_[i];
-    const Key& b = window_[i + 1];
+    const Segment seg(window_, i, o_.method, conv_.order, conv_.unit);
+    const Keyframe& a = seg.a();
+    const Keyframe& b = seg.b();
     const bool first = !started_;
     started_ = true;
-    const Key* prev = i > 0 ? &window_[i - 1] : nullptr;
-    const Key* next = i + 2 < window_.size() ? &window_[i + 2] : nullptr;
-    const Quat sa = o_.method == Method::squad && prev != nullptr
-                        ? squad_tangent(prev->aligned, a.aligned, b.aligned, a.t - prev->t, b.t - a.t)
-                        : a.aligned;
-    const Quat sb = o_.method == Method::squad && next != nullptr
-                        ? squad_tangent(a.aligned, b.aligned, next->aligned, b.t - a.t, next->t - b.t)
-                        : b.aligned;
+    auto sample = [&](double t) {
+      seg.extras(t, extra_);
+      write(t, seg.rotation(t), seg.position(t), extra_, out, lerped(seg, t));
+    };
     if (o_.steps > 0) {
       for (int m = 0; m < o_.steps; ++m) {
         if (m == 0) {
           write(a.t, a.given, a.pos, a.extra, out, given(a));
         } else {
-          const double t = a.t + (b.t - a.t) * m / o_.steps;
-          write(t, at(a, b, sa, sb, t), position(i, t), extras(i, t), out, lerped(a, b, t));
+          sample(a.t + (b.t - a.t) * m / o_.steps);
         }
       }
       if (last) write(b.t, b.given, b.pos, b.extra, out, given(b));
@@ -188,22 +176,19 @@ class Interpolator {
       } else if (t == b.t) {
         write(t, b.given, b.pos, b.extra, out, given(b));
       } else {
-        write(t, at(a, b, sa, sb, t), position(i, t), extras(i, t), out, lerped(a, b, t));
+        sample(t);
       }
     }
   }
 
   // Euler keyframes written as Euler angles are written as given (190 stays 190), and
-  // --method euler's samples are the interpolated angles themselves (the lecture's
-  // (45, 45, 0) halfway; 190 to 350 passes 270), --method step's the held keyframe's:
-  // never their round trip through a rotation, which would wrap them.
-  std::optional<Vec3> lerped(const Key& a, const Key& b, double t) const {
-    if (o_.to != Rep::euler) return std::nullopt;
-    if (o_.method == Method::step) return given(t < b.t ? a : b);
-    if (o_.method != Method::euler) return std::nullopt;
-    return a.angles + ((t - a.t) / (b.t - a.t)) * (b.angles - a.angles);
+  // --method euler's and step's samples as Segment::angles says: never their round trip
+  // through a rotation, which would wrap them.
+  std::optional<Vec3> lerped(const Segment& seg, double t) const {
+    if (o_.to != Rep::euler || (o_.method == Method::step && o_.from != Rep::euler)) return std::nullopt;
+    return seg.angles(t);
   }
-  std::optional<Vec3> given(const Key& k) const {
+  std::optional<Vec3> given(const Keyframe& k) const {
     if (o_.from != Rep::euler || o_.to != Rep::euler) return std::nullopt;
     return k.angles;
   }
@@ -213,7 +198,7 @@ class Interpolator {
 
   // One keyframe only: every sample is that rotation, at its time or extrapolated.
   void single(Sink& out) {
-    const Key& k = window_.front();
+    const Keyframe& k = window_.front();
     if (o_.steps > 0) {
       write(k.t, k.given, k.pos, k.extra, out, given(k));
       return;
@@ -225,52 +210,6 @@ class Interpolator {
       write(t, k.given, k.pos, k.extra, out, given(k));
       if (times_.grid() && !times_.bounded()) return;
     }
-  }
-
-  Quat at(const Key& a, const Key& b, const Quat& sa, const Quat& sb, double t) const {
-    const double u = (t - a.t) / (b.t - a.t);
-    switch (o_.method) {
-      case Method::slerp: return slerp(a.aligned, b.aligned, u);
-      case Method::nlerp: return nlerp(a.aligned, b.aligned, u);
-      case Method::euler: return euler_to_quat(conv_.order, a.angles + u * (b.angles - a.angles), conv_.unit);
-      case Method::step: return u < 1 ? a.given : b.given;  // (u = 1 is b itself)
-      case Method::squad: return squad(a.aligned, b.aligned, sa, sb, u);
-    }
-    return a.aligned;
-  }
-
-  // The translation at time t in the segment from window_[i] to window_[i + 1]: linear,
-  // or for squad a cubic Hermite whose tangent at each keyframe is the slope of the
-  // parabola through it and its neighbours (uneven spacing allowed), shared by the two
-  // segments that meet there: C1 through the keyframes. At an end, the chord's slope.
-  // (--lerp's fields move along the same curves.)
-  template <class T, class Get>
-  T curve(std::size_t i, double t, Get get) const {
-    const Key& a = window_[i];
-    const Key& b = window_[i + 1];
-    const double h = b.t - a.t, u = (t - a.t) / h;
-    if (o_.method == Method::step) return t < b.t ? get(a) : get(b);
-    if (o_.method != Method::squad) return get(a) + u * (get(b) - get(a));
-    const T chord = (get(b) - get(a)) / h;
-    auto slope = [&](const Key& p, const Key& k, const Key& n) {
-      const double h0 = k.t - p.t, h1 = n.t - k.t;
-      return ((get(k) - get(p)) / h0 * h1 + (get(n) - get(k)) / h1 * h0) / (h0 + h1);
-    };
-    const T ma = i > 0 ? slope(window_[i - 1], a, b) : chord;
-    const T mb = i + 2 < window_.size() ? slope(a, b, window_[i + 2]) : chord;
-    const double u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * get(a) + (u3 - 2 * u2 + u) * h * ma + (-2 * u3 + 3 * u2) * get(b) +
-           (u3 - u2) * h * mb;
-  }
-  Vec3 position(std::size_t i, double t) const {
-    return curve<Vec3>(i, t, [](const Key& k) { return k.pos; });
-  }
-  const std::vector<double>& extras(std::size_t i, double t) {
-    extra_.clear();
-    for (std::size_t j = 0; j < window_[i].extra.size(); ++j) {
-      extra_.push_back(curve<double>(i, t, [j](const Key& k) { return k.extra[j]; }));
-    }
-    return extra_;
   }
 
   [[noreturn]] void outside(double t) const {
@@ -302,7 +241,7 @@ class Interpolator {
   const Convention& conv_;
   const Convention& to_;  // of the output
   Times times_;
-  std::deque<Key> window_;  // at most four keyframes
+  std::vector<Keyframe> window_;  // at most four keyframes
   bool started_ = false;
   double first_t_ = 0;  // of the first keyframe, for messages
   const io::Layout* layout_ = nullptr;

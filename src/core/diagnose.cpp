@@ -183,6 +183,78 @@ double rounding_degrees(Rep rep, int decimals, const Convention& conv) {
   return info(rep).rounding_radians(half, conv) * 180 / kPi;
 }
 
+// The mistake may be in reading the answer's numbers, or the question's: both are tried.
+// Then the slips no convention explains, when exactly one of them does: a sign, a swap,
+// one value wrong.
+Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
+              std::span<const double> given, const Convention& conv, double tolerance) {
+  const std::vector<Reading> answer = readings(given_rep, given, conv);
+  const std::vector<Reading> question = readings(expected_rep, expected, conv);
+  const Quat want = question.at(0).q;
+  Verdict v{answer.empty() ? 180 : degrees_apart(want, answer[0].q), false, "", 0};
+  v.same = v.degrees <= tolerance;
+  if (v.same) return v;
+  auto note = [&](const std::string& mistake, double d) {
+    if (v.mistake.empty()) {
+      v.mistake = mistake;
+      v.mistake_degrees = d;
+    } else {
+      v.mistake += "; or " + mistake;
+    }
+  };
+  for (std::size_t k = 1; k < answer.size(); ++k) {  // every mistake that explains it
+    const double d = degrees_apart(want, answer[k].q);
+    if (d <= tolerance) note(answer[k].mistake, d);
+  }
+  for (std::size_t k = 1; !answer.empty() && k + 1 < question.size(); ++k) {  // (the inverse is tried)
+    const double d = degrees_apart(question[k].q, answer[0].q);
+    if (d <= tolerance) note("in the question's values, " + question[k].mistake, d);
+  }
+  if (!v.mistake.empty()) return v;
+  std::vector<Reading> explains;  // (slips that make the same numbers count once)
+  for (const Reading& r : slips(given_rep, given, conv)) {
+    const bool seen = std::any_of(explains.begin(), explains.end(),
+                                  [&](const Reading& e) { return degrees_apart(e.q, r.q) < 1e-9; });
+    if (degrees_apart(want, r.q) <= tolerance && !seen) explains.push_back(r);
+  }
+  if (explains.size() == 1) {
+    note("a slip: " + explains.front().mistake, degrees_apart(want, explains.front().q));
+  } else if (explains.empty()) {
+    // In the values' own unit: degrees or radians for angles, else about radians.
+    const bool angles = info(given_rep).uses_order;  // (Euler angles: every value an angle)
+    const double value_tolerance =
+        angles && conv.unit == AngleUnit::degrees ? tolerance : tolerance * kPi / 180;
+    if (const auto wrong = one_value_wrong(given_rep, given, want, conv, value_tolerance)) {
+      v.mistake = "a slip: " + *wrong;
+      v.mistake_degrees = -1;  // (not a reading: no distance)
+    }
+  }
+  return v;
+}
+
+// Poses: the rotations judged as rotations, and the translations by their distance. An
+// answer that is the whole inverse pose (world-to-camera for camera-to-world) says so.
+Verdict judge_pose(Rep expected_rep, std::span<const double> expected, Rep given_rep,
+                   std::span<const double> given, const Convention& conv, double tolerance,
+                   double distance_tolerance) {
+  Convention rotation = conv;
+  rotation.pose = false;
+  Verdict v = judge(expected_rep, pose_rotation_values(expected_rep, expected, conv), given_rep,
+                    pose_rotation_values(given_rep, given, conv), rotation, tolerance);
+  Notes notes;
+  const Pose e = decode_pose(expected_rep, expected, conv, notes), g = decode_pose(given_rep, given, conv, notes);
+  v.distance = length(e.t - g.t);
+  v.same = v.same && v.distance <= distance_tolerance;
+  if (v.same) return v;
+  const Pose inv = inverse(g);
+  const double d = degrees_apart(e.q, inv.q), dist = length(e.t - inv.t);
+  if (d <= tolerance && dist <= distance_tolerance && v.distance > distance_tolerance) {
+    v.mistake = "the inverse pose, (R^T, -R^T t): world-to-camera for camera-to-world, or back";
+    v.mistake_degrees = d;
+  }
+  return v;
+}
+
 std::vector<Interpretation> identify(Rep input_rep, std::span<const double> input,
                                      Rep answer_rep, std::span<const double> answer,
                                      double tolerance, bool pose, double distance_tolerance) {

@@ -62,6 +62,30 @@ double degrees_apart(const Quat& a, const Quat& b);
 /// `rep` (0 decimals: integers, taken as exact). Used to say "consistent with rounding".
 double rounding_degrees(Rep rep, int decimals, const Convention& conv);
 
+/// check's verdict on one answer: how far apart it is from the expected rotation, whether
+/// that is within the tolerance, and the mistake that explains a mismatch.
+struct Verdict {
+  double degrees = 0;
+  bool same = false;
+  std::string mistake;         // empty when none explains it; "a; or b" when several do
+  double mistake_degrees = 0;  // how far apart the answer read so is; -1: a slip, not a reading
+  double distance = 0;         // poses: between the translations
+};
+
+/// The verdict on `given` (read as `given_rep`) against `expected` (as `expected_rep`),
+/// both under `conv`, within `tolerance_degrees`. A mismatch is explained by every single
+/// convention mistake (readings) that makes it vanish, tried on the answer's numbers and
+/// then on the question's; failing those, by the one slip (slips, one_value_wrong) that
+/// does, when exactly one does. Precondition: `expected` is a rotation.
+Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep, std::span<const double> given,
+              const Convention& conv, double tolerance_degrees);
+
+/// judge() for poses (conv.pose): the rotations judged as rotations, the translations by
+/// their distance within `distance_tolerance`; an answer that is the whole inverse pose
+/// (world-to-camera for camera-to-world) is named.
+Verdict judge_pose(Rep expected_rep, std::span<const double> expected, Rep given_rep, std::span<const double> given,
+                   const Convention& conv, double tolerance_degrees, double distance_tolerance);
+
 /// An interpretation of both sides of `identify`: command-line flags, and whether the
 /// answer is the inverse of the input.
 struct Interpretation {

@@ -98,3 +98,66 @@ TEST_CASE("rounding_degrees: rounding to d decimals, bounded by hand") {
   CHECK(rounding_degrees(Rep::quat, 3, {}) < kCheckToleranceDegrees);
   CHECK(rounding_degrees(Rep::mat, 3, {}) < kCheckToleranceDegrees);
 }
+
+// judge(): check's verdict, with the numbers derived by hand. 90 degrees about z is
+// (cos 45, 0, 0, sin 45) = (s, 0, 0, s), s = 1/sqrt(2); its matrix rows (0 -1 0), (1 0 0), (0 0 1).
+namespace {
+const double kS = 0.7071067811865476;
+}
+
+TEST_CASE("judge: a right answer in another representation is the same rotation") {
+  const Verdict v = judge(Rep::euler, std::vector<double>{0, 0, 90}, Rep::quat, std::vector<double>{kS, 0, 0, kS}, {}, 0.15);
+  CHECK(v.same);
+  CHECK(v.degrees < 1e-9);
+  CHECK(v.mistake.empty());
+}
+
+TEST_CASE("judge: the transposed matrix is 180 degrees off and named, with the inverse") {
+  const Verdict v = judge(Rep::euler, std::vector<double>{0, 0, 90}, Rep::mat,
+                          std::vector<double>{0, 1, 0, -1, 0, 0, 0, 0, 1}, {}, 0.15);
+  CHECK_FALSE(v.same);
+  CHECK(std::abs(v.degrees - 180) < 1e-9);
+  CHECK(v.mistake.find("the matrix transposed") == 0);
+  CHECK(v.mistake.find("; or the inverse (conjugate)") != std::string::npos);
+  CHECK(v.mistake_degrees < 1e-9);
+}
+
+TEST_CASE("judge: scalar-last read as scalar-first, and a mistake in the question's values") {
+  // 45 degrees about x: (cos 22.5, sin 22.5, 0, 0); the answer lists it x y z w.
+  const double c = 0.9238795325112867, s = 0.3826834323650898;
+  const Verdict v = judge(Rep::quat, std::vector<double>{c, s, 0, 0}, Rep::quat, std::vector<double>{s, 0, 0, c}, {}, 0.15);
+  CHECK_FALSE(v.same);
+  CHECK(v.mistake.find("scalar-last (x y z w) read as scalar-first (w x y z)") == 0);
+  // The answer right, the question's angles read in radians: 90 radians about z.
+  const Verdict q = judge(Rep::euler, std::vector<double>{0, 0, 90}, Rep::euler, std::vector<double>{0, 0, 90 * 180 / 3.14159265358979323846},
+                          {}, 0.15);
+  CHECK(q.mistake.find("in the question's values, ") != std::string::npos);
+}
+
+TEST_CASE("judge: one sign slipped in a matrix is the slip named") {
+  // m12 given as +1: the rows (0 1 0), (1 0 0), (0 0 1), a reflection; its slip is m12's sign.
+  const Verdict v = judge(Rep::euler, std::vector<double>{0, 0, 90}, Rep::mat,
+                          std::vector<double>{0, 1, 0, 1, 0, 0, 0, 0, 1}, {}, 0.15);
+  CHECK_FALSE(v.same);
+  CHECK(v.mistake == "a slip: m12 with the wrong sign");
+}
+
+TEST_CASE("judge: one Euler angle wrong is named, with its expected value") {
+  const Verdict v = judge(Rep::euler, std::vector<double>{10, 20, 30}, Rep::euler, std::vector<double>{10, 25, 30}, {}, 0.15);
+  CHECK(v.mistake == "a slip: beta is wrong: expected 20");
+  CHECK(v.mistake_degrees == -1);
+}
+
+TEST_CASE("judge_pose: the inverse pose is named; a translation apart is not the same pose") {
+  Convention pose;
+  pose.pose = true;
+  // T = (90 about z, t = (1, 0, 0)); T^-1 = (-90 about z, -R^T t) = (-90, (0, 1, 0)) by hand.
+  const std::vector<double> t = {1, 0, 0, kS, 0, 0, kS}, inverse = {0, 1, 0, kS, 0, 0, -kS};
+  const Verdict v = judge_pose(Rep::quat, t, Rep::quat, inverse, pose, 0.15, 0.002);
+  CHECK_FALSE(v.same);
+  CHECK(v.mistake.find("the inverse pose") == 0);
+  const Verdict off = judge_pose(Rep::quat, t, Rep::quat, std::vector<double>{1, 0, 0.01, kS, 0, 0, kS}, pose, 0.15, 0.002);
+  CHECK_FALSE(off.same);
+  CHECK(std::abs(off.distance - 0.01) < 1e-15);
+  CHECK(off.degrees < 1e-9);
+}
