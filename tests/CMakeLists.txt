@@ -38,6 +38,9 @@ add_executable(orient_cli_tests
   cli/test_poses.cpp
   cli/test_animation.cpp
   cli/test_statistics.cpp
+  cli/test_options.cpp
+  cli/test_explain.cpp
+  cli/test_fields.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")
@@ -52,7 +55,7 @@ add_test(NAME "docs: man page renders cleanly and names every command"
 # The presets and poses against the tools themselves (Blender as bpy, three.js, SciPy, evo), in
 # build/oracles by scripts/oracles.sh; skipped with a message when they are missing.
 set(ORIENT_ORACLES ${PROJECT_SOURCE_DIR}/build/oracles CACHE PATH "Where scripts/oracles.sh installs the oracle tools")
-foreach(oracle blender three scipy_presets evo_poses)
+foreach(oracle blender three scipy_presets scipy_fields evo_poses)
   add_test(NAME "oracle: ${oracle}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oracles/run.sh ${ORIENT_ORACLES} ${oracle} $<TARGET_FILE:orient>)
   set_tests_properties("oracle: ${oracle}" PROPERTIES LABELS oracle SKIP_RETURN_CODE 77)

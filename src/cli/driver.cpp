@@ -514,6 +514,7 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.groups = true;
   flow.scales = mapping.scales;
   flow.explain = mapping.explain;
+  flow.hints = mapping.hints;
   if (mapping.continuity) {  // continuous angles leave their ranges: -180 stays -180
     for (Scale& s : flow.scales) s.half_open = false;
   }
