@@ -75,6 +75,9 @@ void euler_unlist(std::span<const double> v, const Convention& c, double* e) {
 void euler_list(const double* e, const Convention& c, double* v) {
   for (std::size_t n = 0; n < 3; ++n) v[euler_at(c, n)] = e[n];
 }
+bool euler_as_own(const Convention& c) {
+  return !c.xyz_angles;
+}
 Quat euler_decode(const double* e, const Convention& c, Notes&) {
   return euler_to_quat(c.order, Vec3(e[0], e[1], e[2]), c.unit);
 }
@@ -162,6 +165,9 @@ void quat_list(const double* q, const Convention& c, double* v) {
     std::copy_n(out, 4, v);
   }
 }
+bool quat_as_own(const Convention& c) {
+  return !c.scalar_last && !c.canonical;
+}
 Quat quat_decode(const double* v, const Convention&, Notes& notes) {
   const Quat q(v[0], v[1], v[2], v[3]);
   notes.quat_norm = norm(q);
@@ -232,6 +238,9 @@ void mat_list(const double* m, const Convention& c, double* v) {
     }
   }
 }
+bool mat_as_own(const Convention& c) {
+  return !c.homogeneous && !c.row_vectors && !c.column_major;
+}
 Quat mat_decode(const double* v, const Convention&, Notes& notes) {
   Mat3 m;
   for (int i = 0; i < 3; ++i) {
@@ -292,6 +301,9 @@ void copy_unlist(std::span<const double> v, const Convention&, double* out) {
 }
 void axis_list(const double* a, const Convention&, double* v) {
   std::copy_n(a, 4, v);
+}
+bool always_own(const Convention&) {
+  return true;
 }
 Quat axis_decode(const double* v, const Convention& c, Notes&) {
   return axis_angle_to_quat(Vec3(v[0], v[1], v[2]), v[3], c.unit);
@@ -382,22 +394,22 @@ constexpr std::size_t kAll[] = {23, 30};
 
 // The table. Its order is the order of help and of the <a>2<b> commands.
 const RepInfo kReps[] = {
-    {Rep::euler, "euler", "Euler angles", kThree, 3, false, Equivalence::turns, Constraint::none, euler_unlist, euler_list,
+    {Rep::euler, "euler", "Euler angles", kThree, 3, false, Equivalence::turns, Constraint::none, euler_unlist, euler_list, euler_as_own,
      euler_decode, euler_encode, euler_names, euler_families, euler_describe, euler_label, euler_scales,
      true, true, false, euler_misreadings, euler_rounding, "0 0 90"},
-    {Rep::quat, "quat", "unit quaternions", kFour, 4, false, Equivalence::sign, Constraint::unit_norm, quat_unlist, quat_list,
+    {Rep::quat, "quat", "unit quaternions", kFour, 4, false, Equivalence::sign, Constraint::unit_norm, quat_unlist, quat_list, quat_as_own,
      quat_decode, quat_encode, quat_names, quat_families, quat_describe, quat_label, quat_scales,
      false, false, true, quat_misreadings, quat_rounding, "0.7071067811865476 0 0 0.7071067811865476"},
-    {Rep::mat, "mat", "rotation matrices", kMatrix, 9, true, Equivalence::none, Constraint::orthogonal, mat_unlist, mat_list,
+    {Rep::mat, "mat", "rotation matrices", kMatrix, 9, true, Equivalence::none, Constraint::orthogonal, mat_unlist, mat_list, mat_as_own,
      mat_decode, mat_encode, mat_names, no_families, mat_describe, mat_label, mat_scales,
      false, false, false, mat_misreadings, mat_rounding, "0 -1 0  1 0 0  0 0 1"},
-    {Rep::axis, "axis", "axis-angle", kFour, 4, false, Equivalence::none, Constraint::none, copy_unlist, axis_list,
+    {Rep::axis, "axis", "axis-angle", kFour, 4, false, Equivalence::none, Constraint::none, copy_unlist, axis_list, always_own,
      axis_decode, axis_encode, axis_names, no_families, axis_describe, axis_label, axis_scales,
      false, true, false, axis_misreadings, axis_rounding, "0 0 1 90"},
-    {Rep::rotvec, "rotvec", "rotation vectors", kThree, 3, false, Equivalence::none, Constraint::none, copy_unlist, rotvec_list,
+    {Rep::rotvec, "rotvec", "rotation vectors", kThree, 3, false, Equivalence::none, Constraint::none, copy_unlist, rotvec_list, always_own,
      rotvec_decode, rotvec_encode, rotvec_names, rotvec_families, rotvec_describe, rotvec_label, rotvec_scales,
      false, false, false, no_misreadings, rotvec_rounding, "0 0 1.5707963267948966"},
-    {Rep::all, "all", "every representation", kAll, 0, false, Equivalence::none, Constraint::none, nullptr, nullptr,
+    {Rep::all, "all", "every representation", kAll, 0, false, Equivalence::none, Constraint::none, nullptr, nullptr, nullptr,
      nullptr, nullptr, all_names, no_families, all_describe, all_label, all_scales,
      false, false, false, no_misreadings, no_rounding, ""},
 };
@@ -425,7 +437,7 @@ Convention without_pose(const Convention& conv) {
   return c;
 }
 
-void check_values(const RepInfo& r, std::span<const double> v, const Convention& conv) {
+[[noreturn]] void refuse_values(const RepInfo& r, std::span<const double> v, const Convention& conv) {
   if (std::find(r.counts.begin(), r.counts.end(), v.size()) == r.counts.end()) {
     throw InvalidValue("expected " + r.describe(conv) + " for " + std::string(r.name) + ", found " +
                        std::to_string(v.size()));
@@ -435,6 +447,17 @@ void check_values(const RepInfo& r, std::span<const double> v, const Convention&
       throw InvalidValue("not a finite number: " + number_text(v[n]), static_cast<int>(n));
     }
   }
+  throw InvalidValue("invalid values");  // (not reached: check_values found one of the two)
+}
+
+// Precondition of decode: a count the representation takes, every value finite. (The hot
+// path: x - x is 0 for every finite x and NaN for an infinity or a NaN.)
+inline void check_values(const RepInfo& r, std::span<const double> v, const Convention& conv) {
+  bool count = false;
+  for (std::size_t c : r.counts) count = count || c == v.size();
+  double finite = 0;
+  for (double x : v) finite += x - x;
+  if (!count || finite != 0) refuse_values(r, v, conv);
 }
 
 }  // namespace
@@ -582,8 +605,9 @@ Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& n
   if (r.decode == nullptr) throw InvalidValue("'all' is written, not read: give the representation of the input");
   check_values(r, v, conv);
   double c[kMaxListed];
-  r.unlist(v, conv, c);
-  const Quat q = r.decode(c, conv, notes);
+  const bool own = r.as_own(conv) && v.size() == r.canonical_count;  // (a 4x4 is listed otherwise)
+  if (!own) r.unlist(v, conv, c);
+  const Quat q = r.decode(own ? v.data() : c, conv, notes);
   return conv.frame ? to_reference(*conv.frame, q) : q;
 }
 
@@ -597,10 +621,14 @@ void encode(Rep rep, const Quat& in_reference, const Convention& conv, std::vect
     return;
   }
   const RepInfo& r = info(rep);
-  double c[kMaxListed];
-  r.encode(q, conv, c, notes);
   const std::size_t base = out.size();
   out.resize(base + output_count(rep, conv));
+  if (r.as_own(conv)) {  // listed as they are
+    r.encode(q, conv, out.data() + base, notes);
+    return;
+  }
+  double c[kMaxListed];
+  r.encode(q, conv, c, notes);
   r.list(c, conv, out.data() + base);
 }
 

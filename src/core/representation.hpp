@@ -99,6 +99,9 @@ struct RepInfo {
   void (*unlist)(std::span<const double> listed, const Convention& conv, double* canonical);
   /// canonical -> listed (output_count values).
   void (*list)(const double* canonical, const Convention& conv, double* listed);
+  /// Whether values listed under `conv` are the canonical ones as they are (no step
+  /// between: the common case, which decode and encode take straight).
+  bool (*as_own)(const Convention& conv);
   /// The unit quaternion of the canonical values; throws InvalidValue for a zero
   /// quaternion, a reflection, a matrix far from orthogonal, a zero axis with an angle.
   Quat (*decode)(const double* canonical, const Convention& conv, Notes& notes);
