@@ -41,6 +41,7 @@ add_executable(orient_cli_tests
   cli/test_options.cpp
   cli/test_explain.cpp
   cli/test_fields.cpp
+  cli/test_hostile.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

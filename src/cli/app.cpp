@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/errors.hpp"
+#include "cli/files.hpp"
 #include "cli/options.hpp"
 #include "core/representation.hpp"
 #include "io/errors.hpp"
@@ -62,6 +63,19 @@ std::string footer() {
     }
   }
   return s + line + "\n\n" + kFooterEnd;
+}
+
+// Help or the version written to standard output: 0, or 4 when it cannot be written.
+int written(const std::string& text) {
+  try {
+    write_text("", text);
+    return kSuccess;
+  } catch (const io::BrokenPipe&) {
+    return kSuccess;
+  } catch (const io::IoError& e) {
+    std::fprintf(stderr, "orient: %s\n", e.what());
+    return kIoFailure;
+  }
 }
 
 int usage_error(const std::string& what, const std::string& command) {
@@ -117,7 +131,7 @@ int run(int argc, char** argv) {
   help->add_option("command", help_for, "The command")->type_name("COMMAND");
   help->callback([&app, &help_for, &ctx] {
     if (help_for.empty()) {  // (app.help() would show the selected command's: this one)
-      std::fputs(app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal).c_str(), stdout);
+      write_text("", app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal));
       return;
     }
     CLI::App* cmd = nullptr;
@@ -126,7 +140,7 @@ int run(int argc, char** argv) {
     } catch (const CLI::OptionNotFound&) {
       throw UsageError("no command '" + help_for + "'" + did_you_mean(help_for, command_names(app)));
     }
-    std::fputs(cmd->help("orient").c_str(), stdout);
+    write_text("", cmd->help("orient"));
     ctx.status = kSuccess;
   });
 
@@ -171,12 +185,12 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     return ctx.status;
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+  } catch (const CLI::CallForHelp&) {  // (written as every output is: a full disk is status 4)
+    return written(app.help());
+  } catch (const CLI::CallForAllHelp&) {
+    return written(app.help("", CLI::AppFormatMode::All));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return written(std::string(e.what()) + "\n");
   } catch (const CLI::ParseError& e) {
     if (command().empty() && argc > 1 && argv[1][0] != '-') {
       return usage_error(std::string("unknown command '") + argv[1] + "'" + did_you_mean(argv[1], command_names(app)), "");

@@ -35,19 +35,26 @@ int run_align(const AlignOptions& o, const std::vector<std::string>& args) {
     for (std::size_t k = 0; k < v.size(); ++k) {
       if (!std::isfinite(v[k])) throw InvalidValue("not a finite number", static_cast<int>(k));
     }
+    // A pair, its weight w: a zero vector has no direction to align.
+    double w = 1;
+    auto add = [&](std::span<const double> p, std::size_t at) {
+      const Vec3 a(p[0], p[1], p[2]), b(p[3], p[4], p[5]);
+      if (a == Vec3(0.0)) throw InvalidValue("a is the zero vector: it has no direction to align", static_cast<int>(at));
+      if (b == Vec3(0.0)) throw InvalidValue("b is the zero vector: it has no direction to align", static_cast<int>(at + 3));
+      align.add(a, b, w);
+    };
     if (in.line == 0) {
-      for (std::size_t at = 0; at < v.size(); at += 6) {
-        align.add(Vec3(v[at], v[at + 1], v[at + 2]), Vec3(v[at + 3], v[at + 4], v[at + 5]));
-      }
+      for (std::size_t at = 0; at < v.size(); at += 6) add(v.subspan(at, 6), at);
       return;
     }
     const std::size_t f = weighted ? 1 : 0;
-    const double w = weighted ? v[0] : 1;
-    if (!(w >= 0)) throw InvalidValue("a weight must be 0 or more", 0);
-    align.add(Vec3(v[f], v[f + 1], v[f + 2]), Vec3(v[f + 3], v[f + 4], v[f + 5]), w);
+    w = weighted ? v[0] : 1;
+    if (!(w >= 0) || !std::isfinite(w)) throw InvalidValue("a weight must be finite and 0 or more", 0);
+    add(v.subspan(f), f);
   };
   std::vector<std::string> out_names = field_names(o.to, out_conv, output_count(o.to, out_conv));
   out_names.push_back("rms");
+  flow.aggregate = true;
   flow.end = [&](Sink& out) {
     if (align.empty()) throw InvalidValue("no vector pairs to align");
     if (!align.unique()) {

@@ -53,7 +53,7 @@ Args parse_args(const std::vector<std::string>& args, Rep a, Rep b, const Conven
   Args out;
   std::size_t value_number = 0;
   std::vector<int> decimals;
-  for (const std::string& arg : args) {
+  for (const std::string& arg : io::join_units(args)) {
     if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
     io::append_argument(out.rec, arg, value_number, conv.unit, &decimals);
   }

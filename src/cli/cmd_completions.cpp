@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/errors.hpp"
+#include "cli/files.hpp"
 #include "core/euler.hpp"
 #include "core/preset.hpp"
 #include "core/representation.hpp"
@@ -134,8 +135,8 @@ void setup_completions(CLI::App& app, Context& ctx) {
     } else {
       throw UsageError("completions " + *shell + ": give bash, zsh or fish" + did_you_mean(*shell, {"bash", "zsh", "fish"}));
     }
-    std::fputs(script.c_str(), stdout);
-    ctx.status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
+    write_text("", script);  // (a full disk: IoError, status 4)
+    ctx.status = kSuccess;
   });
 }
 

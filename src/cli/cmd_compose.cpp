@@ -56,20 +56,29 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   };
   m.expects = "2 or more rotations of " + describe_values(o.from, conv) +
               (fixed_count != 0 ? " (with --left/--right, 1 or more)" : "");
+  const bool clean = o.common.cleans();
+  std::vector<Pose> factors;  // (one record's, reused)
   m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
     const std::size_t size = factor_size(o.from, in.size(), conv);
-    Pose t = left.value_or(Pose{Quat(1, 0, 0, 0)});
+    factors.clear();
+    if (left) factors.push_back(*left);
     for (std::size_t at = 0; at < in.size(); at += size) {
       try {
-        const std::span<const double> f = in.subspan(at, size);
-        t = compose(t, decode_pose(o.from, f, conv, notes));
+        factors.push_back(decode_pose(o.from, in.subspan(at, size), conv, notes));
       } catch (const InvalidValue& e) {  // point at the value within the whole record
         throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at)
                                                           : static_cast<int>(at) + e.value_index());
       }
     }
-    if (right) t = compose(t, *right);
+    if (right) factors.push_back(*right);
+    Pose t = factors.front();
+    for (std::size_t k = 1; k < factors.size(); ++k) t = compose(t, factors[k]);
     t.q = normalize(t.q);
+    if (conv.pose) {  // t = R1 (R2 (... t_n) + t2) + t1, each step traced (written())
+      Traced x = Traced::input(factors.back().t);
+      for (std::size_t k = factors.size() - 1; k-- > 0;) x = transform(factors[k], x);
+      t.t = written(x, clean);
+    }
     encode_pose(o.to, t, out_conv, out, notes);
   };
   // Named records: factors w1 x1 y1 z1 w2 ... (the most that are present), or, with
@@ -89,7 +98,7 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   }
   if (fixed_count != 0) m.layouts.insert(m.layouts.end(), single.begin(), single.end());
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
-  m.scales = value_scales(o.to, out_conv);
+  m.scales = value_scales(o.to, out_conv, Scale{});  // (the translation cleaned by written())
   m.explain = [&](std::span<const double> v) {
     return explain_compose(o.from, o.to, {o.common, conv, out_conv}, v, factor_size(o.from, v.size(), conv), left, right);
   };

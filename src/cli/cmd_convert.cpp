@@ -26,6 +26,7 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   Mapping m;
   m.accepts = [from = o.from, &conv](std::size_t n) { return takes_count(from, n, conv); };
   m.expects = describe_values(o.from, conv);
+  if (!conv.pose) m.pose_takes = [&](std::size_t n) { Convention p = conv; p.pose = true; return takes_count(o.from, n, p); };
   if (conv.pose) {
     m.map = [&o, &conv, &out_conv](std::span<const double> in, std::vector<double>& out, Notes& notes) {
       encode_pose(o.to, decode_pose(o.from, in, conv, notes), out_conv, out, notes);

@@ -39,9 +39,16 @@ struct InterpOptions {
   std::string time_column;    // --time-column: the time's name or 1-based position
   std::vector<std::string> lerp;  // --lerp: other fields interpolated with the rotation
   int steps = 0;
+  bool steps_given = false;  // (--steps 0 is an error of its own, not "no --steps")
   Method method = Method::slerp;
   bool extrapolate = false;
 };
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
+}
 
 std::string num(double v) {
   std::string s;
@@ -254,6 +261,9 @@ class Interpolator {
 // A time option's value: a decimal or a fraction p/q, exactly.
 Rational time_value(const std::string& flag, const std::string& text) {
   const std::optional<Rational> r = parse_rational(text);
+  if (!r && io::parse_number(text)) {  // a number, but none exact arithmetic holds (1e-300)
+    throw UsageError(flag + " " + text + ": times are exact: give a decimal of at most 18 digits without an exponent, or a fraction p/q");
+  }
   if (!r) throw UsageError(flag + " " + text + ": give a decimal (0.04) or a fraction (1/25)");
   return *r;
 }
@@ -307,9 +317,11 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
   const int sampling = (o.at.empty() ? 0 : 1) + (o.dt.empty() ? 0 : 1) + (o.fps.empty() ? 0 : 1) +
-                       (o.steps != 0 ? 1 : 0);
+                       (o.steps_given ? 1 : 0);
   if (sampling != 1) throw UsageError("give one of --at, --dt, --fps and --steps");
-  if (o.steps < 0) throw UsageError("--steps " + std::to_string(o.steps) + ": must be positive");
+  if (o.steps_given && o.steps < 1) {
+    throw UsageError("--steps " + std::to_string(o.steps) + ": give 1 or more steps per segment");
+  }
   if ((!o.start.empty() || !o.end.empty()) && o.dt.empty() && o.fps.empty()) {
     throw UsageError("--start and --end set the grid of --dt or --fps");
   }
@@ -392,7 +404,10 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   // kept by name, then the rotation's fields as convert reads them: flat names and their
   // families, or one member holding them ({"t": 0, "quat": [...]}, written back so).
   io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}}, io::Family::Role::time, false};
-  if (time_name) time = io::Family::named(*time_name, io::Family::Role::time);
+  if (time_name) {
+    refuse_rotation_field("--time-column", *time_name, o.from, conv);
+    time = io::Family::named(*time_name, io::Family::Role::time);
+  }
   time.position = time_position;
   const std::size_t out_count = output_count(o.to, out_conv);
   const std::vector<std::string> out_names = field_names(o.to, out_conv, out_count);
@@ -402,13 +417,16 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     const int rotation = static_cast<int>(in.size()) - 1;
     std::vector<io::OutNames> outs = {io::OutNames{time.forms, 0}};
     for (io::OutNames& n : rotation_outs(o.to, out_conv, rotation - 1, rotation)) outs.push_back(std::move(n));
+    if (!o.lerp.empty()) {  // records with the time and the rotation, but not --lerp's fields
+      flow.hints.push_back({io::Layout::flat(in, {}), "--lerp " + join(o.lerp) + ": the records have no such field"});
+    }
     for (const std::string& f : o.lerp) {  // --lerp's fields, by their names
       in.push_back(io::Family::named(f));
       outs.push_back(io::OutNames{in.back().forms, static_cast<int>(in.size()) - 1});
     }
     flow.layouts.push_back(io::Layout::flat(std::move(in), std::move(outs)));
   }
-  flow.hints = rotation_hints(o.from, conv);
+  for (io::Hint& h : rotation_hints(o.from, conv)) flow.hints.push_back(std::move(h));
   flow.lead = time_position;
   flow.lead_flag = "--time-column " + o.time_column;
   for (const std::vector<std::string>& names : time.forms) {
@@ -471,7 +489,7 @@ void setup_interp(CLI::App& app, Context& ctx) {
   cmd->add_option("--end", opts->end, "... and ends here (default: the last keyframe)")
       ->type_name("T")
       ->group(sampling);
-  cmd->add_option("--steps", opts->steps,
+  CLI::Option* steps = cmd->add_option("--steps", opts->steps,
                   "N equal steps per segment: (K-1)N+1 samples, each keyframe once")
       ->type_name("N")
       ->group(sampling);
@@ -517,8 +535,9 @@ void setup_interp(CLI::App& app, Context& ctx) {
       "  $ orient interp --from euler --to quat 0 0 0  90 90 0 --at 0.5\n"
       "  0.5 0.8660254037844387 0.28867513459481287 0.28867513459481287 "
       "-0.28867513459481287\n");
-  cmd->callback([cmd, opts, to, &ctx] {
+  cmd->callback([cmd, opts, to, steps, &ctx] {
     if (to->count() == 0) opts->to = opts->from;
+    opts->steps_given = steps->count() != 0;
     opts->common.explain = ctx.explain;
     ctx.status = run_interp(*opts, command_values(*cmd));
   });

@@ -24,14 +24,19 @@ int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
   Mapping m;
   m.accepts = [&](std::size_t n) { return takes_count(o.from, n, conv); };
   m.expects = describe_values(o.from, conv);
+  if (!conv.pose) m.pose_takes = [&](std::size_t n) { Convention p = conv; p.pose = true; return takes_count(o.from, n, p); };
+  const bool clean = o.common.cleans();
   m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
-    encode_pose(o.to, inverse(decode_pose(o.from, in, conv, notes)), out_conv, out, notes);
+    const Pose p = decode_pose(o.from, in, conv, notes);
+    Pose inv = inverse(p);
+    if (conv.pose) inv.t = written(transform(Pose{inv.q}, Traced::input(-p.t)), clean);  // -R^T t, traced
+    encode_pose(o.to, inv, out_conv, out, notes);
   };
   m.layouts = rotation_layouts(o.from, o.to, conv, out_conv);
   m.hints = rotation_hints(o.from, conv);
   if (o.to == Rep::all) m.positional = m.layouts.front();
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
-  m.scales = value_scales(o.to, out_conv);
+  m.scales = value_scales(o.to, out_conv, Scale{});  // (the translation cleaned by written())
   m.explain = [&](std::span<const double> v) { return explain_inverse(o.from, o.to, {o.common, conv, out_conv}, v); };
   return run_mapping(o.common, args, m);
 }

@@ -26,8 +26,6 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
   const Convention out_conv = o.common.output_convention();
   const bool weighted = !o.weights.empty();
   QuatMean mean;
-  Vec3 translation(0.0);
-  double total = 0;
   const io::Layout* layout = nullptr;
   std::size_t weight_position = 0;  // --weights N: a 1-based position
   if (weighted && o.weights.find_first_not_of("0123456789") == std::string::npos) {
@@ -46,9 +44,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
       if (v.size() % c != 0) throw InvalidValue("expected rotations of " + describe_values(o.from, conv));
       for (std::size_t at = 0; at < v.size(); at += c) {
         const Pose p = decode_pose(o.from, v.subspan(at, c), conv, notes);
-        mean.add(p.q);
-        translation += p.t;
-        total += 1;
+        mean.add(p.q, 1, p.t);
       }
       return;
     }
@@ -66,25 +62,25 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
     } catch (const InvalidValue& e) {  // (its index in the whole record)
       throw InvalidValue(e.what(), e.value_index() < 0 ? -1 : e.value_index() + (weighted ? 1 : 0));
     }
-    mean.add(p.q, w);
-    translation += w * p.t;
-    total += w;
+    mean.add(p.q, w, p.t);
     layout = in.layout;
   };
+  flow.aggregate = true;
   flow.end = [&](Sink& out) {
-    if (total == 0) throw InvalidValue("no rotations (or only weights of 0) to average");
+    if (mean.empty()) throw InvalidValue("no rotations (or only weights of 0) to average");
     if (mean.definiteness() < 1e-12) {
       std::fprintf(stderr, "orient: warning: the mean is not determined: two rotations are equally the mean\n");
     }
     std::vector<double> values;
     Notes notes;
-    const Pose p{mean.mean(), translation / total};
+    const Pose p{mean.mean(), mean.translation()};
     encode_pose(o.to, p, out_conv, values, notes);
     io::Record shape;
     shape.layout = layout;
     out.emit(shape, values);
   };
   // Named records: the rotation's fields, and the weight's when --weights names one.
+  if (weighted && weight_position == 0) refuse_rotation_field("--weights", o.weights, o.from, conv);
   for (std::size_t count : value_counts(o.from, conv)) {
     std::vector<io::Family> in;
     if (weighted) {

@@ -6,19 +6,20 @@
 
 #include "cli/commands.hpp"
 #include "cli/errors.hpp"
+#include "cli/files.hpp"
 #include "core/preset.hpp"
 
 namespace orient::cli {
 
 namespace {
 
-void print(const Preset& p) {
+std::string text(const Preset& p) {
   std::string s(p.name);
   s.resize(std::max<std::size_t>(s.size() + 1, 11), ' ');
   s.append(p.tool).append("\n           sets: ").append(describe_preset(p));
   if (!p.angle_unit.empty()) s.append("\n           angles: ").append(p.angle_unit).append(" (orient: degrees unless --radians)");
   s.append("\n           source: ").append(p.source).append("\n");
-  std::fputs(s.c_str(), stdout);
+  return s;
 }
 
 }  // namespace
@@ -33,14 +34,16 @@ void setup_presets(CLI::App& app, Context& ctx) {
       "with it overrides it; --to-preset sets the output's, and --to- flags override that.\n"
       "Unreal is left out: its rotator negates pitch and roll (see orient(1)).");
   cmd->callback([name, &ctx] {
+    std::string out;
     if (!name->empty()) {
       const Preset* p = find_preset(*name);
       if (p == nullptr) throw UsageError("no preset " + *name + " (orient presets lists them)");
-      print(*p);
+      out = text(*p);
     } else {
-      for (const Preset& p : presets()) print(p);
+      for (const Preset& p : presets()) out += text(p);
     }
-    ctx.status = std::fflush(stdout) == 0 ? kSuccess : kIoFailure;
+    write_text("", out);  // (a full disk: IoError, status 4, with its message)
+    ctx.status = kSuccess;
   });
 }
 

@@ -1,5 +1,7 @@
 // random --count N [--seed S]: rotations uniformly distributed over all of them
 // (Shoemake's method), in any representation; the same seed gives the same rotations.
+#include <charconv>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <fcntl.h>
@@ -20,13 +22,23 @@ namespace {
 struct RandomOptions {
   CommonOptions common;
   Rep to = Rep::quat;
-  long long count = 1;
-  unsigned long long seed = 1;
+  std::string count = "1";  // (read as text: a count or seed that does not fit is refused,
+  std::string seed = "1";   // not saturated)
 };
+
+// A whole number of 0 to 2^64 - 1 written as decimal digits, or a usage error naming `flag`.
+std::uint64_t whole(const std::string& flag, const std::string& text) {
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+    throw UsageError(flag + " " + text + ": give a whole number from 0 to 18446744073709551615");
+  }
+  return v;
+}
 
 int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
   if (!args.empty()) throw UsageError("random takes no values: give --count and --seed");
-  if (o.count < 0) throw UsageError("--count " + std::to_string(o.count) + ": must be 0 or more");
+  const std::uint64_t count = whole("--count", o.count), seed = whole("--seed", o.seed);
   const Convention conv = o.common.output_convention();
   Fd out_fd(STDOUT_FILENO);
   if (!o.common.output.empty()) out_fd.open(o.common.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
@@ -34,14 +46,22 @@ int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
   const io::Format format = o.common.output_format.empty() ? io::Format::text : *io::parse_format(o.common.output_format);
   const std::unique_ptr<io::Writer> writer = io::make_writer(format, output, o.common.precision, ',');
   const std::optional<io::Cleaner> cleaner = o.common.cleaner(value_scales(o.to, conv));
-  const std::size_t count = output_count(o.to, conv);
-  const io::Layout layout = io::Layout::written(field_names(o.to, conv, count));  // named formats
+  std::vector<std::string> names = field_names(o.to, conv, output_count(o.to, conv));  // named formats
+  if (!o.common.to_columns.empty()) {  // --to-columns: these names instead
+    std::string error;
+    const std::optional<io::ColumnGroup> given = io::parse_column_group(o.common.to_columns, error);
+    if (!given || given->names.size() != names.size()) {
+      throw UsageError("--to-columns " + o.common.to_columns + ": give " + std::to_string(names.size()) + " field names");
+    }
+    names = given->names;
+  }
+  const io::Layout layout = io::Layout::written(names);
   io::Record shape;
   if (format != io::Format::text) shape.layout = &layout;
-  Random random(o.seed);
+  Random random(seed);
   std::vector<double> values;
   Notes notes;
-  for (long long k = 0; k < o.count; ++k) {
+  for (std::uint64_t k = 0; k < count; ++k) {
     values.clear();
     encode(o.to, random.rotation(), conv, values, notes);
     if (cleaner) cleaner->apply(values);

@@ -33,6 +33,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
       throw UsageError(std::string("--by: ") + e.what());
     }
   }
+  const bool clean = o.common.cleans();
   Mapping m;
   m.accepts = [&](std::size_t n) {
     return by ? n == 3 : n > 3 && takes_count(o.from, n - 3, conv);
@@ -50,7 +51,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     const Pose t = by ? *by : decode_pose(o.from, r, conv, notes);
     Vec3 p(in[rot], in[rot + 1], in[rot + 2]);
     if (conv.frame) p = conv.frame->to_reference * p;  // the point, as the rotation, in the
-    p = transform(t, p);                               // reference frame, then out of it
+    p = written(transform(t, Traced::input(p)), clean);  // reference frame, then out of it
     if (out_conv.frame) p = glm::transpose(out_conv.frame->to_reference) * p;
     out.insert(out.end(), {p.x, p.y, p.z});
   };
@@ -64,7 +65,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     m.layouts.push_back(io::Layout::flat(std::move(in), {io::OutNames{point.forms, at}}));
     if (by) break;
   }
-  m.scales.assign(3, Scale{Scale::Kind::vector, 0.0});  // the point's length
+  m.scales.assign(3, Scale{});  // (cleaned by written(): each component at its own terms' scale)
   m.explain = [&](std::span<const double> v) { return explain_rotate(o.from, {o.common, conv, out_conv}, v, by); };
   return run_mapping(o.common, args, m);
 }

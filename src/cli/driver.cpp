@@ -54,8 +54,13 @@ void report(const Notes& notes, const io::Position& where, bool strict, Diagnost
   // Under --strict the record is refused, so the message says what it is, not what was
   // done to it.
   if (notes.renormalised()) {
-    if (strict) throw io::InputError(where, "not a unit quaternion: its norm is " + measure(notes.quat_norm) + " (--strict)");
-    diag.warn(where, "quaternion normalised: its norm was " + measure(notes.quat_norm));
+    if (strict) {
+      throw io::InputError(where, "not a unit quaternion: its norm is " +
+                                      (std::isfinite(notes.quat_norm) ? measure(notes.quat_norm) : "beyond the range of a double") +
+                                      " (--strict)");
+    }
+    diag.warn(where, "quaternion normalised: its norm was " +
+                         (std::isfinite(notes.quat_norm) ? measure(notes.quat_norm) : "beyond the range of a double"));
   }
   if (notes.projected()) {
     if (strict) {
@@ -132,6 +137,9 @@ class RecordSink final : public Sink {
 // more than one rotation takes, the --columns that would pick one (TUM: the last four).
 std::string count_message(const Flow& flow, const io::Record& rec, std::size_t found) {
   std::string what = "expected " + flow.expects + ", found " + std::to_string(found) + " values";
+  if (flow.pose_takes && flow.pose_takes(found)) {  // (KITTI's 12, TUM's 7: a pose)
+    return what + "; " + std::to_string(found) + " values are a pose (a rotation and a translation): give --pose";
+  }
   if (rec.layout != nullptr || !rec.groups.empty() || rec.line == 0) return what;
   for (std::size_t take = found - 1; take > 0; --take) {
     if (!flow.accepts(take, false)) continue;
@@ -196,7 +204,7 @@ void lead(const Flow& flow, io::Record& rec, const std::string& source) {
 }  // namespace
 
 bool looks_like_option(const std::string& arg) {
-  return arg.size() >= 2 && arg[0] == '-' && !io::parse_number(arg) && !arg.starts_with("-pi") &&
+  return arg.size() >= 2 && arg[0] == '-' && !io::parse_value(arg, AngleUnit::degrees) && !arg.starts_with("-pi") &&
          (std::isalpha(static_cast<unsigned char>(arg[1])) != 0 || arg[1] == '-');
 }
 
@@ -206,8 +214,7 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
                      const Flow& flow, Diagnostics& diag) {
   const io::Record rec = command_line_record(args, opts.radians ? AngleUnit::radians : AngleUnit::degrees);
   if (!flow.accepts(rec.values.size(), true)) {
-    throw UsageError("expected " + flow.expects + ", found " + std::to_string(rec.values.size()) +
-                     " values" + decimal_comma_hint(args));
+    throw UsageError(count_message(flow, rec, rec.values.size()) + decimal_comma_hint(args));
   }
   Fd out_fd(STDOUT_FILENO);
   if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
@@ -309,6 +316,27 @@ std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& con
   return layouts;
 }
 
+void refuse_rotation_field(const std::string& flag, const std::string& name, Rep rep, const Convention& conv) {
+  auto lower = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  for (std::size_t count : value_counts(rep, conv)) {
+    for (const io::Family& f : rotation_families(rep, conv, count)) {
+      for (const std::vector<std::string>& form : f.forms) {
+        for (const std::string& n : form) {
+          if (lower(n) != lower(name)) continue;
+          std::string names;
+          for (const std::string& m : f.forms.front()) names += (names.empty() ? "" : " ") + m;
+          throw UsageError(flag + " " + name + ": " + name + " is a field of the " +
+                           (f.role == io::Family::Role::position ? "position" : "rotation") + " (" + names +
+                           "), not of its own");
+        }
+      }
+    }
+  }
+}
+
 std::vector<io::Hint> rotation_hints(Rep from, const Convention& conv) {
   std::vector<io::Hint> hints;
   if (info(from).uses_order && !conv.xyz_angles && !conv.order.proper()) {
@@ -316,7 +344,7 @@ std::vector<io::Hint> rotation_hints(Rep from, const Convention& conv) {
     listed.xyz_angles = true;
     hints.push_back({io::Layout::flat({io::Family{{field_names(from, listed, 3)}, io::Family::Role::rotation}}, {}),
                      "x y z name the angles about x, y and z, which " + conv.order.name() +
-                         " lists in another order: give --xyz-angles to read them so"});
+                         " takes in another order: give --xyz-angles to read them so"});
   }
   return hints;
 }
@@ -341,7 +369,7 @@ std::vector<io::Part> all_parts(const Convention& conv) {
 io::Record command_line_record(const std::vector<std::string>& args, AngleUnit unit) {
   io::Record rec;
   std::size_t value_number = 0;
-  for (const std::string& arg : args) {
+  for (const std::string& arg : io::join_units(args)) {
     if (looks_like_option(arg)) throw UsageError("unknown option " + arg);
     io::append_argument(rec, arg, value_number, unit);
   }
@@ -359,6 +387,14 @@ std::string decimal_comma_hint(const std::vector<std::string>& args) {
     }
   }
   return {};
+}
+
+Vec3 written(const Traced& v, bool clean) {
+  Vec3 out = v.value;
+  for (int i = 0; i < 3; ++i) {
+    if (clean && !v.exact[static_cast<std::size_t>(i)]) out[i] = io::clean(v.value[i], v.scale[i]);
+  }
+  return out;
 }
 
 std::vector<double> parse_values(const std::string& flag, const std::string& text) {
@@ -418,6 +454,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
       l.flat_out = true;
     }
   }
+  spec.unit = opts.radians ? AngleUnit::radians : AngleUnit::degrees;
   spec.groups = column_groups(opts.columns);  // --columns: these fields, whatever the names
   spec.accepts = [&flow](std::size_t n) { return flow.accepts(n, false); };
   if (spec.groups.size() > 1 && !flow.groups) {
@@ -465,7 +502,7 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   auto fail = [&](const io::InputError& e) {
     if (!opts.keep_going) {
       try {
-        end();  // what the records before the bad one determine is written...
+        if (!flow.aggregate) end();  // what the records before the bad one determine...
       } catch (const io::InputError&) {  // (the first error is the one reported)
       }
       try {
@@ -514,6 +551,7 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   flow.groups = true;
   flow.scales = mapping.scales;
   flow.explain = mapping.explain;
+  flow.pose_takes = mapping.pose_takes;
   flow.hints = mapping.hints;
   if (mapping.continuity) {  // continuous angles leave their ranges: -180 stays -180
     for (Scale& s : flow.scales) s.half_open = false;

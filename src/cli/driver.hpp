@@ -37,6 +37,9 @@ struct Mapping {
   /// orient explain: the worked steps for one record's values (cli/explain.hpp), written
   /// before its output; empty: the command cannot be explained.
   std::function<std::string(std::span<const double> in)> explain;
+  /// Without --pose, whether the command would take a count as a pose (for the message of
+  /// a wrong count: "12 values are a pose ... give --pose"); empty: never.
+  std::function<bool(std::size_t)> pose_takes;
 };
 
 /// Where a flow writes its output records.
@@ -66,6 +69,10 @@ struct Flow {
   std::function<void(const io::Record& in, Sink& out, Notes& notes)> record;
   /// Called once after the last record.
   std::function<void(Sink& out)> end;
+  /// Whether `end` writes an aggregate of every record (mean, align): after an invalid
+  /// record, without --keep-going, it is not called (an aggregate of some records would
+  /// be a wrong answer); interp's end instead writes what the records before determine.
+  bool aggregate = false;
   /// Whether a record may hold several --columns groups (a Mapping maps each on its own);
   /// otherwise a record holds one.
   bool groups = false;
@@ -73,6 +80,7 @@ struct Flow {
   std::vector<Scale> scales;
   /// orient explain: as Mapping::explain, for the command line's one record.
   std::function<std::string(std::span<const double> in)> explain;
+  std::function<bool(std::size_t)> pose_takes;  // as Mapping::pose_takes
 };
 
 /// Runs `flow` over the command-line values or the input stream, like run_mapping.
@@ -96,6 +104,13 @@ io::Record command_line_record(const std::vector<std::string>& args, AngleUnit u
 /// For a wrong count of command-line values: a hint when an argument such as 0,966 looks
 /// like one value written with a decimal comma (never guessed); empty otherwise.
 std::string decimal_comma_hint(const std::vector<std::string>& args);
+
+/// A computed vector as it is written: each component cleaned at its own scale (the
+/// magnitude of the terms that made it) when `clean`, an exact copy never (Traced). The
+/// commands that compute points and translations clean them so, and give them exact
+/// scales for the sink: a value of an exact operation (an identity, a quarter turn's
+/// permutation, a copy) is written as given.
+Vec3 written(const Traced& v, bool clean);
 
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
@@ -124,6 +139,11 @@ std::vector<io::OutNames> rotation_outs(Rep to, const Convention& out_conv, int 
 /// nested {"<from>": [...]}) whose output is one rotation of `to` under `out_conv`.
 std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv,
                                          const Convention& out_conv);
+
+/// Throws UsageError when `name`, given to `flag` for another field (a time, a weight),
+/// is one of the names of a rotation (or pose) of `rep` under `conv`: it would take a
+/// component as the time (interp --time-column w, mean --weights w).
+void refuse_rotation_field(const std::string& flag, const std::string& name, Rep rep, const Convention& conv);
 
 /// Names a flag would read as a rotation of `from` (x y z for the angles about x, y, z
 /// without --xyz-angles), with the flag: for messages.

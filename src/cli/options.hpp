@@ -58,6 +58,8 @@ struct CommonOptions {
   /// How output values at `scales` are cleaned: nullopt under --exact or --precision
   /// (which rounds them itself). Throws UsageError when both are given.
   std::optional<io::Cleaner> cleaner(std::vector<Scale> scales) const;
+  /// Whether output numbers are cleaned (neither --exact nor --precision).
+  bool cleans() const { return !exact && precision < 0; }
 };
 
 /// The capabilities a command has options for. Each is a group of the shared options; a

@@ -63,11 +63,22 @@ Quat largest(const Eigen4& e) {
 
 }  // namespace
 
-void QuatMean::add(const Quat& q, double weight) {
+void QuatMean::add(const Quat& q, double weight, const Vec3& t) {
+  if (weight > scale_) {  // everything so far in units of the new largest weight
+    const double r = scale_ / weight;
+    for (auto& row : m_)
+      for (double& v : row) v *= r;
+    t_ *= r;
+    total_ *= r;
+    scale_ = weight;
+  }
+  if (weight == 0) return;
+  const double w = weight / scale_;  // (in (0, 1]: no sum can overflow)
   const double c[4] = {q.w, q.x, q.y, q.z};
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) m_[i][j] += weight * c[i] * c[j];
-  total_ += weight;
+    for (int j = 0; j < 4; ++j) m_[i][j] += w * c[i] * c[j];
+  t_ += w * t;
+  total_ += w;
 }
 
 Quat QuatMean::mean() const { return largest(symmetric_eigen(m_)); }
@@ -77,7 +88,38 @@ double QuatMean::definiteness() const {
   return (e.values[0] - e.values[1]) / total_;
 }
 
+namespace {
+
+using Wide = VectorAlign::Wide;
+
+Wide two_sum(double a, double b) {  // Knuth: s + e = a + b exactly
+  const double s = a + b, v = s - a;
+  return {s, (a - (s - v)) + (b - v)};
+}
+Wide product(double a, double b) {  // p + e = a b exactly (fma)
+  const double p = a * b;
+  return {p, std::fma(a, b, -p)};
+}
+Wide plus(Wide x, Wide y) {
+  const Wide s = two_sum(x.hi, y.hi);
+  return two_sum(s.hi, s.lo + x.lo + y.lo);
+}
+Wide times(Wide x, double b) {
+  const Wide p = product(x.hi, b);
+  return two_sum(p.hi, p.lo + x.lo * b);
+}
+
+}  // namespace
+
 void VectorAlign::add(const Vec3& a, const Vec3& b, double weight) {
+  for (int i = 0; i < 3; ++i) {
+    const Wide wa = product(weight, a[i]);
+    for (int j = 0; j < 3; ++j) {
+      wa_[i][j] = plus(wa_[i][j], times(wa, a[j]));
+      ws_[i][j] = plus(ws_[i][j], times(wa, b[j]));
+    }
+    wbb_ = plus(wbb_, times(product(weight, b[i]), b[i]));
+  }
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) s_[i][j] += weight * a[i] * b[j];
   aa_ += weight * glm::dot(a, a);
@@ -131,13 +173,21 @@ Quat VectorAlign::rotation() const {
 }
 
 double VectorAlign::rms(const Quat& r) const {
-  // sum w |b - R a|^2 = sum w |a|^2 + sum w |b|^2 - 2 sum w b . R a, and
-  // sum w b . R a = trace(R S) with S = sum w a b^T.
+  // sum w |b - R a|^2 = sum w a^T R^T R a + sum w |b|^2 - 2 sum w b . R a
+  //                   = tr(R^T R A) + sum w |b|^2 - 2 tr(R S),
+  // for the R written (not exactly orthogonal: R^T R is kept, not taken as I).
   const Mat3 m = quat_to_mat(r);
-  double trace = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) trace += element(m, i, k) * s_[k][i];
-  return std::sqrt(std::max(0.0, aa_ + bb_ - 2 * trace) / total_);
+  Wide sum = wbb_;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      Wide rtr;  // (R^T R)_ij
+      for (int k = 0; k < 3; ++k) rtr = plus(rtr, product(element(m, k, i), element(m, k, j)));
+      sum = plus(sum, times(wa_[i][j], rtr.hi));
+      sum = plus(sum, times(wa_[i][j], rtr.lo));
+      sum = plus(sum, times(ws_[j][i], -2 * element(m, i, j)));
+    }
+  }
+  return std::sqrt(std::max(0.0, sum.hi + sum.lo) / total_);
 }
 
 double Random::uniform() {

@@ -7,14 +7,26 @@
 
 namespace orient {
 
-Quat axis_angle_to_quat(const Vec3& axis, double angle, AngleUnit unit) {
+namespace {
+
+// axis / |axis|, scaled by its largest component first when |axis| is beyond the doubles
+// (components near DBL_MAX). Precondition: axis is finite and non-zero.
+Vec3 unit(const Vec3& axis, double n) {
+  if (std::isfinite(n)) return axis / n;  // (axis / n, not axis * (1 / n): 1 / n may overflow)
+  const Vec3 s = axis / std::fmax(std::fmax(std::abs(axis.x), std::abs(axis.y)), std::abs(axis.z));
+  return s / length(s);
+}
+
+}  // namespace
+
+Quat axis_angle_to_quat(const Vec3& axis, double angle, AngleUnit unit_of_angle) {
   const double n = length(axis);
   if (n == 0) {
     if (angle == 0) return {1, 0, 0, 0};
     throw InvalidValue("zero rotation axis with a non-zero angle", 0);
   }
-  const SinCos h = sincos(angle / 2, unit);
-  const Vec3 v = h.sin * (axis / n);  // axis / n first: 1 / n may overflow for a tiny axis
+  const SinCos h = sincos(angle / 2, unit_of_angle);
+  const Vec3 v = h.sin * unit(axis, n);
   return {h.cos, v.x, v.y, v.z};
 }
 
@@ -27,7 +39,11 @@ AxisAngle quat_to_axis_angle(const Quat& q) {
 }
 
 Quat rotvec_to_quat(const Vec3& r) {
-  return axis_angle_to_quat(r, length(r), AngleUnit::radians);
+  const double angle = length(r);
+  if (!std::isfinite(angle)) {  // (|r| of components near DBL_MAX: no double holds the angle)
+    throw InvalidValue("a rotation vector whose angle |r| is beyond the range of a double");
+  }
+  return axis_angle_to_quat(r, angle, AngleUnit::radians);
 }
 
 Vec3 quat_to_rotvec(const Quat& q) {

@@ -8,10 +8,12 @@ namespace orient {
 
 Quat slerp(const Quat& a, const Quat& b, double t) {
   // The shorter arc: b is negated only when the two are more than 90 degrees apart in 4D
-  // (w < 0). At exactly 90 (two rotations 180 degrees apart) neither arc is shorter, and
-  // the path is the one three.js, Eigen and the glTF specification take: b as given.
+  // (a . b < 0). At exactly 90 (two rotations 180 degrees apart) neither arc is shorter,
+  // and the path is the one three.js, Eigen and the glTF specification take: b as given.
+  // (Decided by the dot product, as the man page and explain say: the w of a^-1 b is the
+  // same number rounded otherwise, a few 1e-17 off 0 either way at a tie.)
   Quat d = product(conjugate(a), b);
-  if (d.w < 0) d = -d;
+  if (glm::dot(a, b) < 0) d = -d;
   const Vec3 u(d.x, d.y, d.z);
   const double s = glm::length(u);
   if (s == 0) return a;

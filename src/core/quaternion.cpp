@@ -71,7 +71,12 @@ Quat inverse(const Quat& q) {
 Quat normalize(const Quat& q) {
   const double n = norm(q);
   require_nonzero(n);
-  return {q.w / n, q.x / n, q.y / n, q.z / n};
+  if (std::isfinite(n)) return {q.w / n, q.x / n, q.y / n, q.z / n};
+  // |q| beyond the doubles (components near DBL_MAX): scaled by the largest first.
+  const double big = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
+  const Quat s{q.w / big, q.x / big, q.y / big, q.z / big};
+  const double m = norm(s);
+  return {s.w / m, s.x / m, s.y / m, s.z / m};
 }
 
 Quat renormalize(const Quat& q) {

@@ -402,7 +402,7 @@ class CsvReader : public Reader {
   bool is_header(const std::vector<RawField>& fields) const {
     bool any_number = false, all_numbers = true;
     for (const RawField& f : fields) {
-      const bool n = parse_number(value_text(f)).has_value();
+      const bool n = parse_value(value_text(f), spec_.unit).has_value();
       any_number = any_number || n;
       all_numbers = all_numbers && n;
     }
@@ -446,12 +446,23 @@ class CsvReader : public Reader {
     }
     if (!match) {
       fatal_ = true;
-      const std::string hint = detail::names_hint(spec_, header_);
+      std::string hint = detail::names_hint(spec_, header_);
+      // One field holding another delimiter: the file is delimited otherwise.
+      if (hint.empty() && header_.size() == 1) {
+        for (const char other : {',', ';', '\t'}) {
+          if (other != d_ && header_.front().find(other) != std::string::npos) {
+            hint = std::string("the header is one field with the delimiter ") + (d_ == '\t' ? "tab" : std::string(1, d_)) +
+                   ", and holds " + (other == '\t' ? "tabs" : std::string("'") + other + "'") +
+                   ": is that the delimiter (--delimiter " + (other == '\t' ? "tab" : std::string(1, other)) + ")?";
+          }
+        }
+      }
+      if (!hint.empty()) throw InputError({in_.name(), line, 1}, hint + "; found " + joined(header_));
       throw InputError({in_.name(), line, 1}, "the header names no rotation fields: expected " +
                                                   detail::expected_names(spec_) +
                                                   " (or --columns with the names or positions "
                                                   "that hold them); found " + joined(header_) +
-                                                  (hint.empty() ? detail::columns_example(spec_, header_) : "; " + hint));
+                                                  detail::columns_example(spec_, header_));
     }
     detail::check_output_names(match->out, header_, match->fields);
     layout_ = match->layout;
@@ -470,9 +481,10 @@ class CsvReader : public Reader {
 
   double number(const RawField& f) const {
     const std::string_view t = trim(f.raw);
-    const std::optional<double> v =
-        t.starts_with('"') ? parse_number(value_text(f)) : parse_number(t);
+    std::optional<double> v = t.starts_with('"') ? parse_number(value_text(f)) : parse_number(t);
+    if (!v) v = parse_value(value_text(f), spec_.unit);  // (pi/4, 45 deg, sqrt(2)/2: off the fast path)
     if (!v) throw InputError({in_.name(), line_, f.column}, not_a_number(value_text(f)));
+    if (const std::string why = out_of_range(value_text(f), *v); !why.empty()) throw InputError({in_.name(), line_, f.column}, why);
     return *v;
   }
 

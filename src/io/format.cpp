@@ -33,6 +33,13 @@ Format detect_format(LineInput& in) {
   const int first = in.peek_significant(0);
   if (first == '{') return Format::jsonl;
   if (first == '[') {
+    // numpy's print of a matrix or vector: numbers apart by spaces, no commas, maybe over
+    // several lines ([[ 0.7071 -0.7071  0.    ]): text, one record a bracketed print.
+    const std::string_view line = in.peek_data_line();
+    if (line.find(',') == std::string_view::npos && line.find_first_of("0123456789") != std::string_view::npos &&
+        line.find_first_of("{\"") == std::string_view::npos) {
+      return Format::text;
+    }
     const int second = in.peek_significant(1);
     return second == '[' || second == '{' || second == ']' ? Format::json : Format::jsonl;
   }
@@ -91,6 +98,15 @@ std::optional<ColumnGroup> parse_column_group(std::string_view text, std::string
       return std::nullopt;
     }
     if (numeric) {
+      // A group is one record's values (a rotation, a pose, compose's factors): at most a
+      // few hundred. A range of a billion is refused at once, not counted out.
+      constexpr std::size_t kMaxGroup = 4096;
+      const std::size_t length = (from <= to ? to - from : from - to) + 1;
+      if (length > kMaxGroup || g.positions.size() + length > kMaxGroup) {
+        error = "'" + std::string(item) + "' names " + std::to_string(length) + " fields; a group holds at most " +
+                std::to_string(kMaxGroup) + " (one record's values)";
+        return std::nullopt;
+      }
       for (std::size_t p = from; from <= to ? p <= to : p >= to; from <= to ? ++p : --p) {
         g.positions.push_back(p);
       }

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/types.hpp"
 #include "io/output.hpp"
 #include "io/record.hpp"
 #include "io/source.hpp"
@@ -64,6 +65,9 @@ struct InputSpec {
   /// Groups are placed in the record in the order their first fields appear.
   std::vector<ColumnGroup> groups;
   char delimiter = ',';              // csv: the field delimiter
+  /// The command's unit, for values written as students write them in CSV and text
+  /// fields (pi/4, 45 deg, sqrt(2)/2: parse_value).
+  orient::AngleUnit unit = orient::AngleUnit::degrees;
   /// Whether the command takes a record of n values (empty: unknown). The json reader
   /// asks it to read numpy's [[..],[..],[..]] as one matrix.
   std::function<bool(std::size_t)> accepts;

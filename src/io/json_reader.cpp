@@ -612,6 +612,17 @@ class RecordParser {
     if (pick_flat(rec, source, line, column0)) return;
     if (pick_nested(rec)) return;
     if (pick_nested_family(rec, source, line, column0)) return;
+    // A nested layout's member that is an array, but not of numbers (ragged rows): why.
+    for (const Layout& l : spec_.layouts) {
+      for (const std::string& name : l.nested ? l.in : std::vector<std::string>{}) {
+        const Member* m = member(name);
+        if (m == nullptr || m->numeric || !m->raw.starts_with('[')) continue;
+        Scanner sc(m->raw, source, line, m->column);
+        std::vector<double> values;
+        std::vector<std::size_t> columns;
+        if (!sc.numbers(values, columns)) sc.fail_at_stop();
+      }
+    }
     // The flat layout with the most of its names present says which field is wrong.
     const Layout* closest = nullptr;
     std::size_t most = 0;
@@ -632,9 +643,9 @@ class RecordParser {
     keys_.clear();
     for (const Member& m : members_) keys_.push_back(m.key);
     const std::string hint = detail::names_hint(spec_, keys_);
+    if (!hint.empty()) throw InputError({source, line, column0}, hint + "; found " + joined(keys_));
     throw InputError({source, line, column0},
-                     "the object names no rotation fields: expected " +
-                         detail::expected_names(spec_) + " (or --columns)" + (hint.empty() ? "" : "; " + hint));
+                     "the object names no rotation fields: expected " + detail::expected_names(spec_) + " (or --columns)");
   }
 
   const InputSpec& spec_;
@@ -713,7 +724,10 @@ class JsonDocumentReader : public Reader {
     } catch (const InputError& e) {
       pending_error_ = e;
     }
-    if (state_ == State::done && !pending_error_ && all_positional && accepts_(total)) {
+    // (Rows of one length: [[0,-1],[0,1,0,0],[0,0,1]] is no matrix, whatever its total.)
+    bool rows_alike = true;
+    for (const Record& r : pending_) rows_alike = rows_alike && r.values.size() == pending_.front().values.size();
+    if (state_ == State::done && !pending_error_ && all_positional && rows_alike && accepts_(total)) {
       Record whole = std::move(pending_.front());
       for (std::size_t k = 1; k < pending_.size(); ++k) {
         whole.values.insert(whole.values.end(), pending_[k].values.begin(), pending_[k].values.end());

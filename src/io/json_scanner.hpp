@@ -132,19 +132,34 @@ class Scanner {
   }
 
   // An array of numbers, nested arrays flattened; false (position unchanged) if any
-  // element is not a number or an array of numbers.
+  // element is not a number or an array of numbers. Nested arrays are rows: of one length,
+  // never mixed with numbers ([[0,-1],[0,1,0,0],[0,0,1]] is refused, whatever its total).
   bool numbers(std::vector<double>& out, std::vector<std::size_t>& columns, int depth = 0) {
     const std::size_t from = i_, size = out.size();
     if (depth > kMaxDepth) fail("nested too deeply");
     if (!eat('[')) return false;
     ws();
     if (eat(']')) return true;
+    std::size_t row = 0;  // the length of the rows so far (0: none yet)
+    bool scalars = false;
     for (;;) {
       ws();
       const int c = peek();
       if (c == '[') {
+        const std::size_t before = out.size(), at = i_;
         if (!numbers(out, columns, depth + 1)) break;
+        const std::size_t length = out.size() - before;
+        if (scalars || (row != 0 && length != row)) {  // (not numbers: a pass-through member may hold it)
+          stopped(at, scalars ? "a number, as the elements before it (not a row)" : "a row of the length of the rows before it");
+          break;
+        }
+        row = length;
       } else if (c == '-' || (c >= '0' && c <= '9')) {
+        if (row != 0) {
+          stopped(i_, "a row, as the elements before it (not a number)");
+          break;
+        }
+        scalars = true;
         columns.push_back(column());
         out.push_back(number());
       } else {

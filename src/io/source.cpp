@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -88,7 +89,13 @@ bool LineInput::next(std::string_view& line) {
           break;
         }
       }
-      buf_.resize(kChunk);
+      // Keep what follows the newline (a regular file's read fills the whole grown
+      // buffer, so it may hold much more than a chunk); give back the rest of the memory.
+      const std::size_t rest = end_ - begin_;
+      std::memmove(buf_.data(), buf_.data() + begin_, rest);
+      begin_ = 0;
+      end_ = rest;
+      buf_.resize(std::max(kChunk, rest));
       buf_.shrink_to_fit();
       throw InputError({name_, line_, 1},
                        "line longer than " + std::to_string(kMaxLine) + " bytes: skipped");

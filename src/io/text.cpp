@@ -1,6 +1,8 @@
 #include "io/text.hpp"
 
+#include <cctype>
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -19,7 +21,7 @@ bool is_space(char c) {
 class TextReader : public Reader {
  public:
   TextReader(LineInput& in, const InputSpec& spec)
-      : in_(in), by_name_(detail::any_names(spec.groups)),
+      : in_(in), unit_(spec.unit), by_name_(detail::any_names(spec.groups)),
         picker_(by_name_ ? std::vector<ColumnGroup>{} : spec.groups, {}),
         grouped_(!spec.groups.empty()) {}
 
@@ -32,6 +34,7 @@ class TextReader : public Reader {
       while (at < line.size() && is_space(line[at])) ++at;
       if (at == line.size() || line[at] == '#') continue;
       if (grouped_) return pick(line, at, rec);
+      if (line[at] == '[') return bracketed(line, rec);
       while (at < line.size()) {
         std::size_t end = at;
         while (end < line.size() && !is_space(line[end])) ++end;
@@ -47,9 +50,50 @@ class TextReader : public Reader {
 
  private:
   double number(std::string_view field, std::size_t line, std::size_t at) const {
-    const std::optional<double> v = parse_number(field);
+    std::optional<double> v = parse_number(field);
+    if (!v) v = parse_value(field, unit_);  // (pi/4, 45deg, sqrt(2)/2)
     if (!v) throw InputError({in_.name(), line, at + 1}, not_a_number(field));
+    if (const std::string why = out_of_range(field, *v); !why.empty()) throw InputError({in_.name(), line, at + 1}, why);
     return *v;
+  }
+
+  // A matrix or vector as numpy prints it: [[ 0.7071 -0.7071  0.    ] on one line, its
+  // other rows on the next, until the brackets close; one record of all its numbers.
+  bool bracketed(std::string_view first, Record& rec) {
+    joined_.assign(first);
+    std::size_t depth = 0, from = 0;
+    std::vector<std::size_t> starts = {0};  // where each line begins in joined_
+    std::vector<std::size_t> lines = {rec.line};
+    for (;;) {
+      for (std::size_t i = from; i < joined_.size(); ++i) {
+        if (joined_[i] == '[') ++depth;
+        if (joined_[i] == ']' && depth > 0) --depth;
+      }
+      std::string_view more;
+      if (depth == 0 || joined_.size() > kMaxLine || !in_.next(more)) break;
+      from = joined_.size() + 1;
+      joined_ += '\n';
+      starts.push_back(from);
+      lines.push_back(in_.line_number());
+      joined_.append(more);
+    }
+    if (depth != 0) {
+      throw InputError({in_.name(), rec.line, 1}, "a bracketed record ([[ ... ]) is not closed before the end of the input");
+    }
+    std::size_t at = 0;
+    const auto separator = [](char c) { return c == '[' || c == ']' || c == ',' || c == '\n' || is_space(c); };
+    while (at < joined_.size()) {
+      while (at < joined_.size() && separator(joined_[at])) ++at;
+      std::size_t end = at;
+      while (end < joined_.size() && !separator(joined_[end])) ++end;
+      if (end == at) break;
+      std::size_t k = starts.size() - 1;  // (the line of this number, for messages)
+      while (starts[k] > at) --k;
+      rec.values.push_back(number(std::string_view(joined_).substr(at, end - at), lines[k], at - starts[k]));
+      rec.columns.push_back(at - starts[k] + 1);
+      at = end;
+    }
+    return true;
   }
 
   // --columns by position: the picked tokens are values, the others pass through as text.
@@ -87,10 +131,12 @@ class TextReader : public Reader {
     std::size_t at;
   };
   LineInput& in_;
+  AngleUnit unit_;
   bool by_name_;
   detail::PositionPicker picker_;
   bool grouped_;
   std::vector<Token> tokens_;
+  std::string joined_;  // a bracketed record's lines
 };
 
 class TextWriter : public Writer {
@@ -195,9 +241,15 @@ std::unique_ptr<Writer> make_text_writer(Output& out, int precision) {
 std::string shown(std::string_view field) {
   constexpr std::size_t kMaxShown = 40;
   std::string s = "\"";
-  for (char c : field.substr(0, kMaxShown)) {
+  const std::string_view part = field.substr(0, kMaxShown);
+  for (std::size_t i = 0; i < part.size(); ++i) {
+    const char c = part[i];
     const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
+    const std::size_t sequence = u >= 0x80 ? detail::utf8_sequence(part, i) : 0;
+    if (sequence > 1) {  // a character (45°): as it is; bytes of no character in hex
+      s.append(part.substr(i, sequence));
+      i += sequence - 1;
+    } else if (c == '"' || c == '\\') {
       s += '\\';
       s += c;
     } else if (u < 0x20 || u >= 0x7f) {  // binary stays off the terminal
@@ -242,25 +294,35 @@ std::string Position::text() const {
 
 namespace {
 
-// A value of the command line: a number, or degrees (45°, 45deg), or a multiple of pi
-// (radians): a sign, then factors joined by * and /, each a number, a number followed by
-// pi, or pi. nullopt when it is none of these.
-std::optional<double> typed_value(std::string_view t, AngleUnit unit) {
+bool starts_with_word(std::string_view t, std::string_view word) {  // (case ignored)
+  if (t.size() < word.size()) return false;
+  for (std::size_t k = 0; k < word.size(); ++k) {
+    if (std::tolower(static_cast<unsigned char>(t[k])) != word[k]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<double> parse_value(std::string_view t, AngleUnit unit) {
   if (std::optional<double> v = parse_number(t)) return v;
-  constexpr std::string_view kDegree = "\xC2\xB0", kPiLetter = "\xCF\x80", kMinus = "\xE2\x88\x92";
-  bool degrees = false;
-  if (t.ends_with(kDegree)) {
-    t.remove_suffix(kDegree.size());
-    degrees = true;
-  } else if (t.size() > 3 && (t.ends_with("deg") || t.ends_with("DEG"))) {
-    t.remove_suffix(3);
-    degrees = true;
-  }
-  if (degrees) {
-    const std::optional<double> d = typed_value(t, AngleUnit::degrees);
-    if (!d) return std::nullopt;
-    return unit == AngleUnit::degrees ? *d : *d * (kPi / 180);
-  }
+  constexpr std::string_view kDegree = "\xC2\xB0", kPiLetter = "\xCF\x80", kMinus = "\xE2\x88\x92",
+                             kRoot = "\xE2\x88\x9A";
+  // A unit after the value, with or without spaces: 45°, 45 deg, 1.5rad. One at most.
+  enum class Unit { none, degrees, radians } written = Unit::none;
+  const auto unit_at_end = [&](std::string_view word, Unit u) {
+    if (t.size() <= word.size()) return false;
+    const std::string_view end = t.substr(t.size() - word.size());
+    for (std::size_t k = 0; k < word.size(); ++k) {
+      if (std::tolower(static_cast<unsigned char>(end[k])) != static_cast<unsigned char>(word[k])) return false;
+    }
+    t.remove_suffix(word.size());
+    while (!t.empty() && t.back() == ' ') t.remove_suffix(1);
+    written = u;
+    return true;
+  };
+  if (!unit_at_end(kDegree, Unit::degrees) && !unit_at_end("deg", Unit::degrees)) unit_at_end("rad", Unit::radians);
+  if (t.empty()) return std::nullopt;
   double sign = 1;
   if (t.starts_with('-')) {
     sign = -1;
@@ -271,17 +333,33 @@ std::optional<double> typed_value(std::string_view t, AngleUnit unit) {
     sign = -1;
     t.remove_prefix(kMinus.size());
   }
+  // Factors joined by * and /: numbers, pi, and one square root, sqrt(N) or √N.
   double coefficient = sign;
-  int pi_power = 0;
+  int pi_power = 0, roots = 0;
   char op = '*';
-  while (true) {
+  const auto number = [&](double& out) {
+    if (t.empty() || !(t[0] == '.' || (t[0] >= '0' && t[0] <= '9'))) return false;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+    if (ec != std::errc()) return false;
+    t.remove_prefix(static_cast<std::size_t>(end - t.data()));
+    return true;
+  };
+  for (;;) {
     double factor = 1;
     int pis = 0;
-    if (!t.empty() && (t[0] == '.' || (t[0] >= '0' && t[0] <= '9'))) {
-      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), factor);
-      if (ec != std::errc()) return std::nullopt;
-      t.remove_prefix(static_cast<std::size_t>(end - t.data()));
-    } else if (!t.starts_with("pi") && !t.starts_with(kPiLetter)) {
+    if (starts_with_word(t, "sqrt(") || t.starts_with(kRoot)) {  // one root of a number
+      const bool call = t[0] == 's' || t[0] == 'S';
+      t.remove_prefix(call ? 5 : kRoot.size());
+      const bool paren = !call && t.starts_with('(');
+      if (paren) t.remove_prefix(1);
+      double radicand = 0;
+      if (!number(radicand) || radicand < 0 || ++roots > 1) return std::nullopt;
+      if (call || paren) {
+        if (!t.starts_with(')')) return std::nullopt;
+        t.remove_prefix(1);
+      }
+      factor = std::sqrt(radicand);
+    } else if (!number(factor) && !t.starts_with("pi") && !t.starts_with(kPiLetter)) {
       return std::nullopt;
     }
     if (t.starts_with("pi")) {
@@ -304,11 +382,17 @@ std::optional<double> typed_value(std::string_view t, AngleUnit unit) {
     op = t[0];
     t.remove_prefix(1);
   }
-  if (pi_power == 0) return coefficient;
-  if (pi_power != 1) return std::nullopt;
-  // c pi radians: c 180 degrees, exactly for the round fractions students write.
-  return unit == AngleUnit::degrees ? coefficient * 180 : coefficient * kPi;
+  if (pi_power != 0 && pi_power != 1) return std::nullopt;
+  if (pi_power == 1 && written == Unit::degrees) return std::nullopt;  // (pi degrees: no)
+  if (pi_power == 1 || written == Unit::radians) {  // radians: c pi is c 180 degrees, exactly
+    if (unit == AngleUnit::radians) return pi_power == 1 ? coefficient * kPi : coefficient;
+    return pi_power == 1 ? coefficient * 180 : coefficient * (180 / kPi);
+  }
+  if (written == Unit::degrees && unit == AngleUnit::radians) return coefficient * (kPi / 180);
+  return coefficient;
 }
+
+namespace {
 
 int decimals_of(std::string_view t) {
   const std::size_t point = t.find('.');
@@ -320,24 +404,68 @@ int decimals_of(std::string_view t) {
 
 }  // namespace
 
+std::string out_of_range(std::string_view field, double v) {
+  if (!std::isinf(v) || field.find_first_of("0123456789") == std::string_view::npos) return {};
+  return "too large for a double: " + shown(field);
+}
+
+std::vector<std::string> join_units(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    std::string lower = a;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!out.empty() && (lower == "deg" || lower == "rad" || a == "\xC2\xB0")) {
+      out.back() += " " + a;
+    } else {
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
 void append_argument(Record& record, const std::string& arg, std::size_t& value_number, AngleUnit unit,
                      std::vector<int>* decimals) {
   auto separator = [](char c) {
     return c == ',' || c == '[' || c == ']' || c == '(' || c == ')' || c == '\n' || c == '\r' || is_space(c);
   };
   std::size_t at = 0;
+  std::string_view previous;  // the value before, for a unit written apart from it
   while (at < arg.size()) {
     while (at < arg.size() && separator(arg[at])) ++at;  // "0.75," leaves an empty piece
     std::size_t end = at;
-    while (end < arg.size() && !separator(arg[end])) ++end;
+    for (; end < arg.size(); ++end) {
+      // sqrt(2) and √(2) keep their parentheses (which elsewhere separate: (1, 0, 0)).
+      const std::string_view before(arg.data() + at, end - at);
+      if (arg[end] == '(' && (before.ends_with("sqrt") || before.ends_with("\xE2\x88\x9A"))) {
+        const std::size_t close = arg.find(')', end);
+        if (close != std::string::npos) {
+          end = close;
+          continue;
+        }
+      }
+      if (separator(arg[end])) break;
+    }
     if (end == at) break;
-    const std::string_view field(arg.data() + at, end - at);
+    std::string_view field(arg.data() + at, end - at);
+    // A unit on its own ("45 deg" in one argument) is the unit of the value before it.
+    if (!previous.empty() && (field == "\xC2\xB0" || field == "deg" || field == "rad")) {
+      const std::string joined = std::string(previous) + std::string(field);
+      const std::optional<double> v = parse_value(joined, unit);
+      if (!v) throw InputError({"command line", 0, value_number}, "not a number: " + shown(std::string(previous) + " " + std::string(field)));
+      record.values.back() = *v;
+      if (decimals != nullptr) decimals->back() = 0;
+      previous = {};
+      at = end;
+      continue;
+    }
     ++value_number;
-    const std::optional<double> v = typed_value(field, unit);
+    const std::optional<double> v = parse_value(field, unit);
     if (!v) throw InputError({"command line", 0, value_number}, "not a number: " + shown(field));
+    if (const std::string why = out_of_range(field, *v); !why.empty()) throw InputError({"command line", 0, value_number}, why);
     record.values.push_back(*v);
     record.columns.push_back(value_number);
     if (decimals != nullptr) decimals->push_back(parse_number(field) ? decimals_of(field) : 0);
+    previous = field;
     at = end;
   }
 }

@@ -112,11 +112,12 @@ TEST_CASE("hardening: components beyond 1e154 or below 1e-154 keep their directi
   CHECK(run_orient(words("quat2mat 0 0 0 0")).status == 3);
 }
 
-TEST_CASE("hardening: 1e-400 is zero and -1e400 is minus infinity, as every strtod reads them") {
+TEST_CASE("hardening: 1e-400 is zero as every strtod reads it, and -1e400 too large for a double") {
   CHECK(run_orient(words("quat2euler 1e-400 1 0 0")).out == "180 0 0\n");
   const auto r = run_orient(words("quat2mat -1e400 0 0 0"));
   CHECK(r.status == 3);
-  CHECK(has(r.err, "value 1: not a finite number: -inf"));
+  CHECK(has(r.err, "value 1: too large for a double: \"-1e400\""));
+  CHECK(has(run_orient(words("quat2mat inf 0 0 0")).err, "value 1: not a finite number: inf"));  // (the word)
 }
 
 TEST_CASE("hardening: an exception nothing else maps still gives a message and status 5") {

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "core/interpolate.hpp"
 #include "core/quaternion.hpp"
@@ -111,4 +112,24 @@ TEST_CASE("squad: angular velocity continuous in time at unevenly spaced keyfram
     const Vec3 l2 = velocity(plain, knot - h, h), r2 = velocity(plain, knot, h);
     CHECK(glm::length(l2 - r2) > 0.05 * glm::length(r2));
   }
+}
+
+TEST_CASE("slerp: at a dot product of exactly 0 the path is b as given, whatever rounding says of a^-1 b") {
+  // b orthogonal to a in 4D (the rotations 180 degrees apart): halfway is (a + b)/sqrt 2.
+  // Rounding makes the w of a^-1 b a few 1e-17 off 0 in either direction; the choice of
+  // arc follows the dot product the man page and explain state, not that w.
+  std::mt19937_64 gen(2);
+  std::normal_distribution<double> n(0, 1);
+  int ties = 0, disagreements = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Quat a = orient::normalize(Quat(n(gen), n(gen), n(gen), n(gen)));
+    const Quat b(-a.x, a.w, -a.z, a.y);  // a . b = 0 in exact arithmetic
+    if (glm::dot(a, b) != 0) continue;
+    ++ties;
+    if (orient::product(orient::conjugate(a), b).w < 0) ++disagreements;
+    const Quat h = slerp(a, b, 0.5), want = (a + b) / std::sqrt(2.0);
+    CHECK(std::abs(h.w - want.w) + std::abs(h.x - want.x) + std::abs(h.y - want.y) + std::abs(h.z - want.z) < 1e-14);
+  }
+  CHECK(ties > 1000);
+  CHECK(disagreements > 0);  // (the cases this test is about)
 }

@@ -51,6 +51,13 @@ io::InputSpec make_spec(std::vector<Rep>& rep_of_layout) {
                                                      rep == Rep::mat ? 3U : 0U));
     rep_of_layout.push_back(rep);
   }
+  // A pose by name (a position's family and a quaternion's, each with its own prefix,
+  // written back in their places: JSON objects with holes in two members).
+  const std::vector<std::vector<std::string>> position = position_families(), quat = {
+      field_names(Rep::quat, conv, 4), field_families(Rep::quat, conv).front()};
+  spec.layouts.push_back(io::Layout::flat({io::Family{position, io::Family::Role::position}, io::Family{quat}},
+                                          {io::OutNames{position, 0}, io::OutNames{quat, 1}}));
+  rep_of_layout.push_back(Rep::quat);
   return spec;
 }
 
@@ -73,6 +80,13 @@ Run convert(std::string_view data, std::size_t chunk) {
   if (data.size() % 8 == 6) spec.groups = {{{"t", "q", "s"}, {}}};  // an array among numbers
   if (data.size() % 4 == 3) spec.groups = {{{"pose.q"}, {}}, {{"o.x", "o.y", "o.z", "o.w"}, {}}};
   spec.accepts = [](std::size_t n) { return n == 3 || n == 4 || n == 9 || n == 16; };
+  Run run;
+  try {
+    io::resolve_columns(spec);  // (as the driver does: names of a family in its order)
+  } catch (const io::NameError& e) {
+    run.errors += std::string(e.what()) + "\n";
+    return run;
+  }
   test::ChunkSource src(data, chunk);
   io::LineInput in(src, "fuzz");
   const std::string format = ORIENT_FUZZ_FORMAT;
@@ -80,7 +94,6 @@ Run convert(std::string_view data, std::size_t chunk) {
   if (f == io::Format::csv) spec.delimiter = io::detect_delimiter(in);
   const std::unique_ptr<io::Reader> reader = io::make_reader(f, in, spec);
 
-  Run run;
   io::Output outputs[4] = {{io::Output::kMemory, false}, {io::Output::kMemory, false},
                            {io::Output::kMemory, false}, {io::Output::kMemory, false}};
   std::unique_ptr<io::Writer> writers[4];
@@ -96,6 +109,9 @@ Run convert(std::string_view data, std::size_t chunk) {
     } catch (const io::InputError& e) {
       run.errors += e.where().text() + ": " + e.what() + "\n";
       continue;
+    } catch (const io::NameError& e) {  // output names that clash: a usage error, the run ends
+      run.errors += std::string(e.what()) + "\n";
+      break;
     }
     const bool layout_of_spec =
         rec.layout >= spec.layouts.data() && rec.layout < spec.layouts.data() + spec.layouts.size();
@@ -116,6 +132,20 @@ Run convert(std::string_view data, std::size_t chunk) {
                           : positional_rep(count);
       Notes notes;
       Quat q;
+      const io::Layout* named = rec.groups.empty() ? rec.layout : nullptr;
+      if (count == 7 && named != nullptr && named->out.size() == 7) {  // the pose by name: t, then the quaternion
+        Convention pose = conv;
+        pose.pose = true;
+        try {
+          const Pose p = decode_pose(Rep::quat, std::span<const double>(rec.values).subspan(first, count), pose, notes);
+          encode_pose(Rep::quat, p, pose, values, notes);
+        } catch (const InvalidValue& e) {
+          run.errors += std::string(e.what()) + "\n";
+          ok = false;
+          break;
+        }
+        continue;
+      }
       try {
         q = decode(rep, std::span<const double>(rec.values).subspan(first, count), conv, notes);
       } catch (const InvalidValue& e) {

@@ -163,6 +163,25 @@ TEST_CASE("formats: a line longer than 1 MiB is reported and skipped, in bounded
   CHECK(c.errors == "in:2:1: line longer than 1048576 bytes: skipped\n");
 }
 
+TEST_CASE("formats: a long line read as a regular file reads it (whole chunks) keeps the records after it") {
+  // A regular file's read() fills the whole buffer grown for the long line, so what
+  // follows the line's newline is in it: the next records must survive the skip. Each
+  // format, every earlier and later record kept, whatever the size of the reads.
+  const std::string long_line(3 << 20, '7');
+  for (const Format f : {Format::text, Format::csv, Format::jsonl}) {
+    const std::string a = f == Format::jsonl ? "[1,0,0,0]\n" : f == Format::csv ? "1,0,0,0\n" : "1 0 0 0\n";
+    const std::string b = f == Format::jsonl ? "[0,1,0,0]\n" : f == Format::csv ? "0,1,0,0\n" : "0 1 0 0\n";
+    std::string after;
+    for (int k = 0; k < 20000; ++k) after += b;  // more than a chunk after the long line
+    for (const std::size_t chunk : {std::size_t{1} << 16, std::size_t{1} << 22, std::string::npos}) {
+      const auto c = convert(a + long_line + "\n" + after, quat_spec(), f, std::nullopt, chunk);
+      INFO(static_cast<int>(f) << " " << chunk);
+      CHECK(c.out == a + after);
+      CHECK(c.errors == "in:2:1: line longer than 1048576 bytes: skipped\n");
+    }
+  }
+}
+
 TEST_CASE("formats: binary garbage is an error, never a crash or a hang") {
   std::string garbage;
   for (int n = 0; n < 5000; ++n) garbage += static_cast<char>((n * 7919) % 256);
