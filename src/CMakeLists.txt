@@ -11,6 +11,7 @@ add_library(orient_core STATIC
   core/pose.cpp
   core/continuity.cpp
   core/rational.cpp
+  core/times.cpp
   core/average.cpp
   core/representation.cpp
   core/diagnose.cpp)

@@ -18,6 +18,7 @@ add_executable(orient_core_tests
   core/test_diagnose.cpp
   core/test_preset.cpp
   core/test_rational.cpp
+  core/test_times.cpp
   io/test_number.cpp
   io/test_formats.cpp
   io/test_argument.cpp
@@ -42,6 +43,7 @@ add_executable(orient_cli_tests
   cli/test_explain.cpp
   cli/test_fields.cpp
   cli/test_hostile.cpp
+  cli/test_times.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

@@ -4,6 +4,7 @@
 // method, or a squad spline. Holds a window of four keyframes, never the stream.
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -21,7 +22,9 @@
 #include "core/pose.hpp"
 #include "core/quaternion.hpp"
 #include "core/rational.hpp"
+#include "core/times.hpp"
 #include "io/number.hpp"
+#include "io/text.hpp"
 
 namespace orient::cli {
 
@@ -35,6 +38,8 @@ struct InterpOptions {
   Rep to = Rep::quat;  // default: the --from
   std::string at;
   std::string dt, fps;        // --dt, --fps: decimals or fractions p/q
+  std::string time_unit = "s";  // --time-unit: what the time field counts
+  std::string to_fps;         // --to-fps: with --time-unit frames, the rate sampled at
   std::string start, end;     // --start, --end: the grid's (default: the keyframes')
   std::string time_column;    // --time-column: the time's name or 1-based position
   std::vector<std::string> lerp;  // --lerp: other fields interpolated with the rotation
@@ -56,81 +61,96 @@ std::string num(double v) {
   return s;
 }
 
-// The times to sample: the --at list in its order (never decreasing), or a grid: sample
-// k at start + k dt, exactly (rational) and rounded once, from --start (default the first
-// keyframe) to --end (default the last keyframe).
+// The times to sample, exactly, in the time field's units: the --at list in its order
+// (never decreasing), or a grid: sample k at start + k dt, from --start (default the first
+// keyframe) to --end (default the last keyframe). A decimal dt that rounds a simple
+// fraction (0.0333333, 1/30) writes the last keyframe in place of the grid's nearest
+// sample when the keyframe lies on the fraction's grid.
 class Times {
  public:
-  explicit Times(std::vector<double> at) : at_(std::move(at)) {}
-  Times(Rational dt, double rounding, std::optional<Rational> start, std::optional<Rational> end)
-      : grid_(true), dt_(dt), rounding_(rounding), start_(start), end_(end) {}
+  explicit Times(std::vector<Rational> at) : at_(std::move(at)) {}
+  Times(Rational dt, std::optional<Rational> start, std::optional<Rational> end, std::optional<Rational> fraction)
+      : grid_(true), dt_(dt), start_(start), end_(end), fraction_(fraction) {}
 
   bool grid() const { return grid_; }
   bool bounded() const { return end_.has_value(); }  // a grid with --end
   /// The first keyframe's time: the grid's start unless --start gave one.
-  void first_keyframe(double t0) {
-    if (grid_ && !start_) start_ = rational_of(t0).value_or(Rational{});
+  void first_keyframe(const Rational& t0) {
+    if (grid_ && !start_) start_ = t0;
     next_ = 0;
     cache();
   }
-  bool empty() const { return grid_ ? (end_ && less(*end_, now_exact_)) : next_ >= at_.size(); }
-  double peek() const { return grid_ ? now_ : at_[next_]; }
+  bool empty() const { return grid_ ? (end_ && compare(*end_, now_) < 0) : next_ >= at_.size(); }
+  const Rational& peek() const { return grid_ ? now_ : at_[next_]; }
   void pop() {
     ++next_;
     if (grid_) cache();
   }
-  /// How far sample `peek()` may be from a keyframe and still be it: the rounding of a
-  /// --dt given as a decimal times the number of steps (0 for fractions and --fps), and
-  /// less than half a step, so that only the grid's nearest sample can be the keyframe.
-  double slack() const { return std::min(static_cast<double>(next_) * rounding_, 0.499 * to_double(dt_)); }
+  std::size_t index() const { return next_; }
+  /// With a dt that rounds a fraction: the index of the grid sample that is `last` on the
+  /// fraction's grid from the start, when `last` lies on it; nullopt otherwise.
+  std::optional<std::size_t> fraction_index(const Rational& last) const {
+    if (!grid_ || !fraction_ || !start_) return std::nullopt;
+    const std::optional<Rational> span = difference(last, *start_);
+    const std::optional<Rational> n = span ? quotient(*span, *fraction_) : std::nullopt;
+    if (!n || n->den != 1 || n->num < 0) return std::nullopt;
+    return static_cast<std::size_t>(n->num);
+  }
+  const std::optional<Rational>& fraction() const { return fraction_; }
 
  private:
   void cache() {
     if (!grid_ || !start_) return;
     const std::optional<Rational> t = add_multiple(*start_, static_cast<long long>(next_), dt_);
     if (!t) throw InvalidValue("the sampling grid runs past exact arithmetic at sample " + std::to_string(next_));
-    now_exact_ = *t;
-    now_ = to_double(*t);
+    now_ = *t;
   }
 
-  std::vector<double> at_;
+  std::vector<Rational> at_;
   bool grid_ = false;
   Rational dt_;
-  double rounding_ = 0;
-  std::optional<Rational> start_, end_;
-  Rational now_exact_;
-  double now_ = 0;
+  std::optional<Rational> start_, end_, fraction_;
+  Rational now_;
   std::size_t next_ = 0;
 };
 
 class Interpolator {
  public:
-  Interpolator(const InterpOptions& o, const Convention& conv, const Convention& to, Times times)
-      : o_(o), conv_(conv), to_(to), times_(std::move(times)) {
+  Interpolator(const InterpOptions& o, const Convention& conv, const Convention& to, Times times, std::string dt_text)
+      : o_(o), conv_(conv), to_(to), times_(std::move(times)), dt_text_(std::move(dt_text)) {
     if (o.common.continuous) continuity_.emplace(o.to, to);
   }
 
-  void add(double t, const Pose& p, const Vec3* given_angles, std::span<const double> extra,
-           const io::Record& shape, Sink& out) {
+  /// A keyframe at exact time `t`, written as `text`.
+  void add(const Rational& t, const std::string& text, const Pose& p, const Vec3* given_angles,
+           std::span<const double> extra, const io::Record& shape, Sink& out) {
     const Quat& q = p.q;
-    if (!std::isfinite(t)) throw InvalidValue("not a finite time: " + num(t), 0);
-    if (!window_.empty() && !(t > window_.back().t)) {
-      throw InvalidValue("times must strictly increase: " + num(t) + " after " +
-                         num(window_.back().t), 0);
+    if (!times_exact_.empty() && compare(t, times_exact_.back()) <= 0) {
+      throw InvalidValue("times must strictly increase: " + text + " after " + texts_.back(), 0);
     }
-    Keyframe k{t, q, q, given_angles != nullptr ? *given_angles : in_unit(quat_to_euler(conv_.order, q).angles), p.t,
-          std::vector<double>(extra.begin(), extra.end())};
-    if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
     if (window_.empty()) {
       times_.first_keyframe(t);
-      first_t_ = t;
+      origin_ = t;
+      first_text_ = text;
     }
+    const std::optional<Rational> rel = difference(t, origin_);
+    if (!rel) throw InvalidValue("the time " + text + " is beyond exact arithmetic from the first, " + first_text_, 0);
+    Keyframe k{to_double(*rel), q, q,
+               given_angles != nullptr ? *given_angles : in_unit(quat_to_euler(conv_.order, q).angles), p.t,
+               std::vector<double>(extra.begin(), extra.end())};
+    if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
     // (A --columns group names its fields in its own layout.)
-    layout_ = shape.layout != nullptr ? shape.layout : shape.groups.empty() ? nullptr : shape.groups.front().layout;
+    set_layout(shape.layout != nullptr ? shape.layout : shape.groups.empty() ? nullptr : shape.groups.front().layout);
     window_.push_back(k);
+    times_exact_.push_back(t);
+    texts_.push_back(text);
     const std::size_t n = window_.size();
     if (n >= 3) segment(n - 3, /*last=*/false, out);  // its far tangent needs the next key
-    if (n == 4) window_.erase(window_.begin());
+    if (n == 4) {
+      window_.erase(window_.begin());
+      times_exact_.erase(times_exact_.begin());
+      texts_.erase(texts_.begin());
+    }
   }
 
   void finish(Sink& out) {
@@ -149,51 +169,77 @@ class Interpolator {
     const Segment seg(window_, i, o_.method, conv_.order, conv_.unit);
     const Keyframe& a = seg.a();
     const Keyframe& b = seg.b();
+    const Rational &ta = times_exact_[i], &tb = times_exact_[i + 1];
     const bool first = !started_;
     started_ = true;
-    auto sample = [&](double t) {
-      seg.extras(t, extra_);
-      write(t, seg.rotation(t), seg.position(t), extra_, out, lerped(seg, t));
+    const std::optional<Rational> span = difference(tb, ta);
+    const double h = span ? to_double(*span) : b.t - a.t;
+    // u from exact differences: (t - a) / (b - a), each exact, rounded once.
+    auto fraction_of = [&](const Rational& t) {
+      const std::optional<Rational> d = difference(t, ta);
+      const std::optional<Rational> u = d && span ? quotient(*d, *span) : std::nullopt;
+      return u ? to_double(*u) : (to_double(t) - to_double(ta)) / h;
+    };
+    auto sample = [&](const Rational& t, double u) {
+      seg.extras(u, extra_);
+      write(t, nullptr, seg.rotation(u), seg.position(u), extra_, out, lerped(seg, u));
     };
     if (o_.steps > 0) {
       for (int m = 0; m < o_.steps; ++m) {
         if (m == 0) {
-          write(a.t, a.given, a.pos, a.extra, out, given(a));
-        } else {
-          sample(a.t + (b.t - a.t) * m / o_.steps);
+          write(ta, &texts_[i], a.given, a.pos, a.extra, out, given(a));
+        } else {  // a + (b - a) m / steps, exactly
+          const std::optional<Rational> step = span ? product(*span, Rational{m, o_.steps}) : std::nullopt;
+          const std::optional<Rational> t = step ? add_multiple(ta, 1, *step) : std::nullopt;
+          if (!t) throw InvalidValue("--steps: the times are beyond exact arithmetic");
+          sample(*t, static_cast<double>(m) / o_.steps);
         }
       }
-      if (last) write(b.t, b.given, b.pos, b.extra, out, given(b));
+      if (last) write(tb, &texts_[i + 1], b.given, b.pos, b.extra, out, given(b));
       return;
     }
+    const std::optional<std::size_t> keyframe_at = last ? times_.fraction_index(tb) : std::nullopt;
     while (!times_.empty()) {
-      double t = times_.peek();
-      // A grid sample within the rounding of --dt of the last keyframe is that keyframe.
-      const double slack = last && times_.grid() ? times_.slack() : 0;
-      if (last && std::abs(t - b.t) <= slack) t = b.t;
-      if (t < a.t && !(first && o_.extrapolate)) outside(t);
-      if (!last && t >= b.t) return;
-      if (last && t > b.t) {
+      Rational t = times_.peek();
+      if (keyframe_at && times_.index() == *keyframe_at && compare(t, tb) != 0) {
+        note_fraction(t, tb);  // the grid's nearest sample of a rounded fraction: the keyframe
+        t = tb;
+      }
+      if (compare(t, ta) < 0 && !(first && o_.extrapolate)) outside(t);
+      if (!last && compare(t, tb) >= 0) return;
+      if (last && compare(t, tb) > 0) {
         if (times_.grid() && !times_.bounded()) return;  // the frame times end with the keyframes
         if (!o_.extrapolate) outside(t);
       }
       times_.pop();
-      if (t == a.t) {
-        write(t, a.given, a.pos, a.extra, out, given(a));
-      } else if (t == b.t) {
-        write(t, b.given, b.pos, b.extra, out, given(b));
+      if (compare(t, ta) == 0) {
+        write(t, &texts_[i], a.given, a.pos, a.extra, out, given(a));
+      } else if (compare(t, tb) == 0) {
+        write(t, &texts_[i + 1], b.given, b.pos, b.extra, out, given(b));
+        if (keyframe_at && !times_.bounded()) return;
       } else {
-        sample(t);
+        sample(t, fraction_of(t));
       }
     }
+  }
+
+  void note_fraction(const Rational& sample, const Rational& key) {
+    const Rational& f = *times_.fraction();
+    std::fprintf(stderr,
+                 "orient: note: --dt %s is 1/%s rounded: the last keyframe, %s, is written in place of the "
+                 "grid's sample %s; --fps %s says 1/%s exactly\n",
+                 dt_text_.c_str(), time_text(Rational{f.den, f.num}).c_str(), texts_.back().c_str(),
+                 time_text(sample).c_str(), time_text(Rational{f.den, f.num}).c_str(),
+                 time_text(Rational{f.den, f.num}).c_str());
+    (void)key;
   }
 
   // Euler keyframes written as Euler angles are written as given (190 stays 190), and
   // --method euler's and step's samples as Segment::angles says: never their round trip
   // through a rotation, which would wrap them.
-  std::optional<Vec3> lerped(const Segment& seg, double t) const {
+  std::optional<Vec3> lerped(const Segment& seg, double u) const {
     if (o_.to != Rep::euler || (o_.method == Method::step && o_.from != Rep::euler)) return std::nullopt;
-    return seg.angles(t);
+    return seg.angles(u);
   }
   std::optional<Vec3> given(const Keyframe& k) const {
     if (o_.from != Rep::euler || o_.to != Rep::euler) return std::nullopt;
@@ -207,27 +253,43 @@ class Interpolator {
   void single(Sink& out) {
     const Keyframe& k = window_.front();
     if (o_.steps > 0) {
-      write(k.t, k.given, k.pos, k.extra, out, given(k));
+      write(times_exact_.front(), &texts_.front(), k.given, k.pos, k.extra, out, given(k));
       return;
     }
     while (!times_.empty()) {
-      const double t = times_.peek();
-      if (t != k.t && !o_.extrapolate) outside(t);
+      const Rational t = times_.peek();
+      const bool at_key = compare(t, times_exact_.front()) == 0;
+      if (!at_key && !o_.extrapolate) outside(t);
       times_.pop();
-      write(t, k.given, k.pos, k.extra, out, given(k));
+      write(t, at_key ? &texts_.front() : nullptr, k.given, k.pos, k.extra, out, given(k));
       if (times_.grid() && !times_.bounded()) return;
     }
   }
 
-  [[noreturn]] void outside(double t) const {
-    throw InvalidValue("time " + num(t) + " is outside the keyframes, " + num(first_t_) +
-                       " to " + num(window_.back().t) + " (--extrapolate continues the curve)");
+  [[noreturn]] void outside(const Rational& t) const {
+    throw InvalidValue("time " + time_text(t) + " is outside the keyframes, " + first_text_ + " to " + texts_.back() +
+                       " (--extrapolate continues the curve)");
   }
 
-  void write(double t, const Quat& q, const Vec3& pos, const std::vector<double>& extra, Sink& out,
-             std::optional<Vec3> angles = std::nullopt) {
+  // The layout samples are written under: the record's, less its time, which each sample
+  // writes as a field of its own (its text exact: 1403636579758555392 is no double).
+  void set_layout(const io::Layout* l) {
+    if (l == record_layout_ && sample_.passthrough.size() == 1) return;
+    record_layout_ = l;
+    sample_.passthrough.assign(1, io::Field{"", "", io::Field::Kind::text});
+    sample_.values_at = 1;
+    sample_.layout = nullptr;
+    if (l == nullptr) return;
+    sample_layout_ = *l;
+    sample_.passthrough.front().name = l->out.empty() ? "t" : l->out.front();
+    if (!sample_layout_.out.empty()) sample_layout_.out.erase(sample_layout_.out.begin());
+    if (sample_layout_.nested && sample_layout_.leading > 0) --sample_layout_.leading;
+    sample_.layout = &sample_layout_;
+  }
+
+  void write(const Rational& t, const std::string* text, const Quat& q, const Vec3& pos,
+             const std::vector<double>& extra, Sink& out, std::optional<Vec3> angles = std::nullopt) {
     values_.clear();
-    values_.push_back(t);
     Notes notes;
     encode_pose(o_.to, Pose{q, pos}, to_, values_, notes);
     if (angles && to_.order == conv_.order) {  // the angles themselves (input unit), last
@@ -238,9 +300,16 @@ class Interpolator {
         values_[base + at] = (*angles)[static_cast<glm::length_t>(n)] * k;
       }
     }
-    if (continuity_) continuity_->apply(std::span<double>(values_).subspan(1));
+    if (continuity_) continuity_->apply(values_);
     values_.insert(values_.end(), extra.begin(), extra.end());
-    sample_.layout = layout_;
+    if (sample_.passthrough.empty()) set_layout(nullptr);
+    std::string& written = sample_.passthrough.front().text;
+    if (o_.common.precision >= 0) {  // --precision: every time to its digits, as every number
+      written.clear();
+      io::append_number(written, to_double(t), o_.common.precision);
+    } else {
+      written = text != nullptr ? *text : time_text(t);  // a keyframe's as it was written
+    }
     out.emit(sample_, values_);
   }
 
@@ -248,29 +317,51 @@ class Interpolator {
   const Convention& conv_;
   const Convention& to_;  // of the output
   Times times_;
-  std::vector<Keyframe> window_;  // at most four keyframes
+  std::string dt_text_;           // --dt as given, for the note on a rounded fraction
+  std::vector<Keyframe> window_;  // at most four keyframes...
+  std::vector<Rational> times_exact_;  // ... their times, exactly ...
+  std::vector<std::string> texts_;     // ... and as written
+  Rational origin_;                    // the first keyframe's time: window_'s t are from it
+  std::string first_text_;
   bool started_ = false;
-  double first_t_ = 0;  // of the first keyframe, for messages
-  const io::Layout* layout_ = nullptr;
-  io::Record sample_;  // output records: the time and the rotation, no pass-through
+  const io::Layout* record_layout_ = nullptr;
+  io::Layout sample_layout_;
+  io::Record sample_;  // output records: the time (a field), the rotation
   std::vector<double> values_;
   std::optional<Continuity> continuity_;  // --continuous
   std::vector<double> extra_;             // --lerp's fields of a sample
 };
 
-// A time option's value: a decimal or a fraction p/q, exactly.
-Rational time_value(const std::string& flag, const std::string& text) {
-  const std::optional<Rational> r = parse_rational(text);
-  if (!r && io::parse_number(text)) {  // a number, but none exact arithmetic holds (1e-300)
+// The units of the time field, and what a second is in them.
+struct TimeUnits {
+  TimeUnit unit = TimeUnit::s;
+  Rational fps{0, 1};           // frames: their rate (--fps)
+  Rational per_second{1, 1};    // time units a second
+};
+
+// A time option's value in the time field's units: a decimal or a fraction, in seconds
+// unless it carries a unit (10ms) or the field counts frames (then frames).
+Rational time_value(const std::string& flag, const std::string& text, const TimeUnits& u, int* decimals = nullptr) {
+  const std::optional<Quantity> q = parse_quantity(text);
+  if (!q && io::parse_number(text)) {  // a number, but none exact arithmetic holds (1e-300)
     throw UsageError(flag + " " + text + ": times are exact: give a decimal of at most 18 digits without an exponent, or a fraction p/q");
   }
-  if (!r) throw UsageError(flag + " " + text + ": give a decimal (0.04) or a fraction (1/25)");
-  return *r;
+  if (!q) throw UsageError(flag + " " + text + ": give a decimal (0.04) or a fraction (1/25), in seconds or with a unit (10ms, 1000000ns)");
+  if (decimals != nullptr) *decimals = q->unit ? -1 : q->decimals;
+  std::optional<Rational> v;
+  if (q->unit) {  // (of the unit written) -> seconds -> the field's units
+    const std::optional<Rational> seconds = quotient(q->value, per_second(*q->unit, {}));
+    v = seconds ? product(*seconds, u.per_second) : std::nullopt;
+  } else {
+    v = u.unit == TimeUnit::frames ? std::optional<Rational>(q->value) : product(q->value, u.per_second);
+  }
+  if (!v) throw UsageError(flag + " " + text + ": beyond exact arithmetic in " + std::string(time_unit_name(u.unit)));
+  return *v;
 }
 
-Times sampling_times(const InterpOptions& o) {
+Times sampling_times(const InterpOptions& o, const TimeUnits& u) {
   if (!o.at.empty()) {  // in the order given
-    std::vector<double> at;
+    std::vector<Rational> at;
     std::string item;
     std::string list = o.at;
     for (char& c : list) {
@@ -281,51 +372,80 @@ Times sampling_times(const InterpOptions& o) {
       item = list.substr(from, comma - from);
       from = comma + 1;
       if (item.empty()) continue;
-      at.push_back(to_double(time_value("--at", item)));
-      if (at.size() > 1 && at.back() < at[at.size() - 2]) {
+      at.push_back(time_value("--at", item, u));
+      if (at.size() > 1 && compare(at.back(), at[at.size() - 2]) < 0) {
         throw UsageError("--at times are sampled in the order given, which must not decrease: " + item +
-                         " after " + num(at[at.size() - 2]));
+                         " after " + time_text(at[at.size() - 2]));
       }
     }
     if (at.empty()) throw UsageError("--at: give one or more times");
     return Times(std::move(at));
   }
-  if (o.steps > 0) return Times({});
+  if (o.steps > 0) return Times(std::vector<Rational>{});
   Rational dt;
-  double rounding = 0;  // of a decimal --dt: half a unit of its last digit
-  if (!o.fps.empty()) {
-    const Rational fps = time_value("--fps", o.fps);
-    if (fps.num <= 0) throw UsageError("--fps " + o.fps + ": must be positive");
-    dt = Rational{fps.den, fps.num};
-  } else {
-    dt = time_value("--dt", o.dt);
+  std::optional<Rational> fraction;  // a decimal --dt's fraction, when it rounds one
+  const bool frames = u.unit == TimeUnit::frames;
+  if (frames && !o.to_fps.empty()) {  // frames at --fps, sampled at --to-fps: fps / to_fps frames
+    const std::optional<Quantity> r = parse_quantity(o.to_fps);
+    if (!r || r->unit || r->value.num <= 0) throw UsageError("--to-fps " + o.to_fps + ": give a positive rate (12, 30000/1001)");
+    dt = *quotient(u.fps, r->value);
+  } else if (!frames && !o.fps.empty()) {
+    const std::optional<Quantity> r = parse_quantity(o.fps);
+    if (!r || r->unit || r->value.num <= 0) throw UsageError("--fps " + o.fps + ": give a positive rate (30, 30000/1001)");
+    const std::optional<Rational> step = quotient(u.per_second, r->value);
+    if (!step) throw UsageError("--fps " + o.fps + ": beyond exact arithmetic");
+    dt = *step;
+  } else if (!o.dt.empty()) {
+    int decimals = -1;
+    dt = time_value("--dt", o.dt, u, &decimals);
     if (dt.num <= 0) throw UsageError("--dt " + o.dt + ": must be positive");
-    const std::size_t point = o.dt.find('.');
-    if (o.dt.find('/') == std::string::npos && point != std::string::npos &&
-        o.dt.find_first_of("eE") == std::string::npos) {
-      rounding = 0.5 * std::pow(10.0, -static_cast<double>(o.dt.size() - point - 1));
+    const std::optional<Quantity> q = parse_quantity(o.dt);
+    if (const std::optional<Rational> f = rounded_fraction(q->value, decimals)) {
+      fraction = frames ? *f : product(*f, u.per_second);
     }
+  } else {
+    dt = Rational{1, 1};  // frames at --fps: every frame
   }
   std::optional<Rational> start, end;
-  if (!o.start.empty()) start = time_value("--start", o.start);
-  if (!o.end.empty()) end = time_value("--end", o.end);
-  if (start && end && less(*end, *start)) throw UsageError("--end " + o.end + " is before --start " + o.start);
-  return Times(dt, rounding, start, end);
+  if (!o.start.empty()) start = time_value("--start", o.start, u);
+  if (!o.end.empty()) end = time_value("--end", o.end, u);
+  if (start && end && compare(*end, *start) < 0) throw UsageError("--end " + o.end + " is before --start " + o.start);
+  return Times(dt, start, end, fraction);
 }
 
 int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
-  const int sampling = (o.at.empty() ? 0 : 1) + (o.dt.empty() ? 0 : 1) + (o.fps.empty() ? 0 : 1) +
-                       (o.steps_given ? 1 : 0);
-  if (sampling != 1) throw UsageError("give one of --at, --dt, --fps and --steps");
+  // What the time field counts: seconds, ms, us, ns, or frames at --fps.
+  TimeUnits units;
+  const std::optional<TimeUnit> unit = parse_time_unit(o.time_unit);
+  if (!unit) throw UsageError("--time-unit " + o.time_unit + ": give s, ms, us, ns or frames");
+  units.unit = *unit;
+  const bool frames = units.unit == TimeUnit::frames;
+  if (frames) {
+    const std::optional<Quantity> fps = parse_quantity(o.fps);
+    if (o.fps.empty() || !fps || fps->unit || fps->value.num <= 0) {
+      throw UsageError("--time-unit frames: give the frames' rate with --fps (24, 30000/1001)");
+    }
+    units.fps = fps->value;
+  } else if (!o.to_fps.empty()) {
+    throw UsageError("--to-fps " + o.to_fps + " resamples frame numbers: give --time-unit frames and their --fps");
+  }
+  units.per_second = per_second(units.unit, units.fps);
+  // One sampling: --at, --dt, --fps (for frames, --to-fps; every frame when none), --steps.
+  const int sampling = (o.at.empty() ? 0 : 1) + (o.dt.empty() ? 0 : 1) + (o.steps_given ? 1 : 0) +
+                       (frames ? (o.to_fps.empty() ? 0 : 1) : (o.fps.empty() ? 0 : 1));
+  if (sampling > 1 || (sampling == 0 && !frames)) {
+    throw UsageError(frames ? "give one of --at, --dt, --to-fps and --steps (or none: every frame)"
+                            : "give one of --at, --dt, --fps and --steps");
+  }
   if (o.steps_given && o.steps < 1) {
     throw UsageError("--steps " + std::to_string(o.steps) + ": give 1 or more steps per segment");
   }
-  if ((!o.start.empty() || !o.end.empty()) && o.dt.empty() && o.fps.empty()) {
+  if ((!o.start.empty() || !o.end.empty()) && (!o.at.empty() || o.steps_given)) {
     throw UsageError("--start and --end set the grid of --dt or --fps");
   }
-  Interpolator interp(o, conv, out_conv, sampling_times(o));
+  Interpolator interp(o, conv, out_conv, sampling_times(o, units), o.dt);
 
   Flow flow;
   const std::size_t n_extra = o.lerp.size();
@@ -378,17 +498,21 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
       const std::size_t n = v.size() / 2;
       if (n_extra != 0) throw UsageError("--lerp takes keyframe records with named fields");
       const Pose a = decode_at(v.first(n), 0, notes, angles);
-      interp.add(0, a, given, {}, in, out);
+      interp.add(Rational{0, 1}, "0", a, given, {}, in, out);
       const Pose b = decode_at(v.subspan(n), n, notes, angles);
-      interp.add(1, b, given, {}, in, out);
+      interp.add(Rational{1, 1}, "1", b, given, {}, in, out);
       return;
     }
     const io::Layout* named = in.layout != nullptr ? in.layout : in.groups.empty() ? nullptr : in.groups.front().layout;
     if (n_extra != 0 && named == nullptr) {
       throw InvalidValue("--lerp names fields: give the keyframes a header or named members");
     }
+    // The time exactly as written (the reader keeps its text: a double would round
+    // 1403636579758555392 and 1700000000.123456789).
+    const std::optional<Rational> t = parse_time(in.time);
+    if (!t) throw InvalidValue("not a time: " + io::shown(in.time) + " (a decimal or an integer)", 0);
     const Pose p = decode_at(v.subspan(1, v.size() - 1 - n_extra), 1, notes, angles);
-    interp.add(v[0], p, given, v.last(n_extra), in, out);
+    interp.add(*t, in.time, p, given, v.last(n_extra), in, out);
   };
   flow.end = [&](Sink& out) { interp.finish(out); };
   flow.explain = [&](std::span<const double> v) {
@@ -397,13 +521,13 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     if (o.at.empty() || o.at.find_first_of(", ") != std::string::npos || o.method == Method::squad) {
       throw UsageError("explain interp shows one time between two rotations: give --at T (slerp, nlerp, euler, step)");
     }
-    return explain_interp(o.from, o.to, {o.common, conv, out_conv}, v, to_double(time_value("--at", o.at)), method);
+    return explain_interp(o.from, o.to, {o.common, conv, out_conv}, v, to_double(time_value("--at", o.at, units)), method);
   };
 
   // Named records: a time field (t, time, timestamp, or --time-column's name or position),
   // kept by name, then the rotation's fields as convert reads them: flat names and their
   // families, or one member holding them ({"t": 0, "quat": [...]}, written back so).
-  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}}, io::Family::Role::time, false};
+  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}, {"frame"}}, io::Family::Role::time, false};
   if (time_name) {
     refuse_rotation_field("--time-column", *time_name, o.from, conv);
     time = io::Family::named(*time_name, io::Family::Role::time);
@@ -429,6 +553,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   for (io::Hint& h : rotation_hints(o.from, conv)) flow.hints.push_back(std::move(h));
   flow.lead = time_position;
   flow.lead_flag = "--time-column " + o.time_column;
+  flow.keep_time = true;
   for (const std::vector<std::string>& names : time.forms) {
     if (time.position != 0) break;  // (a nested record names its time)
     std::vector<std::string> members = {names.front(), std::string(rep_name(o.from))};
@@ -440,7 +565,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
                                                      nested_rows(o.to, out_conv), 1, n_extra));
   }
   // The time (exact), the rotation (or pose), then --lerp's fields (each at its own size).
-  flow.scales = {Scale{}};
+  flow.scales.clear();  // (the time is written as a field, as exact as it was read)
   for (Scale s : value_scales(o.to, out_conv)) {
     s.half_open = false;  // (Euler keyframes are written as given, in no range)
     flow.scales.push_back(s);
@@ -480,7 +605,14 @@ void setup_interp(CLI::App& app, Context& ctx) {
                   "Sample every DT (a decimal or a fraction p/q), from the first keyframe to the last")
       ->type_name("DT")
       ->group(sampling);
-  cmd->add_option("--fps", opts->fps, "Sample N times a second: --dt 1/N (N may be 30000/1001)")
+  cmd->add_option("--fps", opts->fps,
+                  "Sample N times a second: --dt 1/N (N may be 30000/1001); with --time-unit frames, the "
+                  "frames' rate")
+      ->type_name("N")
+      ->group(sampling);
+  cmd->add_option("--to-fps", opts->to_fps,
+                  "With --time-unit frames: sample at this rate, the times still the frames' numbers "
+                  "(--fps 24 --to-fps 12: frames 1, 3, 5, ...)")
       ->type_name("N")
       ->group(sampling);
   cmd->add_option("--start", opts->start, "The grid of --dt or --fps starts here (default: the first keyframe)")
@@ -520,6 +652,10 @@ void setup_interp(CLI::App& app, Context& ctx) {
                   "linearly, or on squad's C1 cubic; others are not written into samples")
       ->delimiter(',')
       ->type_name("NAME,...");
+  cmd->add_option("--time-unit", opts->time_unit,
+                  "What the time field counts: s (default), ms, us, ns, or frames (at --fps); --dt, --start, "
+                  "--end and --at are in seconds unless they carry a unit (10ms) or the field counts frames")
+      ->type_name("UNIT");
   cmd->add_option("--time-column", opts->time_column,
                   "The time's field: a name, or a 1-based position (default: t, time or timestamp; "
                   "the first value)")

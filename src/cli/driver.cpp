@@ -455,6 +455,8 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
     }
   }
   spec.unit = opts.radians ? AngleUnit::radians : AngleUnit::degrees;
+  spec.keep_time = flow.keep_time;
+  spec.positional_time = flow.lead > 0 ? flow.lead - 1 : 0;
   spec.groups = column_groups(opts.columns);  // --columns: these fields, whatever the names
   spec.accepts = [&flow](std::size_t n) { return flow.accepts(n, false); };
   if (spec.groups.size() > 1 && !flow.groups) {

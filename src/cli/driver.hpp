@@ -64,6 +64,9 @@ struct Flow {
   /// the front, where the flow takes it (interp's time, mean's weight); 0: none.
   std::size_t lead = 0;
   std::string lead_flag;  // the option that set it, for messages ("--time-column 3")
+  /// Whether the reader keeps the text of each record's time, the first value (interp's
+  /// exact times: io::Record::time).
+  bool keep_time = false;
   /// Called per input record (line 0: the command line); throws InvalidValue for a bad
   /// value, io::InputError for a bad record.
   std::function<void(const io::Record& in, Sink& out, Notes& notes)> record;

@@ -18,10 +18,9 @@ Segment::Segment(std::span<const Keyframe> window, std::size_t i, InterpMethod m
                                  : kb.aligned;
 }
 
-Quat Segment::rotation(double t) const {
+Quat Segment::rotation(double u) const {
   const Keyframe& ka = a();
   const Keyframe& kb = b();
-  const double u = (t - ka.t) / (kb.t - ka.t);
   switch (method_) {
     case InterpMethod::slerp: return slerp(ka.aligned, kb.aligned, u);
     case InterpMethod::nlerp: return nlerp(ka.aligned, kb.aligned, u);
@@ -33,11 +32,11 @@ Quat Segment::rotation(double t) const {
 }
 
 template <class T, class Get>
-T Segment::curve(double t, Get get) const {
+T Segment::curve(double u, Get get) const {
   const Keyframe& ka = a();
   const Keyframe& kb = b();
-  const double h = kb.t - ka.t, u = (t - ka.t) / h;
-  if (method_ == InterpMethod::step) return t < kb.t ? get(ka) : get(kb);
+  const double h = kb.t - ka.t;
+  if (method_ == InterpMethod::step) return u < 1 ? get(ka) : get(kb);
   if (method_ != InterpMethod::squad) return get(ka) + u * (get(kb) - get(ka));
   const T chord = (get(kb) - get(ka)) / h;
   auto slope = [&](const Keyframe& p, const Keyframe& k, const Keyframe& n) {
@@ -51,21 +50,21 @@ T Segment::curve(double t, Get get) const {
          (u3 - u2) * h * mb;
 }
 
-Vec3 Segment::position(double t) const {
-  return curve<Vec3>(t, [](const Keyframe& k) { return k.pos; });
+Vec3 Segment::position(double u) const {
+  return curve<Vec3>(u, [](const Keyframe& k) { return k.pos; });
 }
 
-void Segment::extras(double t, std::vector<double>& out) const {
+void Segment::extras(double u, std::vector<double>& out) const {
   out.clear();
   for (std::size_t j = 0; j < a().extra.size(); ++j) {
-    out.push_back(curve<double>(t, [j](const Keyframe& k) { return k.extra[j]; }));
+    out.push_back(curve<double>(u, [j](const Keyframe& k) { return k.extra[j]; }));
   }
 }
 
-std::optional<Vec3> Segment::angles(double t) const {
-  if (method_ == InterpMethod::step) return t < b().t ? a().angles : b().angles;
+std::optional<Vec3> Segment::angles(double u) const {
+  if (method_ == InterpMethod::step) return u < 1 ? a().angles : b().angles;
   if (method_ != InterpMethod::euler) return std::nullopt;
-  return a().angles + ((t - a().t) / (b().t - a().t)) * (b().angles - a().angles);
+  return a().angles + u * (b().angles - a().angles);
 }
 
 }  // namespace orient

@@ -16,7 +16,7 @@ namespace orient {
 enum class InterpMethod { slerp, nlerp, euler, squad, step };
 
 struct Keyframe {
-  double t = 0;
+  double t = 0;  // (relative to the track's first keyframe: differences of them are accurate)
   Quat given;    // as decoded, for output at the keyframe itself
   Quat aligned;  // sign chosen for the shorter arc from the previous keyframe
   Vec3 angles;   // Euler angles in sequence order, in the track's unit: as given, or of q
@@ -34,23 +34,25 @@ class Segment {
   const Keyframe& a() const { return w_[i_]; }
   const Keyframe& b() const { return w_[i_ + 1]; }
 
-  /// The rotation at time t (between the keyframes' times, or beyond them to extrapolate).
-  Quat rotation(double t) const;
-  /// The translation at t: linear, or for squad a cubic Hermite whose tangent at each
+  /// The samples are at u, the segment's fraction: 0 at a(), 1 at b(), beyond them to
+  /// extrapolate. (The caller computes u from the exact times: (t - a) / (b - a).)
+  /// The rotation at u.
+  Quat rotation(double u) const;
+  /// The translation at u: linear, or for squad a cubic Hermite whose tangent at each
   /// keyframe is the slope of the parabola through it and its neighbours (uneven spacing
   /// allowed), shared by the two segments that meet there: C1 through the keyframes; at
-  /// an end, the chord's slope. Step holds it.
-  Vec3 position(double t) const;
-  /// Each of the other values at t, along the same curves as the translation.
-  void extras(double t, std::vector<double>& out) const;
+  /// an end, the chord's slope. Step holds it (until u = 1).
+  Vec3 position(double u) const;
+  /// Each of the other values at u, along the same curves as the translation.
+  void extras(double u, std::vector<double>& out) const;
   /// The Euler angles themselves (the track's unit) for the methods that write them so:
   /// --method euler's are the interpolated angles (190 to 350 passes 270), step's the held
   /// keyframe's; nullopt for the others, whose angles come from the rotation.
-  std::optional<Vec3> angles(double t) const;
+  std::optional<Vec3> angles(double u) const;
 
  private:
   template <class T, class Get>
-  T curve(double t, Get get) const;
+  T curve(double u, Get get) const;
 
   std::span<const Keyframe> w_;
   std::size_t i_;

@@ -156,16 +156,37 @@ class CsvReader : public Reader {
     }
     rec.clear();
     rec.line = line_;
-    if (grouped_) return grouped(text, rec);
-    if (fast(text, rec)) return true;
-    rec.clear();
-    complete(text);
-    split(text, has_quotes_, d_, fields_);
-    if (layout_ == nullptr) return positional(rec);
-    return named(rec);
+    read(text, rec);
+    if (spec_.keep_time) keep_time(text, rec);
+    return true;
   }
 
  private:
+  void read(std::string_view& text, Record& rec) {
+    if (grouped_) {
+      grouped(text, rec);
+      return;
+    }
+    if (fast(text, rec)) return;
+    rec.clear();
+    rec.line = line_;
+    complete(text);
+    split(text, has_quotes_, d_, fields_);
+    if (layout_ == nullptr) {
+      positional(rec);
+    } else {
+      named(rec);
+    }
+  }
+
+  // The time's text (InputSpec::keep_time): the field at the time value's column.
+  void keep_time(std::string_view text, Record& rec) const {
+    const std::size_t k = layout_ != nullptr ? 0 : !rec.groups.empty() ? rec.groups.front().first : spec_.positional_time;
+    if (k >= rec.columns.size()) return;
+    std::size_t at = rec.columns[k] - 1, end = at;
+    while (end < text.size() && text[end] != d_) ++end;
+    rec.time.assign(trim(detail::csv_unquote(trim(text.substr(at, end - at)))));
+  }
   // The common record: every field a plain number (no quotes, no '+'), read straight
   // through with from_chars. Anything else returns false for the general path, which
   // also makes the error messages.
@@ -209,7 +230,7 @@ class CsvReader : public Reader {
   }
 
   // --columns: each group's fields are values, the others pass through, in every row.
-  bool grouped(std::string_view text, Record& rec) {
+  bool grouped(std::string_view& text, Record& rec) {
     if (!picker_) start_groups(nullptr);
     complete(text);
     split(text, has_quotes_, d_, fields_);

@@ -169,6 +169,10 @@ bool resolve(const Layout& l, const std::vector<std::string>& names, const std::
         const auto exact = std::count_if(free.begin(), free.end(), [](const Candidate& c) { return c.exact; });
         if (exact == 1) {
           free.erase(std::remove_if(free.begin(), free.end(), [](const Candidate& c) { return !c.exact; }), free.end());
+        } else if (role == Family::Role::time) {  // the first of its forms that is there (time before frame)
+          std::size_t best = free.front().form;
+          for (const Candidate& c : free) best = std::min(best, c.form);
+          free.erase(std::remove_if(free.begin(), free.end(), [&](const Candidate& c) { return c.form != best; }), free.end());
         } else if (role == Family::Role::position) {  // the nearest the rotation's prefix
           std::size_t best = 0, count = 0;
           for (const Candidate& c : free) best = std::max(best, common_length(c.prefix, rotation_prefix));
@@ -184,7 +188,10 @@ bool resolve(const Layout& l, const std::vector<std::string>& names, const std::
         std::string options;
         for (const Candidate& c : free) options += (options.empty() ? "--columns " : ", or --columns ") + columns_of(c, names);
         throw InvalidNames("the names hold " + std::to_string(free.size()) + " sets of " +
-                           (role == Family::Role::position ? "position" : role == Family::Role::rotation ? "rotation" : "the same") +
+                           (role == Family::Role::position   ? "position"
+                            : role == Family::Role::rotation ? "rotation"
+                            : role == Family::Role::time     ? "time"
+                                                             : "the same") +
                            " fields; say which with " + options);
       }
       for (std::size_t f : free.front().fields) used[f] = true;

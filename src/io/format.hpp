@@ -68,6 +68,11 @@ struct InputSpec {
   /// The command's unit, for values written as students write them in CSV and text
   /// fields (pi/4, 45 deg, sqrt(2)/2: parse_value).
   orient::AngleUnit unit = orient::AngleUnit::degrees;
+  /// Whether readers keep the text of each record's time value (Record::time): the first
+  /// value of a named record or a --columns group, value `positional_time` (0-based) of a
+  /// positional one.
+  bool keep_time = false;
+  std::size_t positional_time = 0;
   /// Whether the command takes a record of n values (empty: unknown). The json reader
   /// asks it to read numpy's [[..],[..],[..]] as one matrix.
   std::function<bool(std::size_t)> accepts;

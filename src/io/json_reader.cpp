@@ -48,6 +48,20 @@ class RecordParser {
 
   void parse(std::string_view text, const std::string& source, std::size_t line,
              std::size_t column0, Record& rec) {
+    read(text, source, line, column0, rec);
+    if (!spec_.keep_time) return;
+    // The time's text (InputSpec::keep_time): the number at its column, as written.
+    const bool named = rec.layout != nullptr || !rec.groups.empty();
+    const std::size_t k = !rec.groups.empty() ? rec.groups.front().first : named ? 0 : spec_.positional_time;
+    if (k >= rec.columns.size() || rec.columns[k] < column0) return;
+    const std::string_view from = text.substr(std::min(text.size(), rec.columns[k] - column0));
+    std::size_t end = 0;
+    while (end < from.size() && std::string_view("+-.0123456789eE").find(from[end]) != std::string_view::npos) ++end;
+    rec.time.assign(from.substr(0, end));
+  }
+
+ private:
+  void read(std::string_view text, const std::string& source, std::size_t line, std::size_t column0, Record& rec) {
     rec.clear();
     rec.line = line;
     Scanner sc(text, source, line, column0);
@@ -104,7 +118,6 @@ class RecordParser {
     pick(rec, source, line, column0);
   }
 
- private:
   // A leaf of an object member: a path, where its "key": value stands in the member's text,
   // and its numbers.
   struct Leaf {

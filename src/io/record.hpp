@@ -140,6 +140,9 @@ struct Record {
   /// case). Otherwise the rotations of --columns, in order; each group's output has the
   /// same number of values (the output values divided evenly).
   std::vector<Group> groups;
+  /// With InputSpec::keep_time, the text of the time value as written (interp's exact
+  /// times: 1403636579758555392 is no double).
+  std::string time;
 
   void clear() {
     values.clear();
@@ -148,6 +151,7 @@ struct Record {
     passthrough.clear();
     values_at = 0;
     groups.clear();
+    time.clear();
   }
 };
 

@@ -21,15 +21,32 @@ bool is_space(char c) {
 class TextReader : public Reader {
  public:
   TextReader(LineInput& in, const InputSpec& spec)
-      : in_(in), unit_(spec.unit), by_name_(detail::any_names(spec.groups)),
+      : in_(in), unit_(spec.unit), keep_time_(spec.keep_time), positional_time_(spec.positional_time),
+        by_name_(detail::any_names(spec.groups)),
         picker_(by_name_ ? std::vector<ColumnGroup>{} : spec.groups, {}),
         grouped_(!spec.groups.empty()) {}
 
   bool next(Record& rec) override {
+    if (!read(rec)) return false;
+    if (keep_time_) {  // the time's text (InputSpec::keep_time): its token as written
+      const std::size_t k = rec.groups.empty() ? positional_time_ : rec.groups.front().first;
+      if (k < rec.columns.size()) {
+        const std::string_view from = std::string_view(time_line_).substr(rec.columns[k] - 1);
+        std::size_t end = 0;
+        while (end < from.size() && !is_space(from[end]) && from[end] != ']' && from[end] != ',') ++end;
+        rec.time.assign(from.substr(0, end));
+      }
+    }
+    return true;
+  }
+
+ private:
+  bool read(Record& rec) {
     std::string_view line;
     while (in_.next(line)) {
       rec.clear();
       rec.line = in_.line_number();
+      if (keep_time_) time_line_.assign(line);
       std::size_t at = 0;
       while (at < line.size() && is_space(line[at])) ++at;
       if (at == line.size() || line[at] == '#') continue;
@@ -48,7 +65,6 @@ class TextReader : public Reader {
     return false;
   }
 
- private:
   double number(std::string_view field, std::size_t line, std::size_t at) const {
     std::optional<double> v = parse_number(field);
     if (!v) v = parse_value(field, unit_);  // (pi/4, 45deg, sqrt(2)/2)
@@ -132,6 +148,9 @@ class TextReader : public Reader {
   };
   LineInput& in_;
   AngleUnit unit_;
+  bool keep_time_;
+  std::size_t positional_time_;
+  std::string time_line_;  // the record's line, for its time's text
   bool by_name_;
   detail::PositionPicker picker_;
   bool grouped_;

@@ -94,12 +94,15 @@ TEST_CASE("times: grid samples are start + k dt rounded once, never accumulated"
         "0 0.03336666666666667 0.06673333333333334 ");  // 1001/30000 = 0.0333666...: 3 steps pass --end 0.1
 }
 
-TEST_CASE("times: the last keyframe is written when it lies on the grid within the rounding of --dt") {
-  // 0.0333333 (rounding 5e-8): 30 steps reach 0.999999, within 30 * 5e-8 of 1.
-  const std::string t = times_of(run_orient(words("interp --dt 0.0333333"), kTwoKeys).out);
-  CHECK(has(t, " 0.9666657 1 "));
-  // 0.3 may be 1/3 rounded: 0.9 is within 3 * 0.05 of 1 (--dt 3/10 is exactly 0.3).
-  CHECK(times_of(run_orient(words("interp --dt 0.3"), kTwoKeys).out) == "0 0.3 0.6 1 ");
+TEST_CASE("times: a short decimal dt is exact; the last keyframe takes the place of a rounded fraction's sample") {
+  // 0.0333333 is 1/30 rounded (within 5e-8, and 30 is far below 10^(7/2)): the keyframe 1
+  // lies on the 1/30 grid (sample 30), so it is written in place of 30 * 0.0333333, with a note.
+  const auto r = run_orient(words("interp --dt 0.0333333"), kTwoKeys);
+  CHECK(has(times_of(r.out), " 0.9666657 1 "));
+  CHECK(has(r.err, "orient: note: --dt 0.0333333 is 1/30 rounded: the last keyframe, 1, is written in place of "
+                   "the grid's sample 0.999999; --fps 30 says 1/30 exactly"));
+  // 0.3 is exact: 0, 0.3, 0.6, 0.9 and nothing else (as --dt 3/10).
+  CHECK(times_of(run_orient(words("interp --dt 0.3"), kTwoKeys).out) == "0 0.3 0.6 0.9 ");
   CHECK(times_of(run_orient(words("interp --dt 3/10"), kTwoKeys).out) == "0 0.3 0.6 0.9 ");
 }
 

@@ -19,15 +19,15 @@ const Quat kZ90(std::cos(kPi / 4), 0, 0, std::sin(kPi / 4));
 TEST_CASE("keyframes: slerp halfway between the identity and 90 about z is 45 about z; positions linearly") {
   const std::vector<Keyframe> w = {key(0, kIdentity, Vec3(0, 0, 0), {10}), key(2, kZ90, Vec3(2, 4, 6), {20})};
   const Segment s(w, 0, InterpMethod::slerp, EulerOrder{}, AngleUnit::degrees);
-  const Quat q = s.rotation(1);
+  const Quat q = s.rotation(0.5);
   CHECK(std::abs(q.w - std::cos(kPi / 8)) < 1e-15);
   CHECK(std::abs(q.z - std::sin(kPi / 8)) < 1e-15);
-  CHECK(s.position(1) == Vec3(1, 2, 3));
+  CHECK(s.position(0.5) == Vec3(1, 2, 3));
   std::vector<double> extra;
-  s.extras(0.5, extra);
+  s.extras(0.25, extra);
   REQUIRE(extra.size() == 1);
   CHECK(extra[0] == 12.5);
-  CHECK_FALSE(s.angles(1).has_value());  // slerp's angles come from the rotation
+  CHECK_FALSE(s.angles(0.5).has_value());  // slerp's angles come from the rotation
 }
 
 TEST_CASE("keyframes: step holds each keyframe until the next, angles and translation too") {
@@ -63,5 +63,5 @@ TEST_CASE("keyframes: squad's translation is the C1 cubic with the three-point p
   // The second segment: slope 2 at t = 1, the chord's (3) at t = 2:
   // 1 h00 + 2 h10 + 4 h01 + 3 h11 at u = 1/2 = 0.5 + 0.25 + 2 - 0.375 = 2.375.
   const Segment second(w, 1, InterpMethod::squad, EulerOrder{}, AngleUnit::degrees);
-  CHECK(std::abs(second.position(1.5).x - 2.375) < 1e-15);
+  CHECK(std::abs(second.position(0.5).x - 2.375) < 1e-15);
 }
