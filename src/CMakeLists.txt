@@ -54,6 +54,7 @@ add_library(orient_cli STATIC
   cli/cmd_presets.cpp
   cli/cmd_mean.cpp
   cli/cmd_align.cpp
+  cli/cmd_delta.cpp
   cli/cmd_distance.cpp
   cli/cmd_random.cpp
   cli/cmd_completions.cpp)

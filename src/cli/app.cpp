@@ -121,6 +121,7 @@ int run(int argc, char** argv) {
   setup_explain(app, ctx);
   setup_presets(app, ctx);
   setup_mean(app, ctx);
+  setup_delta(app, ctx);
   setup_align(app, ctx);
   setup_distance(app, ctx);
   setup_random(app, ctx);

@@ -24,6 +24,7 @@ void setup_inverse(CLI::App& app, Context& ctx);
 void setup_distance(CLI::App& app, Context& ctx);
 void setup_random(CLI::App& app, Context& ctx);
 void setup_mean(CLI::App& app, Context& ctx);
+void setup_delta(CLI::App& app, Context& ctx);
 void setup_align(CLI::App& app, Context& ctx);
 void setup_completions(CLI::App& app, Context& ctx);  // (after every other command)
 

@@ -23,7 +23,7 @@ const std::vector<std::string> kCommands = {
     "quat2axis",  "quat2rotvec", "mat2euler",   "mat2quat",   "mat2axis",     "mat2rotvec",  "axis2euler",
     "axis2quat",  "axis2mat",    "axis2rotvec", "rotvec2euler", "rotvec2quat", "rotvec2mat", "rotvec2axis",
     "compose",    "inverse",     "rotate",      "interp",     "check",        "identify",
-    "mean",       "align",       "distance",    "random"};
+    "mean",       "align",       "distance",    "random",     "delta"};
 
 // 90 degrees about z in every representation, derived by hand (default conventions).
 const std::map<std::string, std::vector<double>> kRz90 = {

@@ -69,7 +69,8 @@ struct Command {
 // What each command does, and so what it takes. Conversions, inverse and compose map a
 // stream of rotations to rotations; rotate writes points (in a frame); check and identify
 // judge answers (identify tries every convention itself); mean and align write one
-// rotation of a stream; distance writes angles; random writes rotations it reads none of.
+// rotation of a stream; distance writes angles; random writes rotations it reads none of;
+// delta writes the motion between rotations (its --time-column is its own option).
 const unsigned kStream = conventions | to | to_frame | pose | records_in | records_out | errors | continuity;
 const std::vector<Command> kCommandsTaking = {
     {"euler2quat", kStream, "0 0 90", "0,0,90\n", "0,0,90\nx,0,0\n0,0,45\n"},
@@ -88,6 +89,8 @@ const std::vector<Command> kCommandsTaking = {
     {"distance", conventions | records_in | records_out | errors, "1 0 0 0 1 0 0 0", "1,0,0,0,1,0,0,0\n",
      "1,0,0,0,1,0,0,0\n0,0,0,0,1,0,0,0\n1,0,0,0,0,0,0,1\n"},
     {"random", conventions | to | to_frame | records_out, "", "", ""},
+    {"delta", conventions | to | to_frame | pose | records_in | records_out | errors | time, "1 0 0 0 0 0 0 1",
+     "1,0,0,0\n0,0,0,1\n", "1,0,0,0\n0,0,0,1\n0,0,0,0\n1,0,0,0\n"},
 };
 
 bool lists(const std::string& help, const std::string& flag) {

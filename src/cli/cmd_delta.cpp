@@ -1,0 +1,259 @@
+// delta: the motion between records. Per pair of consecutive records the relative
+// rotation R_i^-1 R_i+1 (local, in the body frame of record i, as evo's relative pose
+// error takes it; --global: R_i+1 R_i^-1, in the world frame), with --pose the relative
+// pose T_i^-1 T_i+1; or each record against the first (--reference first) or a given one.
+// Written as a representation, as the angle turned (--to angle), or as the angular
+// velocity (--to angular-velocity: the step's rotation vector over its time difference).
+// Each output record is the later record's, its time and other fields kept.
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/driver.hpp"
+#include "cli/errors.hpp"
+#include "core/axis_angle.hpp"
+#include "core/errors.hpp"
+#include "core/pose.hpp"
+#include "core/quaternion.hpp"
+#include "core/times.hpp"
+#include "io/number.hpp"
+#include "io/text.hpp"
+
+namespace orient::cli {
+
+namespace {
+
+struct DeltaOptions {
+  CommonOptions common;
+  Rep from = Rep::quat;
+  std::string to;            // a representation, angle or angular-velocity (default: the --from)
+  std::string reference;     // empty: the previous record; "first"; or a rotation's values
+  bool global = false;       // R_i+1 R_i^-1 (world frame) instead of R_i^-1 R_i+1 (body frame)
+  std::string time_unit = "s";
+  std::string time_column;
+};
+
+enum class Output { rotation, angle, velocity };
+
+int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
+  Output what = Output::rotation;
+  Rep to = o.from;
+  if (o.to == "angle") {
+    what = Output::angle;
+  } else if (o.to == "angular-velocity") {
+    what = Output::velocity;
+  } else if (!o.to.empty()) {
+    const std::optional<Rep> r = parse_rep(o.to);
+    if (!r) {
+      throw UsageError("--to " + o.to + ": give a representation (euler quat mat axis rotvec all), angle or angular-velocity");
+    }
+    to = *r;
+  }
+  if (what != Output::rotation && out_conv.pose && !conv.pose) throw UsageError("--pose: give it for the input");
+  const std::optional<TimeUnit> unit = parse_time_unit(o.time_unit);
+  if (!unit || *unit == TimeUnit::frames) throw UsageError("--time-unit " + o.time_unit + ": give s, ms, us or ns");
+  const Rational per_second = orient::per_second(*unit, {});
+  const bool timed = what == Output::velocity;  // (a time is read only where it is needed)
+  std::optional<Pose> fixed;  // --reference VALUES
+  const bool first_reference = o.reference == "first";
+  if (!o.reference.empty() && !first_reference) {
+    Notes notes;
+    try {
+      fixed = decode_pose(o.from, parse_values("--reference", o.reference), conv, notes);
+    } catch (const InvalidValue& e) {
+      throw UsageError(std::string("--reference: ") + e.what());
+    }
+  }
+  if (timed && (first_reference || fixed)) {
+    throw UsageError("--to angular-velocity is the motion of each step over its time: it takes no --reference");
+  }
+
+  // The relative motion from `a` to `b`: local a^-1 b, or global b a^-1.
+  auto relative = [&](const Pose& a, const Pose& b) {
+    const Pose d = o.global ? compose(b, inverse(a)) : compose(inverse(a), b);
+    return Pose{normalize(d.q), d.t};
+  };
+
+  std::optional<Pose> previous;
+  std::optional<Rational> previous_time;
+  std::string previous_text;
+  io::Record shaped;  // the output record: the later record, its time a field of its own
+  io::Layout layout;  // ... under its layout less the time
+  const io::Layout* layout_of = nullptr;
+  std::vector<double> values;
+  Flow flow;
+  const std::size_t time_values = timed ? 1 : 0;
+  const std::size_t per = value_counts(o.from, conv).front() + time_values;  // a record on the command line
+  flow.accepts = [&](std::size_t n, bool command_line) {
+    if (command_line) return n % per == 0 && n / per >= (first_reference || fixed ? 1 : 2);
+    return n > time_values && takes_count(o.from, n - time_values, conv);
+  };
+  flow.expects = std::string(timed ? "a time, then " : "") + describe_values(o.from, conv);
+  flow.keep_time = timed;
+  std::function<void(const io::Record&, Sink&, Notes&)> one;
+  flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
+    if (in.line != 0) {
+      one(in, out, notes);
+      return;
+    }
+    // On the command line, the records one after another (each a time, then a rotation).
+    io::Record r;
+    for (std::size_t at = 0; at < in.values.size(); at += per) {
+      r.clear();
+      r.values.assign(in.values.begin() + static_cast<std::ptrdiff_t>(at), in.values.begin() + static_cast<std::ptrdiff_t>(at + per));
+      if (timed) {
+        io::append_number(r.time, r.values.front());
+        r.line = 0;
+      }
+      try {
+        one(r, out, notes);
+      } catch (const InvalidValue& e) {
+        throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at) : static_cast<int>(at) + e.value_index());
+      }
+    }
+  };
+  one = [&](const io::Record& in, Sink& out, Notes& notes) {
+    const std::span<const double> v = std::span<const double>(in.values).subspan(time_values);
+    Pose p;
+    try {
+      p = decode_pose(o.from, v, conv, notes);
+    } catch (const InvalidValue& e) {
+      throw InvalidValue(e.what(), e.value_index() < 0 ? -1 : e.value_index() + static_cast<int>(time_values));
+    }
+    std::optional<Rational> t;
+    if (timed) {
+      t = parse_time(in.time);
+      if (!t) throw InvalidValue("not a time: " + io::shown(in.time) + " (a decimal or an integer)", 0);
+    }
+    const std::optional<Pose> base = fixed ? fixed : first_reference ? (previous ? previous : std::optional<Pose>(p)) : previous;
+    if (!first_reference || !previous) previous = p;
+    if (!base) {  // the first record of a stream of steps: nothing before it
+      previous_time = t;
+      previous_text = in.time;
+      return;
+    }
+    const Pose d = relative(*base, p);
+    values.clear();
+    if (what == Output::angle) {
+      values.push_back(angle_between(Quat(1, 0, 0, 0), d.q) * (out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1));
+    } else if (what == Output::velocity) {
+      const std::optional<Rational> dt = difference(*t, *previous_time);
+      if (!dt || dt->num <= 0) {
+        throw InvalidValue("times must strictly increase: " + in.time + " after " + previous_text, 0);
+      }
+      const double seconds = to_double(*quotient(*dt, per_second));
+      const Vec3 w = quat_to_rotvec(d.q) / seconds * (out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1);
+      values.insert(values.end(), {w.x, w.y, w.z});
+    } else {
+      encode_pose(to, d, out_conv, values, notes);
+    }
+    previous_time = t;
+    previous_text = in.time;
+    if (!timed) {
+      out.emit(in, values);
+      return;
+    }
+    // The time written as it was read, in its place; the rest of the record as it is.
+    shaped = in;
+    const bool grouped = !shaped.groups.empty();
+    const io::Layout* l = grouped ? shaped.groups.front().layout : shaped.layout;
+    if (l != layout_of || l == nullptr) {
+      layout_of = l;
+      if (l != nullptr) {
+        layout = *l;
+        if (!layout.out.empty()) layout.out.erase(layout.out.begin());
+      }
+    }
+    const std::size_t at = grouped ? shaped.groups.front().at : shaped.values_at;
+    shaped.passthrough.insert(shaped.passthrough.begin() + static_cast<std::ptrdiff_t>(at),
+                              io::Field{l != nullptr && !l->out.empty() ? l->out.front() : "", in.time, io::Field::Kind::text});
+    if (grouped) {
+      shaped.groups.front().at = at + 1;
+      shaped.groups.front().layout = l != nullptr ? &layout : nullptr;
+    } else {
+      shaped.values_at = at + 1;
+      shaped.layout = l != nullptr ? &layout : nullptr;
+    }
+    out.emit(shaped, values);
+  };
+
+  // Named records: a time (with --to angular-velocity) then the rotation's fields; the
+  // output in the rotation's place.
+  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}, {"frame"}}, io::Family::Role::time, false};
+  std::size_t time_position = 0;
+  if (!o.time_column.empty()) {
+    if (!timed) throw UsageError("--time-column: the times are read for --to angular-velocity only");
+    if (o.time_column.find_first_not_of("0123456789") == std::string::npos) {
+      time_position = std::stoul(o.time_column);
+      if (time_position == 0) throw UsageError("--time-column 0: positions count from 1");
+    } else {
+      refuse_rotation_field("--time-column", o.time_column, o.from, conv);
+      time = io::Family::named(o.time_column, io::Family::Role::time);
+    }
+    time.position = time_position;
+  }
+  const std::vector<std::string> velocity = {"wx", "wy", "wz"}, angle = {"angle"};
+  for (std::size_t count : value_counts(o.from, conv)) {
+    std::vector<io::Family> in;
+    if (timed) in.push_back(time);
+    for (io::Family& f : rotation_families(o.from, conv, count)) in.push_back(std::move(f));
+    const int rotation = static_cast<int>(in.size()) - 1;
+    std::vector<io::OutNames> outs;
+    if (timed) outs.push_back(io::OutNames{time.forms, 0});
+    if (what == Output::rotation) {
+      outs = rotation_outs(to, out_conv, conv.pose && !info(o.from).matrix ? rotation - 1 : -1, rotation);
+    } else {
+      outs.push_back(io::OutNames{{what == Output::angle ? angle : velocity}, -1});
+    }
+    flow.layouts.push_back(io::Layout::flat(std::move(in), std::move(outs)));
+  }
+  flow.hints = rotation_hints(o.from, conv);
+  flow.lead = time_position;
+  flow.lead_flag = "--time-column " + o.time_column;
+  if (what == Output::rotation) {
+    flow.scales = value_scales(to, out_conv);
+  } else {
+    flow.scales.assign(what == Output::angle ? 1 : 3, Scale{Scale::Kind::own, 0.0});
+  }
+  return run_flow(o.common, args, flow);
+}
+
+}  // namespace
+
+void setup_delta(CLI::App& app, Context& ctx) {
+  auto opts = std::make_shared<DeltaOptions>();
+  CLI::App* cmd = app.add_subcommand("delta", "The motion between records: relative rotations, angles turned, angular velocity");
+  cmd->allow_extras();
+  add_rep_option(*cmd, "--from", opts->from, "Representation read (default quat)");
+  cmd->add_option("--to", opts->to,
+                  "Representation written (default: the --from), or angle (degrees turned), or "
+                  "angular-velocity (each step's rotation vector over its time, per second)")
+      ->type_name("REP");
+  cmd->add_option("--reference", opts->reference,
+                  "Against this instead of the previous record: first (the first record), or a rotation's values")
+      ->type_name("first|VALUES");
+  cmd->add_flag("--global", opts->global,
+                "R_i+1 R_i^-1, in the world frame (default R_i^-1 R_i+1, in the body frame of record i)");
+  cmd->add_option("--time-unit", opts->time_unit, "What the time field counts: s (default), ms, us or ns")
+      ->type_name("UNIT");
+  cmd->add_option("--time-column", opts->time_column,
+                  "The time's field: a name, or a 1-based position (default: t, time, timestamp; the first value)")
+      ->type_name("NAME|N");
+  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors);
+  cmd->footer(
+      "Values: a stream of rotations (or poses), one a record; each record after the first\n"
+      "gets the motion from the one before it: R_i^-1 R_i+1 (T_i^-1 T_i+1 with --pose), as\n"
+      "evo's relative pose error. --to angular-velocity reads a time first and writes\n"
+      "wx wy wz, in degrees (or --radians) per second.\n\n"
+      "Example (the turn from 30 to 90 degrees about z):\n"
+      "  $ orient delta --from euler --to angle 0 0 30  0 0 90\n"
+      "  60\n");
+  cmd->callback([cmd, opts, &ctx] { ctx.status = run_delta(*opts, command_values(*cmd)); });
+}
+
+}  // namespace orient::cli
