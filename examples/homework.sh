@@ -3,8 +3,13 @@
 orient=${ORIENT:-orient}
 run() { echo "\$ orient $*"; $orient "$@"; echo "[status $?]"; }
 
-# R(45, 45, 45) as a quaternion, rounded to 3 decimals: right.
+# R(45, 45, 45) as a quaternion, rounded to 3 decimals: right to them.
 run check --from euler --given quat 45 45 45  0.845 0.191 0.462 0.191
+# R(30, 45, 60) to 2 decimals: right to them; a matrix with one entry not to its 4 decimals.
+run check --from euler --given quat 30 45 60  0.82 0.02 0.44 0.36
+run check --from euler --given mat 0 0 45  0.7 -0.7071 0 0.7071 0.7071 0 0 0 1
+# Values as students write them: sqrt(2)/2 is exact.
+run check --from euler --given quat 0 0 90  "sqrt(2)/2" 0 0 "√2/2"
 # The same answer for the airplane's glRotatef order (intrinsic XYZ): a convention mix-up.
 run check --from euler --given quat --order XYZ 45 45 45  0.845 0.191 0.462 0.191
 # The slide's matrix written as the row-vector form, checked as column vectors.

@@ -45,6 +45,7 @@ add_executable(orient_cli_tests
   cli/test_hostile.cpp
   cli/test_times.cpp
   cli/test_delta.cpp
+  cli/test_homework.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

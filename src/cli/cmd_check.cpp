@@ -83,6 +83,23 @@ Pose decode_or_throw(Rep rep, std::span<const double> v, const Convention& conv,
   }
 }
 
+// Answers rounded to at most this many places are judged to their places.
+constexpr int kRoundedPlaces = 6;
+
+// v to `digits` places, trailing zeros dropped, never -0.
+std::string fixed_trimmed(double v, int digits) {
+  std::string n = fixed(v, digits);
+  while (n.find('.') != std::string::npos && (n.back() == '0' || n.back() == '.')) n.pop_back();
+  return n == "-0" ? "0" : n;
+}
+
+// The expected values shown beside a rounded answer: to its places, at least 4.
+std::string expected_values(const std::vector<double>& e, int places) {
+  std::string s;
+  for (double x : e) s += (s.empty() ? "" : " ") + fixed_trimmed(x, std::max(4, places));
+  return s;
+}
+
 // What the answer should have been, in its representation and conventions.
 std::string expected_line(Rep given_rep, std::span<const double> expected, Rep expected_rep, const Convention& conv) {
   Notes notes;
@@ -123,6 +140,33 @@ std::string command_line_verdict(const CheckOptions& o, const std::vector<std::s
     if (!not_rotation) decode_or_throw(o.given, v.subspan(split), conv, split);
     Verdict verdict = verdict_of(v.first(split), v.subspan(split));
     const std::string what = conv.pose ? "pose" : "rotation";
+    // An answer rounded to a few places (1 to 6, from a question given exactly) is judged
+    // to its places (judge_rounded); one given to full precision, by --tolerance.
+    const int places = a.decimals[1];
+    const bool rounded = !conv.pose && o.tolerance < 0 && places >= 1 && places <= kRoundedPlaces &&
+                         (a.decimals[0] == 0 || a.decimals[0] > kRoundedPlaces);
+    if (rounded) {
+      Notes notes;
+      const Quat want = decode(o.from, v.first(split), conv, notes);
+      const RoundingVerdict r = judge_rounded(o.given, v.subspan(split), places, want, conv);
+      const std::string decimals = std::to_string(places) + (places == 1 ? " decimal" : " decimals");
+      const std::string shown = expected_values(r.expected, places);
+      if (r.right) {
+        status = kSuccess;
+        return "right to the " + decimals + " given (expected " + shown + ")\n";
+      }
+      verdict.same = false;
+      if (r.wrong.size() == 1) {  // one value off: named, before any projection absorbs it
+        const std::size_t k = r.wrong.front();
+        const std::vector<std::string> names = field_names(o.given, conv, v.size() - split);
+        status = kMismatch;
+        const bool reading = !verdict.mistake.empty() && verdict.mistake_degrees >= 0;  // (a convention's, not this slip)
+        return "wrong: " + names[k] + " is " + fixed_trimmed(v[split + k], places) + ", expected " +
+               fixed_trimmed(r.expected[k], places) + " to " + decimals + "\n" +
+               (not_rotation ? "(so the answer is " + *not_rotation + ")\n" : "") +
+               (reading ? "likely mistake: " + verdict.mistake + "\n" : "") + "expected: " + shown + "\n";
+      }
+    }
     const std::string apart = conv.pose ? fixed(verdict.degrees, 4) + " degrees and " + fixed(verdict.distance, 4) +
                                               " apart (tolerances " + fixed(tol, 4) + " degrees, " + fixed(dtol, 4) + ")\n"
                                         : fixed(verdict.degrees, 4) + " degrees apart (tolerance " + fixed(tol, 4) + ")\n";

@@ -87,13 +87,13 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   constexpr int kMaxNamedFactors = 9;
   for (int k = kMaxNamedFactors; k >= 2; --k) {
     for (std::size_t count : value_counts(o.from, conv)) {
-      std::vector<io::Family> factors;
+      std::vector<io::Family> names;
       for (int f = 1; f <= k; ++f) {
         for (io::Family& family : rotation_families(o.from, conv, count, std::to_string(f))) {
-          factors.push_back(std::move(family));
+          names.push_back(std::move(family));
         }
       }
-      m.layouts.push_back(io::Layout::flat(std::move(factors), rotation_outs(o.to, out_conv, -1, -1)));
+      m.layouts.push_back(io::Layout::flat(std::move(names), rotation_outs(o.to, out_conv, -1, -1)));
     }
   }
   if (fixed_count != 0) m.layouts.insert(m.layouts.end(), single.begin(), single.end());

@@ -55,12 +55,6 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
-std::string num(double v) {
-  std::string s;
-  io::append_number(s, v);
-  return s;
-}
-
 // The times to sample, exactly, in the time field's units: the --at list in its order
 // (never decreasing), or a grid: sample k at start + k dt, from --start (default the first
 // keyframe) to --end (default the last keyframe). A decimal dt that rounds a simple

@@ -15,7 +15,9 @@ Continuity::Continuity(Rep rep, const Convention& conv) : conv_(conv) {
     switch (info(part).equivalence) {
       case Equivalence::sign: quat_at_ = at; break;
       case Equivalence::turns: euler_at_ = at; break;
-      case Equivalence::none: break;  // (matrices are continuous already)
+      case Equivalence::none:  // (matrices are continuous already)
+      case Equivalence::axis_turns:
+      case Equivalence::reversed_vector: break;  // (left as computed)
     }
     at += static_cast<std::ptrdiff_t>(output_count(part, rotation));
   }

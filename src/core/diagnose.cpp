@@ -255,6 +255,74 @@ Verdict judge_pose(Rep expected_rep, std::span<const double> expected, Rep given
   return v;
 }
 
+namespace {
+
+// The values listed under `conv` that stand for the same rotation as `e` (listed so): the
+// forms an answer may take, each whole turn of an angle moved nearest the answer's.
+std::vector<std::vector<double>> equivalents(Rep rep, const std::vector<double>& e, std::span<const double> given,
+                                             const Convention& conv) {
+  const double turn = conv.unit == AngleUnit::degrees ? 360 : 2 * kPi;
+  const auto near = [&](double angle, double to) { return angle - turn * std::round((angle - to) / turn); };
+  std::vector<std::vector<double>> forms = {e};
+  const RepInfo& r = info(rep);
+  switch (r.equivalence) {
+    case Equivalence::sign: {
+      std::vector<double> m = e;
+      for (double& v : m) v = -v;
+      forms.push_back(m);
+      break;
+    }
+    case Equivalence::turns: {  // the sequence's two solutions, in sequence order, listed back
+      const std::vector<double> own = canonical_values(rep, e, conv), answer = canonical_values(rep, given, conv);
+      const double half = turn / 2;
+      const std::vector<double> second = {own[0] + half, conv.order.proper() ? -own[1] : half - own[1], own[2] + half};
+      forms.clear();
+      for (const std::vector<double>& s : {own, second}) {
+        std::vector<double> wrapped(3), listed(3);
+        for (std::size_t k = 0; k < 3; ++k) wrapped[k] = near(s[k], answer[k]);
+        r.list(wrapped.data(), conv, listed.data());
+        forms.push_back(listed);
+      }
+      break;
+    }
+    case Equivalence::axis_turns:  // (u, t) = (-u, -t) = (-u, turn - t), each turned nearest
+      forms = {e, {-e[0], -e[1], -e[2], -e[3]}, {-e[0], -e[1], -e[2], turn - e[3]}};
+      for (std::vector<double>& f : forms) f[3] = near(f[3], given[3]);
+      break;
+    case Equivalence::reversed_vector: {  // r and the same turn the other way, r (1 - 2 pi / |r|)
+      const double len = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      if (len > 0) forms.push_back({e[0] * (1 - 2 * kPi / len), e[1] * (1 - 2 * kPi / len), e[2] * (1 - 2 * kPi / len)});
+      break;
+    }
+    case Equivalence::none: break;
+  }
+  return forms;
+}
+
+}  // namespace
+
+RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decimals, const Quat& want,
+                              const Convention& conv) {
+  std::vector<double> e;
+  Notes notes;
+  encode(rep, want, conv, e, notes);
+  RoundingVerdict best;
+  if (e.size() != given.size()) return best;
+  const double unit = std::pow(10.0, -decimals);
+  for (const std::vector<double>& f : equivalents(rep, e, given, conv)) {
+    RoundingVerdict v{true, f, {}};
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      const double rounded = std::round(f[k] / unit) * unit;  // the expected, to the places given
+      if (std::abs(given[k] - rounded) > unit * (1 + 1e-9)) {
+        v.right = false;
+        v.wrong.push_back(k);
+      }
+    }
+    if (best.expected.empty() || v.wrong.size() < best.wrong.size()) best = std::move(v);
+  }
+  return best;
+}
+
 std::vector<Interpretation> identify(Rep input_rep, std::span<const double> input,
                                      Rep answer_rep, std::span<const double> answer,
                                      double tolerance, bool pose, double distance_tolerance) {

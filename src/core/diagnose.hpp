@@ -86,6 +86,22 @@ Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
 Verdict judge_pose(Rep expected_rep, std::span<const double> expected, Rep given_rep, std::span<const double> given,
                    const Convention& conv, double tolerance_degrees, double distance_tolerance);
 
+/// check's rule for an answer rounded to `decimals` places (1 to 6): right when each of
+/// its values is the expected value rounded to those places, give or take one in the last
+/// place (rounding along the way leaves that; two or more is wrong), after the
+/// representation's equivalences: q and -q; Euler angle sets of the same rotation (the
+/// sequence's second solution, whole turns); an axis and angle reversed (-u, -theta) or
+/// the other way round (-u, 360 - theta), whole turns; a rotation vector the other way
+/// round. The values are compared as written, before any normalisation or projection,
+/// so a wrong entry of a matrix is never absorbed: it is named.
+struct RoundingVerdict {
+  bool right = false;
+  std::vector<double> expected;    // as the answer lists them, in the form nearest the answer
+  std::vector<std::size_t> wrong;  // the values more than a place off
+};
+RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decimals, const Quat& want,
+                              const Convention& conv);
+
 /// An interpretation of both sides of `identify`: command-line flags, and whether the
 /// answer is the inverse of the input.
 struct Interpretation {

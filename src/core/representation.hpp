@@ -63,9 +63,11 @@ struct Notes {
 inline constexpr std::size_t kMaxListed = 16;
 
 /// Values that stand for the same rotation in more than one way: q and -q; Euler angles
-/// up to whole turns (and a sequence's second solution). --continuous chooses among them,
-/// and check compares an answer with the expected value up to them.
-enum class Equivalence { none, sign, turns };
+/// up to whole turns (and a sequence's second solution); an axis and angle reversed or
+/// the other way round, up to whole turns; a rotation vector the other way round.
+/// --continuous chooses among the first two (the others are left as computed), and check
+/// compares an answer with the expected value up to each.
+enum class Equivalence { none, sign, turns, axis_turns, reversed_vector };
 
 /// What values must satisfy, beyond being finite, to be a rotation: a unit norm (a
 /// quaternion, normalised when it is near one), orthogonality (a matrix, projected), or

@@ -61,17 +61,23 @@ TEST_CASE("check: intrinsic and extrinsic swapped, and another sequence, are nam
 }
 
 TEST_CASE("check: tolerance edges, in degrees") {
-  CHECK(run_orient(words("check --from axis 0 0 1 10  0 0 1 10.14")).status == 0);
-  CHECK(run_orient(words("check --from axis 0 0 1 10  0 0 1 10.16")).status == 1);
+  CHECK(run_orient(words("check --from axis --tolerance 0.15 0 0 1 10  0 0 1 10.14")).status == 0);
+  CHECK(run_orient(words("check --from axis --tolerance 0.15 0 0 1 10  0 0 1 10.16")).status == 1);
+  // Without --tolerance an answer rounded to places is judged to them: 10.14 is not 10.00.
+  CHECK(run_orient(words("check --from axis 0 0 1 10  0 0 1 10.14")).status == 1);
   CHECK(run_orient(words("check --from axis --tolerance 1 0 0 1 10  0 0 1 10.9")).status == 0);
   CHECK(run_orient(words("check --from axis --tolerance 1 0 0 1 10  0 0 1 11.1")).status == 1);
 }
 
-TEST_CASE("check: an answer off by its own rounding says so") {
-  // Rounded to one decimal: 7 degrees off, within the 11.5 that such rounding allows.
+TEST_CASE("check: an answer rounded to one decimal is right to that decimal; with --tolerance, off by its rounding") {
+  // XYZ (45, 45, 45) is (0.7325, 0.4619, 0.1913, 0.4619): to one decimal, 0.7 0.5 0.2 0.5.
   const auto r = run_orient(words("check --from euler --given quat --order XYZ 45 45 45  0.7 0.5 0.2 0.5"));
-  CHECK(r.status == 1);
-  CHECK(has(r.out, "consistent with the rounding of the values given"));
+  CHECK(r.status == 0);
+  CHECK(r.out == "right to the 1 decimal given (expected 0.7325 0.4619 0.1913 0.4619)\n");
+  // Judged in degrees instead: 7 degrees off, within the 11.5 that such rounding allows.
+  const auto t = run_orient(words("check --from euler --given quat --order XYZ --tolerance 0.15 45 45 45  0.7 0.5 0.2 0.5"));
+  CHECK(t.status == 1);
+  CHECK(has(t.out, "consistent with the rounding of the values given"));
 }
 
 TEST_CASE("check: a stream of pairs gets a result record each; status 1 if any differs") {
@@ -226,5 +232,5 @@ TEST_CASE("explain check: both as quaternions, the angle 2 acos|<q1, q2>|, then 
   const std::vector<double> angle = numbers_of_line(r.out, "angle = 2 acos |<q1, q2>| ");
   REQUIRE(angle.size() == 1);
   CHECK(std::abs(angle[0] - 2 * std::acos(dot) * 180 / 3.14159265358979323846) < 1e-4);  // acos near 1: 1e-4 degrees
-  CHECK(has(r.out, "the verdict:\nsame rotation: 0.0661 degrees apart (tolerance 0.1500)\n"));
+  CHECK(has(r.out, "the verdict:\nright to the 3 decimals given (expected 0.8446 0.1913 0.4619 0.1913)\n"));
 }

@@ -75,10 +75,10 @@ Run convert(std::string_view data, std::size_t chunk) {
   io::InputSpec spec = make_spec(rep_of_layout);
   // The input's length picks the --columns of the run (none, positions, or names), so
   // that every reader path is fuzzed; both chunkings see the same.
-  if (data.size() % 4 == 1) spec.groups = {{{}, {2, 3, 4, 5}}, {{}, {9, 8, 7, 6}}};
-  if (data.size() % 4 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}}};
-  if (data.size() % 8 == 6) spec.groups = {{{"t", "q", "s"}, {}}};  // an array among numbers
-  if (data.size() % 4 == 3) spec.groups = {{{"pose.q"}, {}}, {{"o.x", "o.y", "o.z", "o.w"}, {}}};
+  if (data.size() % 4 == 1) spec.groups = {{{}, {2, 3, 4, 5}, {}}, {{}, {9, 8, 7, 6}, {}}};
+  if (data.size() % 4 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}, {}}};
+  if (data.size() % 8 == 6) spec.groups = {{{"t", "q", "s"}, {}, {}}};  // an array among numbers
+  if (data.size() % 4 == 3) spec.groups = {{{"pose.q"}, {}, {}}, {{"o.x", "o.y", "o.z", "o.w"}, {}, {}}};
   spec.accepts = [](std::size_t n) { return n == 3 || n == 4 || n == 9 || n == 16; };
   Run run;
   try {

@@ -128,7 +128,8 @@ TEST_CASE("lecture homework: one entry's sign slipped makes the matrix not ortho
   // 2 (0.5)(0.8536) = 0.8536 from 0.
   const auto r = check("--given mat 45 45 45  0.5 -0.1464 -0.8536  0.5 0.8536 -0.1464  -0.7071 0.5 0.5");
   CHECK(r.status == 1);
-  CHECK(r.out.rfind("wrong answer: not a rotation matrix (columns 1 and 3 are not orthogonal: dot -0.8536)", 0) == 0);
+  CHECK(r.out.rfind("wrong: m13 is -0.8536, expected 0.8536 to 4 decimals\n"
+                    "(so the answer is not a rotation matrix (columns 1 and 3 are not orthogonal: dot -0.8536))\n", 0) == 0);
   CHECK(has_line(r.out, "likely mistake: a slip: m13 with the wrong sign"));
 }
 
@@ -144,5 +145,5 @@ TEST_CASE("lecture homework: two quaternion components swapped, and one angle wr
   // A right answer still passes, and says what was expected.
   const auto right = check("--given quat 45 45 45  0.845 0.191 0.462 0.191");
   CHECK(right.status == 0);
-  CHECK(has_line(right.out, "expected, as 4 values (w x y z): 0.8446 0.1913 0.4619 0.1913"));
+  CHECK(has_line(right.out, "right to the 3 decimals given (expected 0.8446 0.1913 0.4619 0.1913)"));
 }
