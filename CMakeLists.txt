@@ -13,6 +13,12 @@ option(ORIENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(ORIENT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ORIENT_BUILD_BENCH "Build the benchmark programs in bench/" OFF)
 option(ORIENT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; see tests/fuzz/run.sh)" OFF)
+# A static binary starts without the dynamic loader (a one-value call costs about half as
+# much; bench/README.md) and runs on any x86-64 Linux. Sanitizers need dynamic linking.
+option(ORIENT_STATIC "Link the orient binary statically (glibc, libstdc++)" ON)
+if(ORIENT_SANITIZE OR ORIENT_FUZZ)
+  set(ORIENT_STATIC OFF)
+endif()
 
 # Every target links this one INTERFACE target: one place for warnings and sanitizers.
 add_library(orient_warnings INTERFACE)

@@ -55,6 +55,21 @@ awk -F, '{ print NR "," $0 }' "$data/large" > "$data/keys-large"
 rss_interp_small=$(rss "$data/keys-small" "$orient" interp --from euler --method squad --dt 0.5)
 rss_interp_large=$(rss "$data/keys-large" "$orient" interp --from euler --method squad --dt 0.5)
 
+# Start-up: a shell loop calling orient once per value, against /bin/true the same way.
+calls() {  # best of 7 wall-clock seconds of 300 calls of: $@
+  local b=999999
+  for _ in 1 2 3 4 5 6 7; do
+    local start=$EPOCHREALTIME
+    for _ in $(seq 300); do "$@" > /dev/null; done
+    local t
+    t=$(awk -v s="$start" -v e="$EPOCHREALTIME" 'BEGIN { printf "%.4f", e - s }')
+    b=$(awk -v a="$t" -v b="$b" 'BEGIN { print (a < b) ? a : b }')
+  done
+  echo "$b"
+}
+true_calls=$(calls /bin/true)
+one_value=$(calls "$orient" euler2quat 10 20 30)
+
 echo "rows: $rows; $(nproc) cores; $(uname -m); $(g++ --version | head -1)"
 echo "floor (from_chars, quaternion, to_chars, no checks), CSV:   ${floor} s"
 echo "orient euler2quat, CSV:                 ${csv} s   ratio to floor $(ratio "$csv" "$floor")  (target <= 1.25)"
@@ -64,6 +79,7 @@ echo "orient euler2quat, JSON Lines arrays:   ${jsonl} s   ratio to orient CSV $
 echo "orient euler2quat, JSON Lines objects:  ${jsonl_objects} s   ratio to orient CSV $(ratio "$jsonl_objects" "$csv")"
 echo "design: nlohmann DOM per line, JSONL:   ${dom} s   ratio to orient CSV $(ratio "$dom" "$csv")"
 echo "design: nlohmann SAX per line, JSONL:   ${sax} s   ratio to orient CSV $(ratio "$sax" "$csv")"
+echo "one-value call (orient euler2quat 10 20 30), 300 calls: ${one_value} s   ratio to /bin/true $(ratio "$one_value" "$true_calls")  (target <= 2.5)"
 echo "peak RSS, CSV 250k rows: ${rss_small} KiB; 2M rows: ${rss_large} KiB; growth $((rss_large - rss_small)) KiB (targets < 16384, growth < 1024)"
 echo "peak RSS, JSONL -> JSON document, $rows rows: ${rss_jsonl} KiB"
 echo "peak RSS, interp --method squad --dt 0.5, 250k keyframes: ${rss_interp_small} KiB; 2M: ${rss_interp_large} KiB"

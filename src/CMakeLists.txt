@@ -67,6 +67,9 @@ target_link_libraries(orient_cli PUBLIC orient_io CLI11::CLI11 PRIVATE orient_wa
 
 add_executable(orient main.cpp)
 target_link_libraries(orient PRIVATE orient_cli orient_warnings)
+if(ORIENT_STATIC)
+  target_link_options(orient PRIVATE -static)
+endif()
 
 # Shell completions, written by the binary itself from its own definitions.
 set(orient_completions ${PROJECT_BINARY_DIR}/completions)

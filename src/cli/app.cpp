@@ -84,6 +84,48 @@ int usage_error(const std::string& what, const std::string& command) {
   return kUsage;
 }
 
+// The commands, each with the names it registers: its own, and for convert every <a>2<b>.
+struct Command {
+  std::string_view name;
+  void (*setup)(CLI::App&, Context&);
+  bool named(std::string_view n) const {
+    if (n == name) return true;
+    if (name != "convert") return false;
+    for (const RepInfo& a : readable_reps()) {
+      for (const RepInfo& b : readable_reps()) {
+        if (a.rep != b.rep && n.size() == a.name.size() + 1 + b.name.size() && n.starts_with(a.name) &&
+            n[a.name.size()] == '2' && n.ends_with(b.name)) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+};
+constexpr Command kCommands[] = {
+    {"convert", setup_convert}, {"compose", setup_compose},   {"inverse", setup_inverse},
+    {"rotate", setup_rotate},   {"interp", setup_interp},     {"check", setup_check},
+    {"identify", setup_identify}, {"explain", setup_explain}, {"presets", setup_presets},
+    {"mean", setup_mean},       {"delta", setup_delta},       {"align", setup_align},
+    {"distance", setup_distance}, {"random", setup_random},   {"completions", setup_completions},
+};
+
+bool is_command(std::string_view name) {
+  return std::any_of(std::begin(kCommands), std::end(kCommands), [name](const Command& c) { return c.named(name); });
+}
+
+// Every command's name, without registering them (for "did you mean").
+std::vector<std::string> all_command_names() {
+  std::vector<std::string> names{"help"};
+  for (const Command& c : kCommands) names.emplace_back(c.name);
+  for (const RepInfo& a : readable_reps()) {
+    for (const RepInfo& b : readable_reps()) {
+      if (a.rep != b.rep) names.push_back(std::string(a.name) + "2" + std::string(b.name));
+    }
+  }
+  return names;
+}
+
 }  // namespace
 
 // The names of `app`'s subcommands, hidden ones too, or of a command's options.
@@ -111,39 +153,7 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
   Context ctx;
-  setup_convert(app, ctx);
-  setup_compose(app, ctx);
-  setup_inverse(app, ctx);
-  setup_rotate(app, ctx);
-  setup_interp(app, ctx);
-  setup_check(app, ctx);
-  setup_identify(app, ctx);
-  setup_explain(app, ctx);
-  setup_presets(app, ctx);
-  setup_mean(app, ctx);
-  setup_delta(app, ctx);
-  setup_align(app, ctx);
-  setup_distance(app, ctx);
-  setup_random(app, ctx);
-  setup_completions(app, ctx);
-  // orient help [COMMAND]: the same text as --help.
-  std::string help_for;
-  CLI::App* help = app.add_subcommand("help", "Show the help of orient, or of a command (as --help)");
-  help->add_option("command", help_for, "The command")->type_name("COMMAND");
-  help->callback([&app, &help_for, &ctx] {
-    if (help_for.empty()) {  // (app.help() would show the selected command's: this one)
-      write_text("", app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal));
-      return;
-    }
-    CLI::App* cmd = nullptr;
-    try {
-      cmd = app.get_subcommand(help_for);
-    } catch (const CLI::OptionNotFound&) {
-      throw UsageError("no command '" + help_for + "'" + did_you_mean(help_for, command_names(app)));
-    }
-    write_text("", cmd->help("orient"));
-    ctx.status = kSuccess;
-  });
+  std::string help_for;  // orient help COMMAND
 
   // "--" ends the options, as everywhere: what follows is values (orient euler2quat -- 0 0
   // -5). Values orient reads as numbers need no "--", so it is dropped after the command.
@@ -163,19 +173,44 @@ int run(int argc, char** argv) {
     const std::string target = args[2];
     const bool conversion = target.find('2') != std::string::npos;
     static constexpr std::string_view kExplained[] = {"convert", "inverse", "compose", "rotate", "interp", "check"};
-    const std::vector<std::string> names = command_names(app);
-    const bool command = std::find(names.begin(), names.end(), target) != names.end();
+    const bool command = is_command(target) || target == "help";
     const bool known = std::find(std::begin(kExplained), std::end(kExplained), target) != std::end(kExplained);
     if (!known && !(conversion && command)) {
       return usage_error(command ? "explain does not take " + target +
                                        ": it explains convert and every <a>2<b>, inverse, compose, rotate, interp and check"
-                                 : "explain: no command '" + target + "'" + did_you_mean(target, command_names(app)),
+                                 : "explain: no command '" + target + "'" + did_you_mean(target, all_command_names()),
                          "explain");
     }
     ctx.explain = true;
     args.erase(args.begin() + 1);
     argc = static_cast<int>(args.size());
     argv = args.data();
+  }
+
+  // Only the command being run is registered (a call per value costs its start-up); every
+  // command for help, completions, a flag and an unknown name, which list them.
+  if (args.size() > 1 && is_command(args[1]) && std::string_view(args[1]) != "completions") ctx.only = args[1];
+  for (const Command& c : kCommands) {
+    if (ctx.only.empty() || c.named(ctx.only)) c.setup(app, ctx);
+  }
+  if (ctx.only.empty()) {
+    // orient help [COMMAND]: the same text as --help.
+    CLI::App* help = app.add_subcommand("help", "Show the help of orient, or of a command (as --help)");
+    help->add_option("command", help_for, "The command")->type_name("COMMAND");
+    help->callback([&app, &help_for, &ctx] {
+      if (help_for.empty()) {  // (app.help() would show the selected command's: this one)
+        write_text("", app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal));
+        return;
+      }
+      CLI::App* cmd = nullptr;
+      try {
+        cmd = app.get_subcommand(help_for);
+      } catch (const CLI::OptionNotFound&) {
+        throw UsageError("no command '" + help_for + "'" + did_you_mean(help_for, command_names(app)));
+      }
+      write_text("", cmd->help("orient"));
+      ctx.status = kSuccess;
+    });
   }
 
   auto command = [&app]() -> std::string {

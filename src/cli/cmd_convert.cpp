@@ -93,7 +93,7 @@ void setup_convert(CLI::App& app, Context& ctx) {
   for (const RepInfo& r : readable_reps()) {
     values += std::string(&r == readable_reps().data() ? " " : ", ") + std::string(r.name) + " " + r.describe(Convention{});
   }
-  add("convert", "Convert between any two representations (every <a>2<b> is convert)",
+  if (ctx.wants("convert")) add("convert", "Convert between any two representations (every <a>2<b> is convert)",
       Rep::quat, Rep::quat, true,
       values + ".\n\nExample:\n"
       "  $ orient convert --from axis --to rotvec 0 0 1 90\n"
@@ -102,6 +102,7 @@ void setup_convert(CLI::App& app, Context& ctx) {
     for (const RepInfo& to : readable_reps()) {
       if (from.rep == to.rep) continue;
       const std::string name = std::string(from.name) + "2" + std::string(to.name);
+      if (!ctx.wants(name)) continue;
       add(name, "Convert " + std::string(from.name) + " to " + std::string(to.name) + " (convert --from " +
                     std::string(from.name) + " --to " + std::string(to.name) + ")",
           from.rep, to.rep, false, {});

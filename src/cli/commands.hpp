@@ -2,6 +2,8 @@
 // subcommand to `app`; when that subcommand runs, its exit status is stored in `status`.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace orient::cli {
@@ -10,6 +12,9 @@ namespace orient::cli {
 struct Context {
   int status = 0;        // the exit status of the command run
   bool explain = false;  // orient explain COMMAND ...: its worked steps, then its output
+  std::string only;      // the command named on the command line: the only one registered
+                         // (empty: every command, for help, completions and unknown names)
+  bool wants(const std::string& name) const { return only.empty() || only == name; }
 };
 
 void setup_convert(CLI::App& app, Context& ctx);  // convert and every <a>2<b>

@@ -13,9 +13,15 @@ trap 'rm -rf "$tmp"' EXIT
   { cat "$tmp/cpack.log"; exit 1; }
 deb=$(ls "$tmp"/orient_*.deb)
 info=$(dpkg-deb -I "$deb")
-for want in "Package: orient" "libglm-dev" "libc6" "libstdc++6"; do
+# A dynamic binary declares the libraries it loads; a static one (ORIENT_STATIC) none.
+libraries="libc6 libstdc++6"
+ldd "$build/orient" > /dev/null 2>&1 || libraries=
+for want in "Package: orient" "libglm-dev" $libraries; do
   printf '%s\n' "$info" | grep -q "$want" || { echo "the package does not declare $want:"; echo "$info"; exit 1; }
 done
+if [ -z "$libraries" ] && printf '%s\n' "$info" | grep -q "libc6"; then
+  echo "the static binary's package declares libc6:"; echo "$info"; exit 1
+fi
 contents=$(dpkg-deb -c "$deb")
 for file in ./usr/bin/orient ./usr/share/man/man1/orient.1 ./usr/lib/cmake/orient/orientConfig.cmake \
             ./usr/include/orient/core/quaternion.hpp ./usr/share/bash-completion/completions/orient; do
