@@ -67,6 +67,19 @@ calls() {  # best of 7 wall-clock seconds of 300 calls of: $@
   done
   echo "$b"
 }
+# --threads: two threads against one on the same rows, the outputs compared byte for byte;
+# the serial part (one thread reading and cutting the blocks) on its own.
+threads1_csv=$(best "$data/csv" "$orient" euler2quat --threads 1)
+threads2_csv=$(best "$data/csv" "$orient" euler2quat --threads 2)
+threads1_jsonl=$(best "$data/jsonl" "$orient" euler2quat --threads 1)
+threads2_jsonl=$(best "$data/jsonl" "$orient" euler2quat --threads 2)
+identical=yes
+for kind in csv jsonl csv-header jsonl-objects; do
+  cmp -s <("$orient" euler2quat < "$data/$kind") <("$orient" euler2quat --threads 2 < "$data/$kind") || identical=NO
+  cmp -s <("$orient" euler2quat --keep-going --output-format json < "$data/$kind") \
+         <("$orient" euler2quat --keep-going --output-format json --threads 2 --block-size 4096 < "$data/$kind") || identical=NO
+done
+split_only=$("$build/orient_bench_blocks" 262144 < "$data/csv" | cut -d' ' -f1)
 true_calls=$(calls /bin/true)
 one_value=$(calls "$orient" euler2quat 10 20 30)
 
@@ -79,6 +92,11 @@ echo "orient euler2quat, JSON Lines arrays:   ${jsonl} s   ratio to orient CSV $
 echo "orient euler2quat, JSON Lines objects:  ${jsonl_objects} s   ratio to orient CSV $(ratio "$jsonl_objects" "$csv")"
 echo "design: nlohmann DOM per line, JSONL:   ${dom} s   ratio to orient CSV $(ratio "$dom" "$csv")"
 echo "design: nlohmann SAX per line, JSONL:   ${sax} s   ratio to orient CSV $(ratio "$sax" "$csv")"
+echo "--threads 2 against --threads 1, CSV:           ${threads2_csv} s   speed-up $(ratio "$threads1_csv" "$threads2_csv")  (target >= 1.8)"
+echo "--threads 2 against --threads 1, JSON Lines:    ${threads2_jsonl} s   speed-up $(ratio "$threads1_jsonl" "$threads2_jsonl")  (target >= 1.8)"
+echo "  outputs byte-identical to one thread (4 inputs, 2 output forms): $identical"
+echo "  serial part (reading and cutting CSV blocks, no work): ${split_only} s, $(awk -v a="$split_only" -v b="$threads1_csv" 'BEGIN { printf "%.1f%%", 100 * a / b }') of one thread's run"
+echo "  16 cores, estimated: speed-up $(awk -v t1="$threads1_csv" -v t2="$threads2_csv" -v s="$split_only" 'BEGIN { e = t1 / (2 * t2); w = t1 / (16 * e); printf "%.1f", t1 / (w > s ? w : s) }') (the workers at the 2-thread efficiency, bounded by the serial part; writing to a pipe costs more)"
 echo "one-value call (orient euler2quat 10 20 30), 300 calls: ${one_value} s   ratio to /bin/true $(ratio "$one_value" "$true_calls")  (target <= 2.5)"
 echo "peak RSS, CSV 250k rows: ${rss_small} KiB; 2M rows: ${rss_large} KiB; growth $((rss_large - rss_small)) KiB (targets < 16384, growth < 1024)"
 echo "peak RSS, JSONL -> JSON document, $rows rows: ${rss_jsonl} KiB"

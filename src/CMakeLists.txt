@@ -31,10 +31,12 @@ add_library(orient_io STATIC
   io/text.cpp
   io/csv.cpp
   io/json_reader.cpp
-  io/json_writer.cpp)
+  io/json_writer.cpp
+  io/blocks.cpp)
 add_library(orient::io ALIAS orient_io)
 target_include_directories(orient_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(orient_io PUBLIC orient_core PRIVATE nlohmann_json::nlohmann_json orient_warnings)
+find_package(Threads REQUIRED)  # (--threads: io/blocks.cpp)
+target_link_libraries(orient_io PUBLIC orient_core Threads::Threads PRIVATE nlohmann_json::nlohmann_json orient_warnings)
 
 # CLI: option parsing, one file per command, exit codes. A library so that tests can reach
 # what the binary does not show (the mapping of unexpected exceptions).

@@ -22,6 +22,7 @@ add_executable(orient_core_tests
   io/test_number.cpp
   io/test_formats.cpp
   io/test_argument.cpp
+  io/test_blocks.cpp
   lecture/test_lecture.cpp)
 target_include_directories(orient_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orient_core_tests PRIVATE orient_test_main orient_io orient_warnings)
@@ -46,6 +47,7 @@ add_executable(orient_cli_tests
   cli/test_times.cpp
   cli/test_delta.cpp
   cli/test_homework.cpp
+  cli/test_threads.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

@@ -1,6 +1,7 @@
 // check and identify: is an answer the expected rotation, and if not, which convention
 // mix-up explains it; which flags make an answer out of an input.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -230,42 +231,45 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
   if (o.common.explain) throw UsageError("explain shows the steps for values given on the command line");
 
   // A stream: each record holds the expected rotation, then the given one.
-  bool all_same = true;
+  std::atomic<bool> all_same = true;  // (records are judged on several threads under --threads)
   Flow flow;
   flow.accepts = [&](std::size_t n, bool) { return split_point(o.from, o.given, n, conv) != 0; };
   flow.expects = describe_values(o.from, conv) + " then " + describe_values(o.given, conv);
-  io::Record result;
-  std::vector<double> values;
-  flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
-    const std::span<const double> v = in.values;
-    const std::size_t split = split_point(o.from, o.given, v.size(), conv);
-    decode_pose(o.from, v.first(split), conv, notes);  // (a rotation without --pose)
-    // An answer that is no rotation (within 3-decimal rounding) is a wrong answer.
-    const std::optional<std::string> not_rotation =
-        conv.pose ? std::nullopt : not_a_rotation(o.given, v.subspan(split), conv, 0.0005);
-    try {
-      Notes given_notes;
-      if (!not_rotation) decode_pose(o.given, v.subspan(split), conv, given_notes);
-    } catch (const InvalidValue& e) {
-      throw InvalidValue(e.what(), static_cast<int>(split) + std::max(0, e.value_index()));
-    }
-    Verdict verdict = verdict_of(v.first(split), v.subspan(split));
-    if (not_rotation) {
-      verdict.same = false;
-      verdict.mistake = "wrong answer: " + *not_rotation + (verdict.mistake.empty() ? "" : "; " + verdict.mistake);
-    }
-    all_same = all_same && verdict.same;
-    if (conv.pose) {
-      values = {verdict.degrees, verdict.distance, verdict.same ? 1.0 : 0.0};
-    } else {
-      values = {verdict.degrees, verdict.same ? 1.0 : 0.0};
-    }
-    result = in;
-    if (in.layout != nullptr) {
-      result.passthrough.push_back({"mistake", verdict.mistake, io::Field::Kind::text});
-    }
-    out.emit(result, values);
+  // A record function with its own buffers (one per thread under --threads).
+  auto make = [&]() -> Flow::Record {
+    return [&, result = io::Record(), values = std::vector<double>()](const io::Record& in, Sink& out, Notes& notes) mutable {
+      const std::span<const double> v = in.values;
+      const std::size_t split = split_point(o.from, o.given, v.size(), conv);
+      decode_pose(o.from, v.first(split), conv, notes);  // (a rotation without --pose)
+      // An answer that is no rotation (within 3-decimal rounding) is a wrong answer.
+      const std::optional<std::string> not_rotation =
+          conv.pose ? std::nullopt : not_a_rotation(o.given, v.subspan(split), conv, 0.0005);
+      try {
+        Notes given_notes;
+        if (!not_rotation) decode_pose(o.given, v.subspan(split), conv, given_notes);
+      } catch (const InvalidValue& e) {
+        throw InvalidValue(e.what(), static_cast<int>(split) + std::max(0, e.value_index()));
+      }
+      Verdict verdict = verdict_of(v.first(split), v.subspan(split));
+      if (not_rotation) {
+        verdict.same = false;
+        verdict.mistake = "wrong answer: " + *not_rotation + (verdict.mistake.empty() ? "" : "; " + verdict.mistake);
+      }
+      if (!verdict.same) all_same = false;
+      if (conv.pose) {
+        values = {verdict.degrees, verdict.distance, verdict.same ? 1.0 : 0.0};
+      } else {
+        values = {verdict.degrees, verdict.same ? 1.0 : 0.0};
+      }
+      result = in;
+      if (in.layout != nullptr) {
+        result.passthrough.push_back({"mistake", verdict.mistake, io::Field::Kind::text});
+      }
+      out.emit(result, values);
+    };
   };
+  flow.record = make();
+  flow.per_thread = make;
   // Named records: expected_w ... then given_w ...; the result is degrees, same, mistake.
   const std::vector<std::string> result_names = conv.pose ? std::vector<std::string>{"degrees", "distance", "same"}
                                                      : std::vector<std::string>{"degrees", "same"};

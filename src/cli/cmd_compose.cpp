@@ -57,8 +57,8 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   m.expects = "2 or more rotations of " + describe_values(o.from, conv) +
               (fixed_count != 0 ? " (with --left/--right, 1 or more)" : "");
   const bool clean = o.common.cleans();
-  std::vector<Pose> factors;  // (one record's, reused)
   m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
+    thread_local std::vector<Pose> factors;  // (one record's, reused by each thread)
     const std::size_t size = factor_size(o.from, in.size(), conv);
     factors.clear();
     if (left) factors.push_back(*left);

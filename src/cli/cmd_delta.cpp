@@ -79,13 +79,17 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
     return Pose{normalize(d.q), d.t};
   };
 
-  std::optional<Pose> previous;
-  std::optional<Rational> previous_time;
-  std::string previous_text;
-  io::Record shaped;  // the output record: the later record, its time a field of its own
-  io::Layout layout;  // ... under its layout less the time
-  const io::Layout* layout_of = nullptr;
-  std::vector<double> values;
+  // What the records before leave for the next: the record before (or the first), and
+  // the output's buffers.
+  struct State {
+    std::optional<Pose> previous;
+    std::optional<Rational> previous_time;
+    std::string previous_text;
+    io::Record shaped;  // the output record: the later record, its time a field of its own
+    io::Layout layout;  // ... under its layout less the time
+    const io::Layout* layout_of = nullptr;
+    std::vector<double> values;
+  };
   Flow flow;
   const std::size_t time_values = timed ? 1 : 0;
   const std::size_t per = value_counts(o.from, conv).front() + time_values;  // a record on the command line
@@ -95,10 +99,11 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
   };
   flow.expects = std::string(timed ? "a time, then " : "") + describe_values(o.from, conv);
   flow.keep_time = timed;
-  std::function<void(const io::Record&, Sink&, Notes&)> one;
+  std::function<void(State&, const io::Record&, Sink&, Notes&)> one;
+  State state;
   flow.record = [&](const io::Record& in, Sink& out, Notes& notes) {
     if (in.line != 0) {
-      one(in, out, notes);
+      one(state, in, out, notes);
       return;
     }
     // On the command line, the records one after another (each a time, then a rotation).
@@ -111,13 +116,22 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
         r.line = 0;
       }
       try {
-        one(r, out, notes);
+        one(state, r, out, notes);
       } catch (const InvalidValue& e) {
         throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at) : static_cast<int>(at) + e.value_index());
       }
     }
   };
-  one = [&](const io::Record& in, Sink& out, Notes& notes) {
+  // Against a fixed rotation, or the first once it is read, each record's output is its
+  // own: under --threads each worker starts from the state the first records left.
+  if (fixed || first_reference) {
+    flow.per_thread = [&]() -> Flow::Record {
+      return [&, s = state](const io::Record& in, Sink& out, Notes& notes) mutable { one(s, in, out, notes); };
+    };
+  }
+  flow.one_thread = "each record's motion is from the record before it (--reference first or VALUES runs on --threads)";
+  one = [&](State& st, const io::Record& in, Sink& out, Notes& notes) {
+    auto& [previous, previous_time, previous_text, shaped, layout, layout_of, values] = st;
     const std::span<const double> v = std::span<const double>(in.values).subspan(time_values);
     Pose p;
     try {

@@ -14,6 +14,7 @@
 #include "cli/errors.hpp"
 #include "cli/files.hpp"
 #include "core/errors.hpp"
+#include "io/blocks.hpp"
 #include "io/fields.hpp"
 #include "io/format.hpp"
 #include "io/number.hpp"
@@ -23,23 +24,47 @@ namespace orient::cli {
 
 namespace {
 
-/// Warnings: the first few are named, the rest counted, never a flood.
+/// What a run says on standard error: warnings (the first few named, the rest counted,
+/// never a flood) and the records skipped under --keep-going. A worker's (--threads) are
+/// held with its block and said, in input order, by the thread that writes the output.
 class Diagnostics {
  public:
-  void warn(const io::Position& where, const std::string& what) {
-    if (++count_ <= kNamed) {
-      std::fprintf(stderr, "orient: warning: %s: %s\n", where.text().c_str(), what.c_str());
+  explicit Diagnostics(io::Block* held = nullptr) : held_(held) {}
+  ~Diagnostics() {
+    if (held_ == nullptr && count_ > kNamed) {
+      std::fprintf(stderr, "orient: warning: %zu more warnings not shown\n", count_ - kNamed);
     }
   }
-  ~Diagnostics() {
-    if (count_ > kNamed) {
-      std::fprintf(stderr, "orient: warning: %d more warnings not shown\n", count_ - kNamed);
+  Diagnostics(const Diagnostics&) = delete;
+  Diagnostics& operator=(const Diagnostics&) = delete;
+
+  void warn(const io::Position& where, const std::string& what) {
+    if (++count_ > kNamed) {
+      if (held_ != nullptr) ++held_->unsaid_warnings;
+      return;
     }
+    say(true, "orient: warning: " + where.text() + ": " + what + "\n");
+  }
+  void skipped(const io::InputError& e) { say(false, "orient: " + e.where().text() + ": " + e.what() + "\n"); }
+  /// What a block's worker held, said here in order.
+  void repeat(const io::Block& b) {
+    for (const io::Said& s : b.said) {
+      if (!s.warning || ++count_ <= kNamed) std::fputs(s.line.c_str(), stderr);
+    }
+    count_ += b.unsaid_warnings;
   }
 
  private:
-  static constexpr int kNamed = 5;
-  int count_ = 0;
+  void say(bool warning, std::string line) {
+    if (held_ != nullptr) {
+      held_->said.push_back({warning, std::move(line)});
+    } else {
+      std::fputs(line.c_str(), stderr);
+    }
+  }
+  static constexpr std::size_t kNamed = 5;
+  std::size_t count_ = 0;
+  io::Block* held_;
 };
 
 // A measure in a warning: six significant digits (a norm of 1e+200 or 1e-200 included).
@@ -109,7 +134,9 @@ class RecordSink final : public Sink {
       values = cleaned_;
     }
     writer_.write(shape, values);  // (io::RecordRejected is positioned by the caller)
+    ++written_;
   }
+  std::size_t written() const { return written_; }
   void report_pending() {
     if (notes_ == nullptr) return;
     const Notes& n = *notes_;
@@ -128,6 +155,7 @@ class RecordSink final : public Sink {
   const Notes* notes_ = nullptr;
   std::optional<io::Cleaner> cleaner_;
   std::vector<double> cleaned_;
+  std::size_t written_ = 0;
 };
 
 // Runs one record through the flow, turning core errors into input errors at the
@@ -157,7 +185,7 @@ std::string count_message(const Flow& flow, const io::Record& rec, std::size_t f
 
 // `accepted`: a value count of a stream record already accepted (a stream's records are
 // mostly of one count, and asking the flow is two std::function calls on the hot path).
-void flow_record(const Flow& flow, const io::Record& rec, const std::string& source,
+void flow_record(const Flow& flow, const Flow::Record& record, const io::Record& rec, const std::string& source,
                  RecordSink& sink, std::size_t& accepted) {
   if (rec.groups.empty() && rec.values.size() != accepted) {
     if (!flow.accepts(rec.values.size(), rec.line == 0)) {
@@ -174,7 +202,7 @@ void flow_record(const Flow& flow, const io::Record& rec, const std::string& sou
   Notes notes;
   sink.start(&rec, &notes);
   try {
-    flow.record(rec, sink, notes);
+    record(rec, sink, notes);
   } catch (const InvalidValue& e) {
     sink.start(nullptr, nullptr);
     const int at = e.value_index();  // (of the whole record: a group's mapping adds its first)
@@ -233,7 +261,7 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
     }
   }
   std::size_t accepted = std::numeric_limits<std::size_t>::max();  // (checked above)
-  flow_record(flow, rec, source, sink, accepted);
+  flow_record(flow, flow.record, rec, source, sink, accepted);
   sink.start(nullptr, nullptr);
   try {
     if (flow.end) flow.end(sink);
@@ -412,6 +440,53 @@ std::vector<double> parse_values(const std::string& flag, const std::string& tex
   return rec.values;
 }
 
+namespace {
+
+// The loop every stream's records go through, on one thread or for each block of
+// --threads: records from a reader through the flow into a sink.
+struct Pump {
+  const Flow& flow;
+  const Flow::Record& record;
+  RecordSink& sink;
+  const std::string& source;
+  std::size_t accepted = std::numeric_limits<std::size_t>::max();  // no count accepted yet
+  std::size_t last_line = 0, last_column = 0;  // of the last record read, for errors at the end
+
+  /// Reads records until the end (true) or until `enough`, asked after each (false). A bad
+  /// record goes to `bad`, which throws to stop.
+  template <class Bad, class Enough>
+  bool run(io::Reader& reader, io::Record& rec, Bad bad, Enough enough) {
+    for (;;) {
+      try {
+        if (!reader.next(rec)) return true;
+        last_line = rec.line;  // (numbers only: this is the hot path)
+        last_column = rec.columns.empty() ? 0 : rec.columns.front();
+        if (flow.lead > 1 && rec.layout == nullptr && rec.groups.empty()) lead(flow, rec, source);
+        flow_record(flow, record, rec, source, sink, accepted);
+      } catch (const io::InputError& e) {
+        bad(e);
+      }
+      if (enough()) return false;
+    }
+  }
+};
+
+// The threads a stream runs on: --threads, or one, with a note saying why, when the flow
+// keeps state across records or the input cannot be cut into blocks.
+unsigned stream_threads(const CommonOptions& opts, const Flow& flow, io::Format in) {
+  const unsigned threads = io::thread_count(opts.threads);
+  if (threads <= 1) return 1;
+  const std::string why = !flow.per_thread ? flow.one_thread
+                          : opts.unbuffered ? "--unbuffered writes each record as soon as it is read"
+                          : in == io::Format::json ? "a JSON document is read element by element, in order"
+                                                   : "";
+  if (why.empty()) return threads;
+  std::fprintf(stderr, "orient: note: --threads: one thread, as %s\n", why.c_str());
+  return 1;
+}
+
+}  // namespace
+
 int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow) {
   Diagnostics diag;
   if (opts.explain && !flow.explain) throw UsageError("explain does not take this command (orient explain --help)");
@@ -481,13 +556,12 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   const std::unique_ptr<io::Reader> reader = io::make_reader(in_format, input, spec);
   const std::unique_ptr<io::Writer> writer =
       io::make_writer(out_format, output, opts.precision, out_delimiter);
-  RecordSink sink(*writer, source, opts.strict, diag, opts.cleaner(flow.scales));
+  const std::optional<io::Cleaner> cleaner = opts.cleaner(flow.scales);
+  RecordSink sink(*writer, source, opts.strict, diag, cleaner);
 
-  io::Record rec;
-  std::size_t accepted = std::numeric_limits<std::size_t>::max();  // no count accepted yet
   int status = kSuccess;
-  std::size_t last_line = 0, last_column = 0;  // of the last record read, for errors at the end
-  auto last = [&] { return io::Position{source, last_line, last_column}; };
+  Pump pump{flow, flow.record, sink, source};
+  auto last = [&] { return io::Position{source, pump.last_line, pump.last_column}; };
   bool ended = false;
   auto end = [&] {  // the end of the input: a flow may still have output (interp)
     if (ended || !flow.end) return;
@@ -519,18 +593,69 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
       }
       throw e;
     }
-    std::fprintf(stderr, "orient: %s: %s\n", e.where().text().c_str(), e.what());
+    diag.skipped(e);
     status = kInvalidInput;
   };
-  for (;;) {
-    try {
-      if (!reader->next(rec)) break;
-      last_line = rec.line;  // (numbers only: this is the hot path)
-      last_column = rec.columns.empty() ? 0 : rec.columns.front();
-      if (flow.lead > 1 && rec.layout == nullptr && rec.groups.empty()) lead(flow, rec, source);
-      flow_record(flow, rec, source, sink, accepted);
-    } catch (const io::InputError& e) {
-      fail(e);
+
+  io::Record rec;
+  const unsigned threads = stream_threads(opts, flow, in_format);
+  if (threads <= 1) {
+    pump.run(*reader, rec, fail, [] { return false; });
+  } else if (!pump.run(*reader, rec, fail, [&] { return sink.written() > 0 && reader->fork(input) != nullptr; })) {
+    // One thread until the first record is written (the header read, the output's shape
+    // set), then the rest in blocks on `threads`, written here in order.
+    io::BlockPlan plan;
+    plan.threads = threads;
+    plan.block_bytes = opts.block_size;
+    plan.record_end = [&](std::string_view b) { return reader->record_end(b); };
+    plan.worker = [&]() -> std::function<void(io::Block&)> {
+      return [&, record = flow.per_thread()](io::Block& b) {
+        io::Output out(io::Output::kMemory, false);
+        out.buffer().reserve(2 * b.bytes.size());  // (about what a block's records become)
+        io::StringSource block_bytes(std::move(b.bytes));
+        io::LineInput lines(block_bytes, source, b.first_line);
+        const std::unique_ptr<io::Reader> r = reader->fork(lines);
+        const std::unique_ptr<io::Writer> w = writer->fork(out);
+        Diagnostics said(&b);
+        RecordSink s(*w, source, opts.strict, said, cleaner);
+        Pump p{flow, record, s, source};
+        io::Record one;
+        try {
+          p.run(*r, one, [&](const io::InputError& e) {
+            if (!opts.keep_going) throw e;
+            said.skipped(e);
+            b.status = kInvalidInput;
+          }, [] { return false; });
+        } catch (...) {  // (delivered in order, after the output before it)
+          b.stopped = std::current_exception();
+        }
+        b.out = std::move(out.buffer());
+        b.last_line = p.last_line;
+        b.last_column = p.last_column;
+      };
+    };
+    plan.deliver = [&](io::Block& b) {
+      output.append(b.out);
+      diag.repeat(b);
+      if (b.status != kSuccess) status = b.status;
+      if (b.last_line != 0) {
+        pump.last_line = b.last_line;
+        pump.last_column = b.last_column;
+      }
+      if (b.stopped) {
+        try {
+          std::rethrow_exception(b.stopped);
+        } catch (const io::InputError& e) {
+          fail(e);  // (throws)
+        }
+      }
+      return true;
+    };
+    io::BlockRest rest = io::run_blocks(bytes, input.take_buffered(), input.next_line_number(), plan);
+    if (!rest.cut) {  // a record no block holds: the rest on this thread
+      io::StringSource tail(std::move(rest.bytes), &bytes);
+      io::LineInput lines(tail, source, rest.first_line);
+      pump.run(*reader->fork(lines), rec, fail, [] { return false; });
     }
   }
   try {
@@ -545,7 +670,6 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
 
 int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
                 const Mapping& mapping) {
-  std::vector<double> out;
   Flow flow;
   flow.accepts = [&](std::size_t n, bool) { return mapping.accepts(n); };
   flow.expects = mapping.expects;
@@ -558,38 +682,48 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
   if (mapping.continuity) {  // continuous angles leave their ranges: -180 stays -180
     for (Scale& s : flow.scales) s.half_open = false;
   }
-  io::Record shaped;  // a positional record given the mapping's positional layout
-  std::vector<Continuity> continuity;  // one for each group of a record
-  auto continuous = [&](std::size_t group, std::size_t from) {
-    while (continuity.size() <= group) continuity.push_back(*mapping.continuity);
-    continuity[group].apply(std::span<double>(out).subspan(from));
-  };
-  flow.record = [&](const io::Record& in, Sink& sink, Notes& notes) {
-    out.clear();
-    if (in.groups.empty()) {
-      mapping.map(in.values, out, notes);
-      if (mapping.continuity) continuous(0, 0);
-    } else {  // --columns: each rotation of the record on its own, its output in its place
-      const std::span<const double> all(in.values);
-      for (std::size_t k = 0; k < in.groups.size(); ++k) {
-        const io::Group& g = in.groups[k];
-        const std::size_t from = out.size();
-        try {
-          mapping.map(all.subspan(g.first, g.count), out, notes);
-        } catch (const InvalidValue& e) {
-          throw InvalidValue(e.what(), static_cast<int>(g.first) + std::max(e.value_index(), 0));
+  // A record function with its own output buffers (one per thread under --threads).
+  auto make = [&mapping]() -> Flow::Record {
+    struct State {
+      std::vector<double> out;
+      io::Record shaped;                   // a positional record given the positional layout
+      std::vector<Continuity> continuity;  // one for each group of a record
+    };
+    return [&mapping, s = std::make_shared<State>()](const io::Record& in, Sink& sink, Notes& notes) {
+      std::vector<double>& out = s->out;
+      auto continuous = [&](std::size_t group, std::size_t from) {
+        while (s->continuity.size() <= group) s->continuity.push_back(*mapping.continuity);
+        s->continuity[group].apply(std::span<double>(out).subspan(from));
+      };
+      out.clear();
+      if (in.groups.empty()) {
+        mapping.map(in.values, out, notes);
+        if (mapping.continuity) continuous(0, 0);
+      } else {  // --columns: each rotation of the record on its own, its output in its place
+        const std::span<const double> all(in.values);
+        for (std::size_t k = 0; k < in.groups.size(); ++k) {
+          const io::Group& g = in.groups[k];
+          const std::size_t from = out.size();
+          try {
+            mapping.map(all.subspan(g.first, g.count), out, notes);
+          } catch (const InvalidValue& e) {
+            throw InvalidValue(e.what(), static_cast<int>(g.first) + std::max(e.value_index(), 0));
+          }
+          if (mapping.continuity) continuous(k, from);
         }
-        if (mapping.continuity) continuous(k, from);
       }
-    }
-    if (mapping.positional && in.layout == nullptr && in.groups.empty()) {
-      shaped = in;
-      shaped.layout = &*mapping.positional;
-      sink.emit(shaped, out);
-      return;
-    }
-    sink.emit(in, out);
+      if (mapping.positional && in.layout == nullptr && in.groups.empty()) {
+        s->shaped = in;
+        s->shaped.layout = &*mapping.positional;
+        sink.emit(s->shaped, out);
+        return;
+      }
+      sink.emit(in, out);
+    };
   };
+  flow.record = make();
+  if (!mapping.continuity) flow.per_thread = make;
+  flow.one_thread = "--continuous keeps each record's values near the record's before it";
   return run_flow(opts, args, flow);
 }
 

@@ -22,6 +22,7 @@ struct Mapping {
   std::function<bool(std::size_t)> accepts;
   std::string expects;
   /// Maps one record's values to output values; throws InvalidValue for a bad value.
+  /// Called from several threads at once (--threads): it keeps no state.
   std::function<void(std::span<const double> in, std::vector<double>& out, Notes& notes)> map;
   /// How records with named fields name the values, tried in order (see io::Layout).
   std::vector<io::Layout> layouts;
@@ -55,6 +56,7 @@ class Sink {
 /// A command whose records are not one in, one out (interp): each input record may emit
 /// any number of output records, and the end of the input may emit more.
 struct Flow {
+  using Record = std::function<void(const io::Record& in, Sink& out, Notes& notes)>;
   /// The value counts taken per record, from the command line (true) or a stream.
   std::function<bool(std::size_t count, bool command_line)> accepts;
   std::string expects;
@@ -69,7 +71,13 @@ struct Flow {
   bool keep_time = false;
   /// Called per input record (line 0: the command line); throws InvalidValue for a bad
   /// value, io::InputError for a bad record.
-  std::function<void(const io::Record& in, Sink& out, Notes& notes)> record;
+  Record record;
+  /// --threads: makes a record function with state of its own, for one worker thread:
+  /// the records of a block are mapped by one, blocks by many at once, so the output of a
+  /// record may depend on no record before it (beyond what `record` knew when the threads
+  /// started). Empty: the flow runs on one thread, because `one_thread`.
+  std::function<Record()> per_thread;
+  std::string one_thread = "each record's output depends on the records before it";
   /// Called once after the last record.
   std::function<void(Sink& out)> end;
   /// Whether `end` writes an aggregate of every record (mean, align): after an invalid

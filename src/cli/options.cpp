@@ -139,7 +139,8 @@ constexpr Taken kTaken[] = {
     {"--to-row-vectors", kOutputConventions}, {"--to-column-vectors", kOutputConventions},
     {"--to-column-major", kOutputConventions}, {"--to-row-major", kOutputConventions},
     {"--to-frame", kOutputFrame}, {"--pose", kPose}, {"--input", kRecordsIn}, {"--format", kRecordsIn},
-    {"--delimiter", kRecordsIn}, {"--columns", kRecordsIn}, {"--output", kRecordsOut},
+    {"--delimiter", kRecordsIn}, {"--columns", kRecordsIn},
+    {"--threads", kRecordsIn}, {"--block-size", kRecordsIn}, {"--output", kRecordsOut},
     {"--output-format", kRecordsOut}, {"--to-columns", kRecordsOut}, {"--unbuffered", kRecordsOut},
     {"--precision", kRecordsOut}, {"--exact", kRecordsOut}, {"--keep-going", kErrors}, {"--strict", kErrors},
     {"--continuous", kContinuity}, {"--time-column", kTime},
@@ -324,6 +325,26 @@ void add_options(CLI::App& cmd, CommonOptions& o, unsigned caps) {
                    "when they are a rotation's), 1-based positions or ranges (5-8) in order; once per rotation of a record")
         ->allow_extra_args(false)
         ->type_name("LIST")
+        ->group(output);
+    cmd.add_option("--threads", o.threads,
+                   "Convert a stream on N threads, 0 for every core (default 1); the output is "
+                   "the same, in order; a command whose records depend on those before runs on one")
+        ->type_name("N")
+        ->check(CLI::Validator([](std::string& v) {
+          return v.size() <= 4 && v.find_first_not_of("0123456789") == std::string::npos && std::stoul(v) <= 1024
+                     ? std::string()
+                     : "--threads " + v + ": give a number of threads from 1 to 1024, or 0 for every core";
+        }, ""))
+        ->group(output);
+    cmd.add_option("--block-size", o.block_size,
+                   "--threads: the bytes of input a thread takes at a time, in whole records (default 262144)")
+        ->type_name("BYTES")
+        ->check(CLI::Validator([](std::string& v) {
+          return !v.empty() && v.size() <= 10 && v.find_first_not_of("0123456789") == std::string::npos &&
+                         std::stoull(v) >= 1 && std::stoull(v) <= (1ULL << 30)
+                     ? std::string()
+                     : "--block-size " + v + ": give a number of bytes from 1 to 1073741824";
+        }, ""))
         ->group(output);
   }
   if (has(kContinuity)) {

@@ -47,6 +47,8 @@ struct CommonOptions {
   std::string output_format;  // empty: the input's (text for command-line values)
   std::vector<std::string> columns;  // --columns, once per rotation: its fields (names or positions)
   std::string delimiter;      // --delimiter: csv's field delimiter (empty: detected)
+  unsigned threads = 1;       // --threads: 0 every core (cli/blocks.hpp)
+  std::size_t block_size = 1 << 18;  // --block-size: the bytes of a block of --threads
   bool explain = false;       // orient explain COMMAND: the worked steps, then the output
 
   /// The input's Convention: the --preset's, then the flags. Throws UsageError for a bad
@@ -77,7 +79,7 @@ enum Capability : unsigned {
   kOutputFrame = 1U << 2,
   /// --pose: rotations with translations.
   kPose = 1U << 3,
-  /// Records read: --input --format --delimiter --columns.
+  /// Records read: --input --format --delimiter --columns --threads --block-size.
   kRecordsIn = 1U << 4,
   /// Records written: --output --output-format --to-columns --unbuffered --precision --exact.
   kRecordsOut = 1U << 5,

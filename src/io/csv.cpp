@@ -128,7 +128,7 @@ class QuoteCheck {
 class CsvReader : public Reader {
  public:
   CsvReader(LineInput& in, const InputSpec& spec)
-      : in_(in), spec_(spec), d_(spec.delimiter), grouped_(!spec.groups.empty()),
+      : in_(&in), spec_(spec), d_(spec.delimiter), grouped_(!spec.groups.empty()),
         check_(spec.delimiter) {}
 
   bool next(Record& rec) override {
@@ -159,6 +159,61 @@ class CsvReader : public Reader {
     read(text, rec);
     if (spec_.keep_time) keep_time(text, rec);
     return true;
+  }
+
+  std::unique_ptr<Reader> fork(LineInput& in) const override {
+    if (!started_ || fatal_ || !replay_.empty()) return nullptr;
+    auto r = std::make_unique<CsvReader>(*this);
+    r->in_ = &in;
+    return r;
+  }
+
+  // As read_line() and complete() take lines: a record ends after a line without quotes
+  // or with its quotes closed, after a malformed one, or after the line that closes a
+  // quoted field spanning lines; a spanning field that turns out malformed or too long
+  // gives its lines back, so the record after it starts on the line after its first.
+  std::size_t record_end(std::string_view bytes) const override {
+    if (std::memchr(bytes.data(), '"', bytes.size()) == nullptr) {  // the common block
+      const std::size_t nl = bytes.rfind('\n');
+      return nl == std::string_view::npos ? 0 : nl + 1;
+    }
+    std::size_t end = 0, at = 0;
+    std::string_view line;
+    bool too_long = false;  // (LineInput's error: kMaxLine bytes before the newline)
+    auto next = [&](std::size_t& from) {  // the line at `from`, without its terminator
+      const std::size_t nl = bytes.find('\n', from);
+      if (nl == std::string_view::npos) return false;
+      line = bytes.substr(from, nl - from);
+      too_long = line.size() > kMaxLine;
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      from = nl + 1;
+      return true;
+    };
+    while (next(at)) {
+      const std::size_t after_first = at;
+      const std::string_view t = trim(line);
+      if (t.empty() || t.front() == '#' || line.find('"') == std::string_view::npos || too_long) {
+        end = at;
+        continue;
+      }
+      QuoteCheck check(d_);
+      QuoteCheck::Result r = check.feed(line);
+      std::size_t joined = line.size();
+      while (r == QuoteCheck::Result::open) {
+        if (!next(at)) return end;  // still open: more bytes decide
+        if (too_long) break;  // (the error ends the record; read on after it)
+        joined += 1 + line.size();
+        if (joined > kMaxLine) {
+          r = QuoteCheck::Result::malformed;
+          break;
+        }
+        r = check.feed("\n");
+        if (r == QuoteCheck::Result::open) r = check.feed(line);
+      }
+      if (r == QuoteCheck::Result::malformed && at != after_first) at = after_first;  // given back
+      end = at;
+    }
+    return end;
   }
 
  private:
@@ -235,7 +290,7 @@ class CsvReader : public Reader {
     complete(text);
     split(text, has_quotes_, d_, fields_);
     if (!header_.empty() && fields_.size() != header_.size()) {
-      throw InputError({in_.name(), line_, 1},
+      throw InputError({in_->name(), line_, 1},
                        "expected " + std::to_string(header_.size()) +
                            " fields as the header names, found " + std::to_string(fields_.size()));
     }
@@ -250,7 +305,7 @@ class CsvReader : public Reader {
                        Field::Kind::csv};
         },
         [&](std::size_t p) {
-          throw InputError({in_.name(), line_, 1}, "--columns names field " + std::to_string(p) +
+          throw InputError({in_->name(), line_, 1}, "--columns names field " + std::to_string(p) +
                                                        " but the row has " +
                                                        std::to_string(fields_.size()));
         });
@@ -265,7 +320,7 @@ class CsvReader : public Reader {
     for (ColumnGroup& g : groups) {
       if (!g.names.empty() && header == nullptr) {
         fatal_ = true;
-        throw InputError({in_.name(), line_, 1},
+        throw InputError({in_->name(), line_, 1},
                          "--columns names fields, but the CSV has no header: give positions "
                          "(--columns 1-4)");
       }
@@ -273,7 +328,7 @@ class CsvReader : public Reader {
         const auto it = std::find(header->begin(), header->end(), name);
         if (it == header->end()) {
           fatal_ = true;
-          throw InputError({in_.name(), line_, 1}, "--columns names " + name +
+          throw InputError({in_->name(), line_, 1}, "--columns names " + name +
                                                        ", which the header does not: found " +
                                                        joined(*header));
         }
@@ -284,7 +339,7 @@ class CsvReader : public Reader {
       for (std::size_t p : g.positions) {
         if (p > header->size()) {
           fatal_ = true;
-          throw InputError({in_.name(), line_, 1}, "--columns names field " + std::to_string(p) +
+          throw InputError({in_->name(), line_, 1}, "--columns names field " + std::to_string(p) +
                                                        " but the header has " +
                                                        std::to_string(header->size()));
         }
@@ -342,8 +397,8 @@ class CsvReader : public Reader {
   // complete()), then from the input.
   bool next_line(std::string_view& text, std::size_t& line) {
     if (replay_.empty()) {
-      if (!in_.next(text)) return false;
-      line = in_.line_number();
+      if (!in_->next(text)) return false;
+      line = in_->line_number();
       return true;
     }
     replayed_ = std::move(replay_.front().text);
@@ -380,7 +435,7 @@ class CsvReader : public Reader {
     check_.reset();
     QuoteCheck::Result r = check_.feed(text);
     if (r == QuoteCheck::Result::malformed) {
-      throw InputError({in_.name(), line_, check_.at() + 1}, std::string(check_.what()));
+      throw InputError({in_->name(), line_, check_.at() + 1}, std::string(check_.what()));
     }
     if (r == QuoteCheck::Result::complete) return;
     const std::size_t opened = check_.opened() + 1;
@@ -408,7 +463,7 @@ class CsvReader : public Reader {
     }
     for (auto it = spanned_.rbegin(); it != spanned_.rend(); ++it) replay_.push_front(std::move(*it));
     spanned_.clear();
-    throw InputError({in_.name(), line_, opened},
+    throw InputError({in_->name(), line_, opened},
                      std::string("malformed record: ") + why + " (the quote opened here)");
   }
 
@@ -452,7 +507,7 @@ class CsvReader : public Reader {
     for (const RawField& f : fields) header_.push_back(value_text(f));
     if (const std::string* twice = detail::repeated_name(header_)) {
       fatal_ = true;  // which of the two is meant cannot be known
-      throw InputError({in_.name(), line, 1}, "the header names the field " + *twice + " twice: found " + joined(header_));
+      throw InputError({in_->name(), line, 1}, "the header names the field " + *twice + " twice: found " + joined(header_));
     }
     if (grouped_) {
       start_groups(&header_);
@@ -463,7 +518,7 @@ class CsvReader : public Reader {
       match = detail::match_layout(spec_, header_);
     } catch (const detail::InvalidNames& e) {
       fatal_ = true;
-      throw InputError({in_.name(), line, 1}, std::string(e.what()) + "; found " + joined(header_));
+      throw InputError({in_->name(), line, 1}, std::string(e.what()) + "; found " + joined(header_));
     }
     if (!match) {
       fatal_ = true;
@@ -478,8 +533,8 @@ class CsvReader : public Reader {
           }
         }
       }
-      if (!hint.empty()) throw InputError({in_.name(), line, 1}, hint + "; found " + joined(header_));
-      throw InputError({in_.name(), line, 1}, "the header names no rotation fields: expected " +
+      if (!hint.empty()) throw InputError({in_->name(), line, 1}, hint + "; found " + joined(header_));
+      throw InputError({in_->name(), line, 1}, "the header names no rotation fields: expected " +
                                                   detail::expected_names(spec_) +
                                                   " (or --columns with the names or positions "
                                                   "that hold them); found " + joined(header_) +
@@ -504,8 +559,8 @@ class CsvReader : public Reader {
     const std::string_view t = trim(f.raw);
     std::optional<double> v = t.starts_with('"') ? parse_number(value_text(f)) : parse_number(t);
     if (!v) v = parse_value(value_text(f), spec_.unit);  // (pi/4, 45 deg, sqrt(2)/2: off the fast path)
-    if (!v) throw InputError({in_.name(), line_, f.column}, not_a_number(value_text(f)));
-    if (const std::string why = out_of_range(value_text(f), *v); !why.empty()) throw InputError({in_.name(), line_, f.column}, why);
+    if (!v) throw InputError({in_->name(), line_, f.column}, not_a_number(value_text(f)));
+    if (const std::string why = out_of_range(value_text(f), *v); !why.empty()) throw InputError({in_->name(), line_, f.column}, why);
     return *v;
   }
 
@@ -519,7 +574,7 @@ class CsvReader : public Reader {
 
   bool named(Record& rec) {
     if (fields_.size() != header_.size()) {
-      throw InputError({in_.name(), line_, 1},
+      throw InputError({in_->name(), line_, 1},
                        "expected " + std::to_string(header_.size()) +
                            " fields as the header names, found " + std::to_string(fields_.size()));
     }
@@ -538,7 +593,7 @@ class CsvReader : public Reader {
     std::size_t line;
   };
 
-  LineInput& in_;
+  LineInput* in_;
   const InputSpec& spec_;
   char d_;  // the delimiter
   bool grouped_;  // --columns
@@ -572,10 +627,16 @@ class CsvReader : public Reader {
 class CsvWriter : public Writer {
  public:
   CsvWriter(Output& out, int precision, char delimiter)
-      : out_(out), precision_(precision), d_(delimiter) {}
+      : out_(&out), precision_(precision), d_(delimiter) {}
+  std::unique_ptr<Writer> fork(Output& out) const override {
+    auto w = std::make_unique<CsvWriter>(*this);
+    w->out_ = &out;
+    return w;
+  }
+
 
   void write(const Record& in, std::span<const double> values) override {
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     if (in.layout == nullptr && in.passthrough.empty() && in.groups.empty() && values.size() <= 16) {
       check_positional(values.size());
       char line[16 * (kMaxNumber + 1)];  // the common record, built here, appended once
@@ -586,7 +647,7 @@ class CsvWriter : public Writer {
       }
       *p++ = '\n';
       b.append(line, static_cast<std::size_t>(p - line));  // (pointer and length: no _M_replace)
-      out_.end_record();
+      out_->end_record();
       return;
     }
     if (!is_named(in)) {
@@ -632,7 +693,7 @@ class CsvWriter : public Writer {
           }
         });
     b += '\n';
-    out_.end_record();
+    out_->end_record();
   }
 
  private:
@@ -687,7 +748,7 @@ class CsvWriter : public Writer {
     return s;
   }
 
-  Output& out_;
+  Output* out_;
   int precision_;
   char d_;  // the delimiter
   Shape shape_ = Shape::none;

@@ -194,7 +194,7 @@ bool resolve(const Layout& l, const std::vector<std::string>& names, const std::
                                                              : "the same") +
                            " fields; say which with " + options);
       }
-      for (std::size_t f : free.front().fields) used[f] = true;
+      for (std::size_t field : free.front().fields) used[field] = true;
       if (role == Family::Role::rotation && rotation_prefix.empty()) rotation_prefix = free.front().prefix;
       chosen[k] = std::move(free.front());
     }

@@ -103,8 +103,8 @@ std::optional<ColumnGroup> parse_column_group(std::string_view text, std::string
       constexpr std::size_t kMaxGroup = 4096;
       const std::size_t length = (from <= to ? to - from : from - to) + 1;
       if (length > kMaxGroup || g.positions.size() + length > kMaxGroup) {
-        error = "'" + std::string(item) + "' names " + std::to_string(length) + " fields; a group holds at most " +
-                std::to_string(kMaxGroup) + " (one record's values)";
+        error = std::string(1, '\'').append(item).append("' names ").append(std::to_string(length)).append(
+            " fields; a group holds at most " + std::to_string(kMaxGroup) + " (one record's values)");
         return std::nullopt;
       }
       for (std::size_t p = from; from <= to ? p <= to : p >= to; from <= to ? ++p : --p) {

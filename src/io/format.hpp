@@ -86,6 +86,25 @@ class Reader {
   /// fatal (a broken CSV header, a JSON document that lost its structure), when it
   /// returns false.
   virtual bool next(Record& rec) = 0;
+
+  /// --threads: a reader of the rest of the input from `in`, one block of whole records
+  /// (cut at record_end()), in the state this one is in (the header read, the names
+  /// resolved); the records it gives may point into this reader, which must outlive it.
+  /// nullptr when this reader cannot be forked (a JSON document) or not now (lines of a
+  /// malformed record given back to be read again).
+  virtual std::unique_ptr<Reader> fork(LineInput& in) const {
+    (void)in;
+    return nullptr;
+  }
+
+  /// --threads: where the last whole record of `bytes` (whole lines, from the start of a
+  /// record) ends: the offset after a newline from which this reader starts a record
+  /// afresh, as it would reading every byte from the start. 0 when there is none yet (a
+  /// quoted field or a bracketed matrix still open at the end of `bytes`).
+  virtual std::size_t record_end(std::string_view bytes) const {
+    (void)bytes;
+    return 0;
+  }
 };
 
 /// --columns names that hold one of the command's families (qx,qy,qz,qw: a quaternion by
@@ -104,6 +123,9 @@ class Writer {
   virtual void write(const Record& in, std::span<const double> values) = 0;
   /// Ends the output (closes a JSON array). Called once, also after an error.
   virtual void finish() {}
+  /// --threads: a writer to `out` in the state this one is in (a CSV header written, the
+  /// first record of a JSON document written), for the records of one block.
+  virtual std::unique_ptr<Writer> fork(Output& out) const = 0;
 };
 
 /// `delimiter`: csv's field delimiter.

@@ -604,6 +604,7 @@ class RecordParser {
       std::size_t first_used = members_.size();
       for (const std::string& name : l.in) {
         const Member* m = member(name);
+        if (m == nullptr) continue;  // (every one was found above)
         first_used = std::min(first_used, static_cast<std::size_t>(m - members_.data()));
         for (std::size_t n = m->first; n < m->first + m->count; ++n) {
           rec.values.push_back(numbers_[n]);
@@ -676,20 +677,32 @@ class RecordParser {
 
 class JsonlReader : public Reader {
  public:
-  JsonlReader(LineInput& in, const InputSpec& spec) : in_(in), parser_(spec) {}
+  JsonlReader(LineInput& in, const InputSpec& spec) : in_(&in), parser_(spec) {}
 
   bool next(Record& rec) override {
     std::string_view line;
-    while (in_.next(line)) {
+    while (in_->next(line)) {
       if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
-      parser_.parse(line, in_.name(), in_.line_number(), 1, rec);
+      parser_.parse(line, in_->name(), in_->line_number(), 1, rec);
       return true;
     }
     return false;
   }
 
+  std::unique_ptr<Reader> fork(LineInput& in) const override {
+    auto r = std::make_unique<JsonlReader>(*this);
+    r->in_ = &in;
+    return r;
+  }
+
+  // A record a line.
+  std::size_t record_end(std::string_view bytes) const override {
+    const std::size_t nl = bytes.rfind('\n');
+    return nl == std::string_view::npos ? 0 : nl + 1;
+  }
+
  private:
-  LineInput& in_;
+  LineInput* in_;
   RecordParser parser_;
 };
 

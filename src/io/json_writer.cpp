@@ -15,11 +15,16 @@ namespace {
 class JsonWriter : public Writer {
  public:
   JsonWriter(Output& out, int precision, bool document)
-      : out_(out), precision_(precision), document_(document) {}
+      : out_(&out), precision_(precision), document_(document) {}
+  std::unique_ptr<Writer> fork(Output& out) const override {
+    auto w = std::make_unique<JsonWriter>(*this);
+    w->out_ = &out;
+    return w;
+  }
 
   void write(const Record& in, std::span<const double> values) override {
     check_text(in);
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     if (document_) b += count_++ == 0 ? "[\n" : ",\n";
     const bool named = in.layout != nullptr || (!in.groups.empty() && in.groups.front().layout != nullptr);
     if (!named && in.passthrough.empty()) {
@@ -30,19 +35,32 @@ class JsonWriter : public Writer {
       object(in, values);
     }
     if (!document_) b += '\n';
-    out_.end_record();
+    out_->end_record();
   }
 
   void finish() override {
     if (!document_) return;
-    out_.buffer() += count_ == 0 ? "[]\n" : "\n]\n";
+    out_->buffer() += count_ == 0 ? "[]\n" : "\n]\n";
   }
 
  private:
   // JSON text is UTF-8 (RFC 8259): a CSV field or header name that is not (Latin-1 from an
   // old spreadsheet) is refused before anything of the record is written. Names and values
   // from JSON input were checked by its reader.
-  static void check_text(const Record& in) {
+  void check_text(const Record& in) {
+    // The output names of a layout: read from a CSV header, they keep its prefixes and
+    // units (checked once a layout).
+    auto check_names = [&](const Layout* l) {
+      if (l == nullptr || l == checked_) return;
+      for (const std::string& n : l->out) {
+        if (!detail::is_valid_utf8(n)) {
+          throw RecordRejected("the field name " + shown(n) + " is not valid UTF-8, as JSON requires");
+        }
+      }
+      checked_ = l;
+    };
+    check_names(in.layout);
+    for (const Group& g : in.groups) check_names(g.layout);
     for (const Field& f : in.passthrough) {
       if (f.kind == Field::Kind::json) continue;
       if (!detail::is_valid_utf8(f.name)) {
@@ -64,7 +82,7 @@ class JsonWriter : public Writer {
   }
 
   void array(std::span<const double> values, std::size_t group) {
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     b += '[';
     for (std::size_t n = 0; n < values.size(); ++n) {
       if (n != 0) b += ',';
@@ -78,7 +96,7 @@ class JsonWriter : public Writer {
   // A pass-through field's value: JSON as it came, or a CSV field as a number when it is
   // one JSON can read, else as a string.
   void field_value(const Field& f) {
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     if (f.kind == Field::Kind::json) {
       b.append(f.text);  // checked by the JSON reader
       return;
@@ -93,7 +111,7 @@ class JsonWriter : public Writer {
 
   // An array whose other elements (--columns by position) stay in place.
   void positional(const Record& in, std::span<const double> values) {
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     b += '[';
     bool first = true;
     for_each_part(
@@ -114,7 +132,7 @@ class JsonWriter : public Writer {
   }
 
   void object(const Record& in, std::span<const double> values) {
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     b += '{';
     bool first = true;
     auto key = [&](std::string_view k) {
@@ -186,10 +204,11 @@ class JsonWriter : public Writer {
     b += '}';
   }
 
-  Output& out_;
+  Output* out_;
   int precision_;
   bool document_;
   std::size_t count_ = 0;
+  const Layout* checked_ = nullptr;  // the layout whose output names were last checked
 };
 
 }  // namespace

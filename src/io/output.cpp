@@ -18,18 +18,36 @@ Output::~Output() {
 
 void Output::flush() {
   if (fd_ == kMemory) return;
+  try {
+    write_all(buf_);
+  } catch (const IoError&) {
+    buf_.clear();
+    throw;
+  }
+  buf_.clear();
+}
+
+void Output::append(std::string_view records) {
+  if (fd_ == kMemory || records.size() < kFlushAt) {
+    buf_ += records;
+    end_record();
+    return;
+  }
+  flush();
+  write_all(records);
+}
+
+void Output::write_all(std::string_view bytes) {
   std::size_t at = 0;
-  while (at < buf_.size()) {
-    const ssize_t n = ::write(fd_, buf_.data() + at, buf_.size() - at);
+  while (at < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + at, bytes.size() - at);
     if (n < 0) {
       if (errno == EINTR) continue;
-      buf_.clear();
       if (errno == EPIPE) throw BrokenPipe();
       throw IoError(std::string("cannot write output: ") + std::strerror(errno));
     }
     at += static_cast<std::size_t>(n);
   }
-  buf_.clear();
 }
 
 }  // namespace orient::io

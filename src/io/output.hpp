@@ -24,8 +24,12 @@ class Output {
   /// Writes everything buffered. Throws BrokenPipe when the reader has gone, IoError
   /// otherwise.
   void flush();
+  /// Records written elsewhere (a block of --threads), after those buffered: written at
+  /// once when they are many, not copied.
+  void append(std::string_view records);
 
  private:
+  void write_all(std::string_view bytes);
   static constexpr std::size_t kFlushAt = 1 << 16;
   int fd_;
   bool per_record_;

@@ -1,5 +1,6 @@
 #include "io/source.hpp"
 
+#include <poll.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +13,9 @@ namespace orient::io {
 
 namespace {
 constexpr std::size_t kChunk = 1 << 16;
+InputError too_long(const std::string& name, std::size_t line) {
+  return InputError({name, line, 1}, "line longer than " + std::to_string(kMaxLine) + " bytes: skipped");
+}
 bool is_blank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n';
 }
@@ -26,8 +30,30 @@ std::size_t FdSource::read(char* buf, std::size_t n) {
   }
 }
 
+std::size_t StringSource::read(char* buf, std::size_t n) {
+  if (at_ == bytes_.size() && then_ != nullptr) return then_->read(buf, n);
+  const std::size_t k = std::min(n, bytes_.size() - at_);
+  bytes_.copy(buf, k, at_);
+  at_ += k;
+  return k;
+}
+
+bool FdSource::ready() {
+  pollfd p{fd_, POLLIN, 0};
+  return ::poll(&p, 1, 0) != 0;  // (an error, too, is for read() to report)
+}
+
 LineInput::LineInput(ByteSource& src, std::string name)
     : src_(src), name_(std::move(name)), buf_(kChunk) {}
+
+LineInput::LineInput(ByteSource& src, std::string name, std::size_t first_line)
+    : src_(src), name_(std::move(name)), buf_(kChunk), started_(true), next_line_(first_line) {}
+
+std::string LineInput::take_buffered() {
+  std::string rest(buf_.data() + begin_, end_ - begin_);
+  begin_ = end_ = 0;
+  return rest;
+}
 
 bool LineInput::fill() {
   if (eof_) return false;
@@ -71,6 +97,11 @@ bool LineInput::next(std::string_view& line) {
     if (nl != nullptr) {
       const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
       std::size_t len = at - begin_;
+      if (len > kMaxLine) {  // (its newline arrived with the bytes that made it too long)
+        begin_ = at + 1;
+        line_ = next_line_++;
+        throw too_long(name_, line_);
+      }
       if (len > 0 && buf_[begin_ + len - 1] == '\r') --len;
       line = std::string_view(buf_.data() + begin_, len);
       begin_ = at + 1;
@@ -97,8 +128,7 @@ bool LineInput::next(std::string_view& line) {
       end_ = rest;
       buf_.resize(std::max(kChunk, rest));
       buf_.shrink_to_fit();
-      throw InputError({name_, line_, 1},
-                       "line longer than " + std::to_string(kMaxLine) + " bytes: skipped");
+      throw too_long(name_, line_);
     }
     const std::size_t kept = end_ - begin_;
     if (!fill()) {

@@ -15,6 +15,9 @@ class ByteSource {
   virtual ~ByteSource() = default;
   /// Reads up to `n` bytes into `buf`; 0 at the end. Throws IoError on a read error.
   virtual std::size_t read(char* buf, std::size_t n) = 0;
+  /// Whether read() would return at once (bytes, or the end) rather than wait for bytes
+  /// not yet written (a slow pipe).
+  virtual bool ready() { return true; }
 };
 
 /// A POSIX file descriptor (not closed here).
@@ -22,10 +25,24 @@ class FdSource : public ByteSource {
  public:
   FdSource(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
   std::size_t read(char* buf, std::size_t n) override;
+  bool ready() override;
 
  private:
   int fd_;
   std::string name_;
+};
+
+/// Bytes held in memory (a block of an input cut for --threads), then those of `then`
+/// when given (the rest of the input after bytes read ahead).
+class StringSource : public ByteSource {
+ public:
+  explicit StringSource(std::string bytes, ByteSource* then = nullptr) : bytes_(std::move(bytes)), then_(then) {}
+  std::size_t read(char* buf, std::size_t n) override;
+
+ private:
+  std::string bytes_;
+  std::size_t at_ = 0;
+  ByteSource* then_;
 };
 
 /// A longest record line: beyond it the line is skipped and reported, so a huge line or
@@ -33,10 +50,14 @@ class FdSource : public ByteSource {
 inline constexpr std::size_t kMaxLine = 1 << 20;
 
 /// Lines of a byte source, "\n" or "\r\n" terminated (the last may lack it). A UTF-8
-/// byte-order mark at the very start is skipped.
+/// byte-order mark at the very start is skipped. A line longer than kMaxLine bytes (before
+/// its newline) is an error, however the bytes arrive.
 class LineInput {
  public:
   LineInput(ByteSource& src, std::string name);
+  /// The lines of `src` numbered from `first_line`: the rest of an input from one of its
+  /// lines (a block of it), so no byte-order mark is looked for.
+  LineInput(ByteSource& src, std::string name, std::size_t first_line);
 
   /// The next line without its terminator, valid until the next call; false at the end.
   /// Throws InputError for a line longer than kMaxLine (and skips it, so that the caller
@@ -57,6 +78,11 @@ class LineInput {
   int peek();
 
   std::size_t line_number() const { return line_; }  // of the line last returned
+  std::size_t next_line_number() const { return next_line_; }
+
+  /// The bytes read from the source but not yet returned as lines, which are no longer
+  /// this input's (the rest of the input is read on from the source by another reader).
+  std::string take_buffered();
   const std::string& name() const { return name_; }
 
  private:

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <string_view>
 
@@ -21,7 +22,7 @@ bool is_space(char c) {
 class TextReader : public Reader {
  public:
   TextReader(LineInput& in, const InputSpec& spec)
-      : in_(in), unit_(spec.unit), keep_time_(spec.keep_time), positional_time_(spec.positional_time),
+      : in_(&in), unit_(spec.unit), keep_time_(spec.keep_time), positional_time_(spec.positional_time),
         by_name_(detail::any_names(spec.groups)),
         picker_(by_name_ ? std::vector<ColumnGroup>{} : spec.groups, {}),
         grouped_(!spec.groups.empty()) {}
@@ -40,12 +41,62 @@ class TextReader : public Reader {
     return true;
   }
 
+  std::unique_ptr<Reader> fork(LineInput& in) const override {
+    auto r = std::make_unique<TextReader>(*this);
+    r->in_ = &in;
+    return r;
+  }
+
+  // As read() takes lines: a record ends after each line, but a bracketed one ([[ at the
+  // start of a line) after the line that closes its brackets, or passes kMaxLine bytes.
+  std::size_t record_end(std::string_view bytes) const override {
+    if (grouped_ || std::memchr(bytes.data(), '[', bytes.size()) == nullptr) {  // the common block
+      const std::size_t nl = bytes.rfind('\n');
+      return nl == std::string_view::npos ? 0 : nl + 1;
+    }
+    std::size_t end = 0, at = 0, depth = 0;
+    std::string_view line;
+    bool too_long = false;  // (LineInput's error: kMaxLine bytes before the newline)
+    auto next = [&]() {
+      const std::size_t nl = bytes.find('\n', at);
+      if (nl == std::string_view::npos) return false;
+      line = bytes.substr(at, nl - at);
+      too_long = line.size() > kMaxLine;
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      at = nl + 1;
+      return true;
+    };
+    auto count = [&] {
+      for (char c : line) {
+        if (c == '[') ++depth;
+        if (c == ']' && depth > 0) --depth;
+      }
+    };
+    while (next()) {
+      std::size_t first = 0;
+      while (first < line.size() && is_space(line[first])) ++first;
+      if (!too_long && first < line.size() && line[first] == '[') {
+        depth = 0;
+        count();
+        std::size_t joined = line.size();
+        while (depth != 0 && joined <= kMaxLine) {
+          if (!next()) return end;  // still open: more bytes decide
+          if (too_long) break;       // (the error ends the record; read on after it)
+          joined += 1 + line.size();
+          count();
+        }
+      }
+      end = at;
+    }
+    return end;
+  }
+
  private:
   bool read(Record& rec) {
     std::string_view line;
-    while (in_.next(line)) {
+    while (in_->next(line)) {
       rec.clear();
-      rec.line = in_.line_number();
+      rec.line = in_->line_number();
       if (keep_time_) time_line_.assign(line);
       std::size_t at = 0;
       while (at < line.size() && is_space(line[at])) ++at;
@@ -68,8 +119,8 @@ class TextReader : public Reader {
   double number(std::string_view field, std::size_t line, std::size_t at) const {
     std::optional<double> v = parse_number(field);
     if (!v) v = parse_value(field, unit_);  // (pi/4, 45deg, sqrt(2)/2)
-    if (!v) throw InputError({in_.name(), line, at + 1}, not_a_number(field));
-    if (const std::string why = out_of_range(field, *v); !why.empty()) throw InputError({in_.name(), line, at + 1}, why);
+    if (!v) throw InputError({in_->name(), line, at + 1}, not_a_number(field));
+    if (const std::string why = out_of_range(field, *v); !why.empty()) throw InputError({in_->name(), line, at + 1}, why);
     return *v;
   }
 
@@ -86,15 +137,15 @@ class TextReader : public Reader {
         if (joined_[i] == ']' && depth > 0) --depth;
       }
       std::string_view more;
-      if (depth == 0 || joined_.size() > kMaxLine || !in_.next(more)) break;
+      if (depth == 0 || joined_.size() > kMaxLine || !in_->next(more)) break;
       from = joined_.size() + 1;
       joined_ += '\n';
       starts.push_back(from);
-      lines.push_back(in_.line_number());
+      lines.push_back(in_->line_number());
       joined_.append(more);
     }
     if (depth != 0) {
-      throw InputError({in_.name(), rec.line, 1}, "a bracketed record ([[ ... ]) is not closed before the end of the input");
+      throw InputError({in_->name(), rec.line, 1}, "a bracketed record ([[ ... ]) is not closed before the end of the input");
     }
     std::size_t at = 0;
     const auto separator = [](char c) { return c == '[' || c == ']' || c == ',' || c == '\n' || is_space(c); };
@@ -115,7 +166,7 @@ class TextReader : public Reader {
   // --columns by position: the picked tokens are values, the others pass through as text.
   bool pick(std::string_view line, std::size_t at, Record& rec) {
     if (by_name_) {
-      throw InputError({in_.name(), rec.line, at + 1},
+      throw InputError({in_->name(), rec.line, at + 1},
                        "--columns names fields, but text has no field names: give positions (--columns 5-8)");
     }
     tokens_.clear();
@@ -138,7 +189,7 @@ class TextReader : public Reader {
   }
 
   [[noreturn]] void beyond(std::size_t position, std::size_t n, std::size_t line) const {
-    throw InputError({in_.name(), line, 1}, "--columns names value " + std::to_string(position) +
+    throw InputError({in_->name(), line, 1}, "--columns names value " + std::to_string(position) +
                                                 " but the line has " + std::to_string(n));
   }
 
@@ -146,7 +197,7 @@ class TextReader : public Reader {
     std::string_view text;
     std::size_t at;
   };
-  LineInput& in_;
+  LineInput* in_;
   AngleUnit unit_;
   bool keep_time_;
   std::size_t positional_time_;
@@ -160,7 +211,13 @@ class TextReader : public Reader {
 
 class TextWriter : public Writer {
  public:
-  TextWriter(Output& out, int precision) : out_(out), precision_(precision) {}
+  TextWriter(Output& out, int precision) : out_(&out), precision_(precision) {}
+  std::unique_ptr<Writer> fork(Output& out) const override {
+    auto w = std::make_unique<TextWriter>(*this);
+    w->out_ = &out;
+    return w;
+  }
+
 
   void write(const Record& in, std::span<const double> values) override {
     const Layout* l = in.layout != nullptr ? in.layout : (in.groups.empty() ? nullptr : in.groups.front().layout);
@@ -175,7 +232,7 @@ class TextWriter : public Writer {
       write_in_place(in, values);
       return;
     }
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     char line[16 * (kMaxNumber + 1)];  // the line is built here and appended once
     char* p = line;
     for (std::size_t n = 0; n < values.size(); ++n) {
@@ -188,14 +245,14 @@ class TextWriter : public Writer {
     }
     b.append(line, static_cast<std::size_t>(p - line));
     b += '\n';
-    out_.end_record();
+    out_->end_record();
   }
 
  private:
   // --to all: a line a representation, "label: values", a matrix as its rows; records
   // apart by a blank line.
   void write_labelled(const Layout& l, std::span<const double> values) {
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     if (records_++ != 0) b += '\n';
     std::size_t at = 0;
     for (const Part& p : l.parts) {
@@ -208,7 +265,7 @@ class TextWriter : public Writer {
       b += '\n';
       at += p.count;
     }
-    out_.end_record();
+    out_->end_record();
   }
 
   void write_in_place(const Record& in, std::span<const double> values) {
@@ -219,7 +276,7 @@ class TextWriter : public Writer {
         throw RecordRejected("field " + shown(f.text) + " cannot be written as a text token");
       }
     }
-    std::string& b = out_.buffer();
+    std::string& b = out_->buffer();
     bool first = true;
     std::size_t next = 0;
     for_each_part(
@@ -238,10 +295,10 @@ class TextWriter : public Writer {
         });
     b += '\n';
     text_.clear();
-    out_.end_record();
+    out_->end_record();
   }
 
-  Output& out_;
+  Output* out_;
   int precision_;
   std::vector<std::string> text_;  // the pass-through fields of the record, as text
   std::size_t records_ = 0;        // labelled records written

@@ -20,6 +20,7 @@
 #include "core/errors.hpp"
 #include "core/quaternion.hpp"
 #include "core/representation.hpp"
+#include "io/blocks.hpp"
 #include "io/format.hpp"
 #include "io/number.hpp"
 #include "support/chunk_source.hpp"
@@ -70,48 +71,35 @@ struct Run {
   std::string errors;
 };
 
-Run convert(std::string_view data, std::size_t chunk) {
-  std::vector<Rep> rep_of_layout;
-  io::InputSpec spec = make_spec(rep_of_layout);
-  // The input's length picks the --columns of the run (none, positions, or names), so
-  // that every reader path is fuzzed; both chunkings see the same.
-  if (data.size() % 4 == 1) spec.groups = {{{}, {2, 3, 4, 5}, {}}, {{}, {9, 8, 7, 6}, {}}};
-  if (data.size() % 4 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}, {}}};
-  if (data.size() % 8 == 6) spec.groups = {{{"t", "q", "s"}, {}, {}}};  // an array among numbers
-  if (data.size() % 4 == 3) spec.groups = {{{"pose.q"}, {}, {}}, {{"o.x", "o.y", "o.z", "o.w"}, {}, {}}};
-  spec.accepts = [](std::size_t n) { return n == 3 || n == 4 || n == 9 || n == 16; };
-  Run run;
-  try {
-    io::resolve_columns(spec);  // (as the driver does: names of a family in its order)
-  } catch (const io::NameError& e) {
-    run.errors += std::string(e.what()) + "\n";
-    return run;
-  }
-  test::ChunkSource src(data, chunk);
-  io::LineInput in(src, "fuzz");
-  const std::string format = ORIENT_FUZZ_FORMAT;
-  const io::Format f = format == "detect" ? io::detect_format(in) : *io::parse_format(format);
-  if (f == io::Format::csv) spec.delimiter = io::detect_delimiter(in);
-  const std::unique_ptr<io::Reader> reader = io::make_reader(f, in, spec);
-
+// The writers of every format: of a run, or of one block of it (--threads).
+struct Lane {
   io::Output outputs[4] = {{io::Output::kMemory, false}, {io::Output::kMemory, false},
                            {io::Output::kMemory, false}, {io::Output::kMemory, false}};
   std::unique_ptr<io::Writer> writers[4];
-  for (int k = 0; k < 4; ++k) writers[k] = io::make_writer(static_cast<io::Format>(k), outputs[k], -1);
+  std::size_t written[4] = {};
+};
 
+enum class Stop { end, names, enough };
+
+// Reads `reader`'s records through every conversion into `lane`: to the end, to a clash of
+// output names (which ends a run), or until `enough` (asked before each record).
+template <class Enough>
+Stop pump(io::Reader& reader, Lane& lane, std::string& errors, const io::InputSpec& spec,
+          const std::vector<Rep>& rep_of_layout, std::string_view data, Enough enough) {
   const Convention conv;
   io::Record rec;
   std::vector<double> values, other;  // (values: every group's output, in order)
   for (std::size_t guard = 0;; ++guard) {
     if (guard > data.size() + 8) broken("the reader does not advance", std::string(data));
+    if (guard > 0 && enough()) return Stop::enough;
     try {
-      if (!reader->next(rec)) break;
+      if (!reader.next(rec)) return Stop::end;
     } catch (const io::InputError& e) {
-      run.errors += e.where().text() + ": " + e.what() + "\n";
+      errors += e.where().text() + ": " + e.what() + "\n";
       continue;
     } catch (const io::NameError& e) {  // output names that clash: a usage error, the run ends
-      run.errors += std::string(e.what()) + "\n";
-      break;
+      errors += std::string(e.what()) + "\n";
+      return Stop::names;
     }
     const bool layout_of_spec =
         rec.layout >= spec.layouts.data() && rec.layout < spec.layouts.data() + spec.layouts.size();
@@ -140,7 +128,7 @@ Run convert(std::string_view data, std::size_t chunk) {
           const Pose p = decode_pose(Rep::quat, std::span<const double>(rec.values).subspan(first, count), pose, notes);
           encode_pose(Rep::quat, p, pose, values, notes);
         } catch (const InvalidValue& e) {
-          run.errors += std::string(e.what()) + "\n";
+          errors += std::string(e.what()) + "\n";
           ok = false;
           break;
         }
@@ -149,7 +137,7 @@ Run convert(std::string_view data, std::size_t chunk) {
       try {
         q = decode(rep, std::span<const double>(rec.values).subspan(first, count), conv, notes);
       } catch (const InvalidValue& e) {
-        run.errors += std::string(e.what()) + "\n";
+        errors += std::string(e.what()) + "\n";
         ok = false;
         break;
       }
@@ -206,18 +194,86 @@ Run convert(std::string_view data, std::size_t chunk) {
     }
     if (!ok) continue;
     for (int k = 0; k < 4; ++k) {
-      const std::size_t before = outputs[k].buffer().size();
+      const std::size_t before = lane.outputs[k].buffer().size();
       try {
-        writers[k]->write(rec, values);
+        lane.writers[k]->write(rec, values);
+        ++lane.written[k];
       } catch (const io::RecordRejected& e) {
-        if (outputs[k].buffer().size() != before) broken("a rejected record was partly written", std::string(data));
-        run.errors += std::string(e.what()) + "\n";
+        if (lane.outputs[k].buffer().size() != before) broken("a rejected record was partly written", std::string(data));
+        errors += std::string(e.what()) + "\n";
       }
     }
   }
+}
+
+Run convert(std::string_view data, std::size_t chunk, bool blocks) {
+  std::vector<Rep> rep_of_layout;
+  io::InputSpec spec = make_spec(rep_of_layout);
+  // The input's length picks the --columns of the run (none, positions, or names), so
+  // that every reader path is fuzzed; both chunkings see the same.
+  if (data.size() % 4 == 1) spec.groups = {{{}, {2, 3, 4, 5}, {}}, {{}, {9, 8, 7, 6}, {}}};
+  if (data.size() % 4 == 2) spec.groups = {{{"qx", "qy", "qz", "qw"}, {}, {}}};
+  if (data.size() % 8 == 6) spec.groups = {{{"t", "q", "s"}, {}, {}}};  // an array among numbers
+  if (data.size() % 4 == 3) spec.groups = {{{"pose.q"}, {}, {}}, {{"o.x", "o.y", "o.z", "o.w"}, {}, {}}};
+  spec.accepts = [](std::size_t n) { return n == 3 || n == 4 || n == 9 || n == 16; };
+  Run run;
+  try {
+    io::resolve_columns(spec);  // (as the driver does: names of a family in its order)
+  } catch (const io::NameError& e) {
+    run.errors += std::string(e.what()) + "\n";
+    return run;
+  }
+  test::ChunkSource src(data, chunk);
+  io::LineInput in(src, "fuzz");
+  const std::string format = ORIENT_FUZZ_FORMAT;
+  const io::Format f = format == "detect" ? io::detect_format(in) : *io::parse_format(format);
+  if (f == io::Format::csv) spec.delimiter = io::detect_delimiter(in);
+  const std::unique_ptr<io::Reader> reader = io::make_reader(f, in, spec);
+
+  Lane lane;
+  for (int k = 0; k < 4; ++k) lane.writers[k] = io::make_writer(static_cast<io::Format>(k), lane.outputs[k], -1);
+  if (!blocks) {
+    pump(*reader, lane, run.errors, spec, rep_of_layout, data, [] { return false; });
+  } else if (pump(*reader, lane, run.errors, spec, rep_of_layout, data, [&] {
+               return lane.written[0] > 0 && lane.written[1] > 0 && lane.written[2] > 0 && lane.written[3] > 0 &&
+                      reader->fork(in) != nullptr;
+             }) == Stop::enough) {
+    // As --threads: the rest in blocks of whole records (a few bytes each), on two threads,
+    // each block read by a fork of the reader and written by forks of the writers.
+    io::BlockPlan plan;
+    plan.threads = 2;
+    plan.block_bytes = 1 + data.size() % 13;
+    plan.record_end = [&](std::string_view b) { return reader->record_end(b); };
+    plan.worker = [&]() -> std::function<void(io::Block&)> {
+      return [&](io::Block& b) {
+        io::StringSource bytes(std::move(b.bytes));
+        io::LineInput lines(bytes, "fuzz", b.first_line);
+        const std::unique_ptr<io::Reader> r = reader->fork(lines);
+        if (r == nullptr) broken("a reader that forked once does not fork again", std::string(data));
+        Lane mine;
+        for (int k = 0; k < 4; ++k) mine.writers[k] = lane.writers[k]->fork(mine.outputs[k]);
+        std::string errors;
+        b.status = pump(*r, mine, errors, spec, rep_of_layout, data, [] { return false; }) == Stop::names ? 2 : 0;
+        b.said.push_back({false, std::move(errors)});
+        for (int k = 0; k < 4; ++k) b.said.push_back({false, std::move(mine.outputs[k].buffer())});
+      };
+    };
+    plan.deliver = [&](io::Block& b) {
+      if (b.stopped) std::rethrow_exception(b.stopped);
+      run.errors += b.said[0].line;
+      for (int k = 0; k < 4; ++k) lane.outputs[k].buffer() += b.said[1 + static_cast<std::size_t>(k)].line;
+      return b.status == 0;
+    };
+    io::BlockRest rest = io::run_blocks(src, in.take_buffered(), in.next_line_number(), plan);
+    if (!rest.stopped && !rest.cut) {  // a line without end: the rest on this thread
+      io::StringSource tail(std::move(rest.bytes), &src);
+      io::LineInput lines(tail, "fuzz", rest.first_line);
+      pump(*reader->fork(lines), lane, run.errors, spec, rep_of_layout, data, [] { return false; });
+    }
+  }
   for (int k = 0; k < 4; ++k) {
-    writers[k]->finish();
-    run.out[k] = outputs[k].buffer();
+    lane.writers[k]->finish();
+    run.out[k] = lane.outputs[k].buffer();
   }
   return run;
 }
@@ -295,17 +351,23 @@ void check_text(const std::string& text, bool numbers_only) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  const Run whole = convert(bytes, 1 << 16);
+  const Run whole = convert(bytes, 1 << 16, false);
   check_csv(whole.out[0]);
   check_json(whole.out[1], false);
   check_json(whole.out[2], true);
   check_text(whole.out[3], size % 4 == 0);
-  const Run bytewise = convert(bytes, 1);
+  const Run bytewise = convert(bytes, 1, false);
   for (int k = 0; k < 4; ++k) {
     if (bytewise.out[k] != whole.out[k]) broken("one byte at a time gives another output", whole.out[k]);
   }
   if (bytewise.errors != whole.errors) {
     broken("one byte at a time gives other errors", whole.errors + "---\n" + bytewise.errors);
   }
+  // In blocks of a few bytes on two threads (--threads), from pieces of three bytes.
+  const Run blocks = convert(bytes, 3, true);
+  for (int k = 0; k < 4; ++k) {
+    if (blocks.out[k] != whole.out[k]) broken("blocks on threads give another output", whole.out[k] + "---\n" + blocks.out[k]);
+  }
+  if (blocks.errors != whole.errors) broken("blocks on threads give other errors", whole.errors + "---\n" + blocks.errors);
   return 0;
 }
