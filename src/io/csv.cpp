@@ -171,47 +171,48 @@ class CsvReader : public Reader {
   // As read_line() and complete() take lines: a record ends after a line without quotes
   // or with its quotes closed, after a malformed one, or after the line that closes a
   // quoted field spanning lines; a spanning field that turns out malformed or too long
-  // gives its lines back, so the record after it starts on the line after its first.
+  // gives its lines back, so the record after it starts on the line after its first. A
+  // block ends only where the reader has read no further (`seen`): the lines given back
+  // are cut through only once it has read on past them.
   std::size_t record_end(std::string_view bytes) const override {
     if (std::memchr(bytes.data(), '"', bytes.size()) == nullptr) {  // the common block
       const std::size_t nl = bytes.rfind('\n');
       return nl == std::string_view::npos ? 0 : nl + 1;
     }
-    std::size_t end = 0, at = 0;
+    std::size_t end = 0, at = 0, seen = 0;
     std::string_view line;
     bool too_long = false;  // (LineInput's error: kMaxLine bytes before the newline)
-    auto next = [&](std::size_t& from) {  // the line at `from`, without its terminator
-      const std::size_t nl = bytes.find('\n', from);
+    auto next = [&]() {  // the line at `at`, without its terminator
+      const std::size_t nl = bytes.find('\n', at);
       if (nl == std::string_view::npos) return false;
-      line = bytes.substr(from, nl - from);
+      line = bytes.substr(at, nl - at);
       too_long = line.size() > kMaxLine;
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      from = nl + 1;
+      at = nl + 1;
+      seen = std::max(seen, at);
       return true;
     };
-    while (next(at)) {
+    while (next()) {
       const std::size_t after_first = at;
       const std::string_view t = trim(line);
-      if (t.empty() || t.front() == '#' || line.find('"') == std::string_view::npos || too_long) {
-        end = at;
-        continue;
-      }
-      QuoteCheck check(d_);
-      QuoteCheck::Result r = check.feed(line);
-      std::size_t joined = line.size();
-      while (r == QuoteCheck::Result::open) {
-        if (!next(at)) return end;  // still open: more bytes decide
-        if (too_long) break;  // (the error ends the record; read on after it)
-        joined += 1 + line.size();
-        if (joined > kMaxLine) {
-          r = QuoteCheck::Result::malformed;
-          break;
+      if (!(t.empty() || t.front() == '#' || line.find('"') == std::string_view::npos || too_long)) {
+        QuoteCheck check(d_);
+        QuoteCheck::Result r = check.feed(line);
+        std::size_t joined = line.size();
+        while (r == QuoteCheck::Result::open) {
+          if (!next()) return end;  // still open: more bytes decide
+          if (too_long) break;      // (the error ends the record; read on after it)
+          joined += 1 + line.size();
+          if (joined > kMaxLine) {
+            r = QuoteCheck::Result::malformed;
+            break;
+          }
+          r = check.feed("\n");
+          if (r == QuoteCheck::Result::open) r = check.feed(line);
         }
-        r = check.feed("\n");
-        if (r == QuoteCheck::Result::open) r = check.feed(line);
+        if (r == QuoteCheck::Result::malformed) at = after_first;  // the lines after it given back
       }
-      if (r == QuoteCheck::Result::malformed && at != after_first) at = after_first;  // given back
-      end = at;
+      if (at >= seen) end = at;
     }
     return end;
   }

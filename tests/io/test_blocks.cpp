@@ -103,7 +103,11 @@ TEST_CASE("blocks: a CSV record ends where the reader's does, quoted lines and a
   // A spanning field followed by text after its closing quote is malformed; its lines
   // after the first are read again as records: "y\"z" (malformed at once), then "3,4".
   CHECK(record_end(io::Format::csv, "1,\"x\ny\"z\n3,4\n") == 13);
+  // ... but not between them before the reader has read past them: "1,\"x" cannot be
+  // known malformed without the line after it.
   CHECK(record_end(io::Format::csv, "1,\"x\ny\"z\n3,\"4") == 9);
+  CHECK(record_end(io::Format::csv, "1,\"x\n\"\"\n,\"a\n") == 0);  // (given back: "\"\"" then ",\"a", open)
+  CHECK(record_end(io::Format::csv, "1,\"x\n\"\"\n,\"a\n9\"\n") == 15);
   // A comment or a blank line holds no record, quotes or not.
   CHECK(record_end(io::Format::csv, "# \"a quote\n\n1,2\n") == 16);
   // CRLF: the carriage return is not part of the field.
