@@ -65,7 +65,12 @@ std::optional<Rational> parse_time(std::string_view text) {
 std::string time_text(const Rational& t) {
   const bool negative = t.num < 0;
   const i128 n = magnitude(t.num);
-  if (t.den == 1) return (negative ? "-" : "") + digits(n);
+  // (The sign is inserted, not prefixed with "-" + s: GCC 12's -Wrestrict misfires there.)
+  auto signed_text = [negative](std::string s) {
+    if (negative) s.insert(s.begin(), '-');
+    return s;
+  };
+  if (t.den == 1) return signed_text(digits(n));
   // A terminating decimal: the denominator's only factors 2 and 5.
   i128 d = t.den;
   int places = 0;
@@ -83,10 +88,10 @@ std::string time_text(const Rational& t) {
       std::string s = digits(whole);
       const std::size_t point = static_cast<std::size_t>(places + more);
       if (s.size() <= point) s.insert(0, point + 1 - s.size(), '0');
-      s.insert(s.size() - point, ".");
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(s.size() - point), '.');
       while (s.back() == '0') s.pop_back();
       if (s.back() == '.') s.pop_back();
-      return (negative ? "-" : "") + s;
+      return signed_text(std::move(s));
     }
   }
   char buf[40];

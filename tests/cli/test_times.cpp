@@ -88,13 +88,13 @@ TEST_CASE("times: --dt 0.25 samples t0 + k/4 and nothing else") {
 
 TEST_CASE("times: --dt 0.1, --dt 1/30, --fps 30000/1001 and --dt 0.0333333, every written time") {
   std::vector<std::string> tenths, thirtieths, ntsc, rounded;
-  for (int k = 0; k <= 10; ++k) tenths.push_back(k == 0 ? "0" : k == 10 ? "1" : "0." + std::to_string(k));
+  for (int k = 0; k <= 10; ++k) tenths.push_back(k == 0 ? "0" : k == 10 ? "1" : std::string("0.").append(std::to_string(k)));
   for (int k = 0; k <= 30; ++k) thirtieths.push_back(shortest(k / 30.0));
   for (int k = 0; k * 1001 <= 30000; ++k) ntsc.push_back(shortest(k * 1001 / 30000.0));
   for (int k = 0; k < 30; ++k) {  // k * 0.0333333 exactly: 333333 k ten-millionths
     std::string d = std::to_string(333333 * k);
     d.insert(0, 8 - std::min<std::size_t>(8, d.size()), '0');
-    d.insert(1, ".");
+    d.insert(d.begin() + 1, '.');  // (not insert(1, "."): GCC 12's -Wrestrict misfires)
     while (d.back() == '0') d.pop_back();
     if (d.back() == '.') d.pop_back();
     rounded.push_back(d);
