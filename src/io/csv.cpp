@@ -179,29 +179,24 @@ class CsvReader : public Reader {
       const std::size_t nl = bytes.rfind('\n');
       return nl == std::string_view::npos ? 0 : nl + 1;
     }
-    std::size_t end = 0, at = 0, seen = 0;
-    std::string_view line;
-    bool too_long = false;  // (LineInput's error: kMaxLine bytes before the newline)
-    auto next = [&]() {  // the line at `at`, without its terminator
-      const std::size_t nl = bytes.find('\n', at);
-      if (nl == std::string_view::npos) return false;
-      line = bytes.substr(at, nl - at);
-      too_long = line.size() > kMaxLine;
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      at = nl + 1;
-      seen = std::max(seen, at);
+    std::size_t end = 0, seen = 0;
+    LineScan scan(bytes);
+    auto next = [&] {
+      if (!scan.next()) return false;
+      seen = std::max(seen, scan.at);
       return true;
     };
+    const std::string_view& line = scan.line;
     while (next()) {
-      const std::size_t after_first = at;
+      const std::size_t after_first = scan.at;
       const std::string_view t = trim(line);
-      if (!(t.empty() || t.front() == '#' || line.find('"') == std::string_view::npos || too_long)) {
+      if (!(t.empty() || t.front() == '#' || line.find('"') == std::string_view::npos || scan.too_long)) {
         QuoteCheck check(d_);
         QuoteCheck::Result r = check.feed(line);
         std::size_t joined = line.size();
         while (r == QuoteCheck::Result::open) {
           if (!next()) return end;  // still open: more bytes decide
-          if (too_long) break;      // (the error ends the record; read on after it)
+          if (scan.too_long) break;  // (the error ends the record; read on after it)
           joined += 1 + line.size();
           if (joined > kMaxLine) {
             r = QuoteCheck::Result::malformed;
@@ -210,9 +205,9 @@ class CsvReader : public Reader {
           r = check.feed("\n");
           if (r == QuoteCheck::Result::open) r = check.feed(line);
         }
-        if (r == QuoteCheck::Result::malformed) at = after_first;  // the lines after it given back
+        if (r == QuoteCheck::Result::malformed) scan.at = after_first;  // the lines after it given back
       }
-      if (at >= seen) end = at;
+      if (scan.at >= seen) end = scan.at;
     }
     return end;
   }

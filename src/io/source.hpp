@@ -49,6 +49,25 @@ class StringSource : public ByteSource {
 /// binary garbage without newlines costs bounded memory.
 inline constexpr std::size_t kMaxLine = 1 << 20;
 
+/// The whole lines of some bytes as LineInput gives them, without "\n" or "\r\n" (for a
+/// reader's record_end): next() is false at the first line without its newline.
+struct LineScan {
+  explicit LineScan(std::string_view b) : bytes(b) {}
+  bool next() {
+    const std::size_t nl = bytes.find('\n', at);
+    if (nl == std::string_view::npos) return false;
+    line = bytes.substr(at, nl - at);
+    too_long = line.size() > kMaxLine;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    at = nl + 1;
+    return true;
+  }
+  std::string_view bytes;
+  std::size_t at = 0;     // after the newline of the line last given
+  std::string_view line;  // that line
+  bool too_long = false;  // LineInput's error: more than kMaxLine bytes before its newline
+};
+
 /// Lines of a byte source, "\n" or "\r\n" terminated (the last may lack it). A UTF-8
 /// byte-order mark at the very start is skipped. A line longer than kMaxLine bytes (before
 /// its newline) is an error, however the bytes arrive.

@@ -54,39 +54,30 @@ class TextReader : public Reader {
       const std::size_t nl = bytes.rfind('\n');
       return nl == std::string_view::npos ? 0 : nl + 1;
     }
-    std::size_t end = 0, at = 0, depth = 0;
-    std::string_view line;
-    bool too_long = false;  // (LineInput's error: kMaxLine bytes before the newline)
-    auto next = [&]() {
-      const std::size_t nl = bytes.find('\n', at);
-      if (nl == std::string_view::npos) return false;
-      line = bytes.substr(at, nl - at);
-      too_long = line.size() > kMaxLine;
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      at = nl + 1;
-      return true;
-    };
+    std::size_t end = 0, depth = 0;
+    LineScan scan(bytes);
+    const std::string_view& line = scan.line;
     auto count = [&] {
       for (char c : line) {
         if (c == '[') ++depth;
         if (c == ']' && depth > 0) --depth;
       }
     };
-    while (next()) {
+    while (scan.next()) {
       std::size_t first = 0;
       while (first < line.size() && is_space(line[first])) ++first;
-      if (!too_long && first < line.size() && line[first] == '[') {
+      if (!scan.too_long && first < line.size() && line[first] == '[') {
         depth = 0;
         count();
         std::size_t joined = line.size();
         while (depth != 0 && joined <= kMaxLine) {
-          if (!next()) return end;  // still open: more bytes decide
-          if (too_long) break;       // (the error ends the record; read on after it)
+          if (!scan.next()) return end;  // still open: more bytes decide
+          if (scan.too_long) break;       // (the error ends the record; read on after it)
           joined += 1 + line.size();
           count();
         }
       }
-      end = at;
+      end = scan.at;
     }
     return end;
   }
