@@ -26,7 +26,8 @@ add_executable(orient_core_tests
   lecture/test_lecture.cpp)
 target_include_directories(orient_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orient_core_tests PRIVATE orient_test_main orient_io orient_warnings)
-catch_discover_tests(orient_core_tests TEST_PREFIX "core: ")
+# --warn NoTests: a name CTest mangles (a ";" splits it) fails rather than running nothing.
+catch_discover_tests(orient_core_tests TEST_PREFIX "core: " EXTRA_ARGS --warn NoTests)
 
 # The binary, run as a user runs it: exit statuses, messages, numbers.
 add_executable(orient_cli_tests
@@ -48,12 +49,13 @@ add_executable(orient_cli_tests
   cli/test_delta.cpp
   cli/test_homework.cpp
   cli/test_threads.cpp
+  cli/test_chunks.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")
 target_link_libraries(orient_cli_tests PRIVATE orient_test_main orient_cli orient_warnings)
 add_dependencies(orient_cli_tests orient)
-catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: ")
+catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: " EXTRA_ARGS --warn NoTests)
 
 # The man page renders without a warning and names every command.
 add_test(NAME "docs: man page renders cleanly and names every command"

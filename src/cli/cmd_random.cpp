@@ -44,7 +44,7 @@ int run_random(const RandomOptions& o, const std::vector<std::string>& args) {
   if (!o.common.output.empty()) out_fd.open(o.common.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
   io::Output output(out_fd.get(), o.common.unbuffered || ::isatty(out_fd.get()) != 0);
   const io::Format format = o.common.output_format.empty() ? io::Format::text : *io::parse_format(o.common.output_format);
-  const std::unique_ptr<io::Writer> writer = io::make_writer(format, output, o.common.precision, ',');
+  const std::unique_ptr<io::Writer> writer = o.common.writer(output, format);
   const std::optional<io::Cleaner> cleaner = o.common.cleaner(value_scales(o.to, conv));
   std::vector<std::string> names = field_names(o.to, conv, output_count(o.to, conv));  // named formats
   if (!o.common.to_columns.empty()) {  // --to-columns: these names instead

@@ -247,10 +247,7 @@ int run_command_line(const CommonOptions& opts, const std::vector<std::string>& 
   Fd out_fd(STDOUT_FILENO);
   if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
   io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
-  const std::unique_ptr<io::Writer> writer =
-      io::make_writer(opts.output_format.empty() ? io::Format::text
-                                                 : *io::parse_format(opts.output_format),
-                      output, opts.precision);
+  const std::unique_ptr<io::Writer> writer = opts.writer(output, io::Format::text);
   const std::string source = "command line";
   RecordSink sink(*writer, source, opts.strict, diag, opts.cleaner(flow.scales));
   if (opts.explain) {  // the worked steps, then the output as always
@@ -548,14 +545,26 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   io::Format in_format =
       opts.format.empty() ? io::detect_format(input) : *io::parse_format(opts.format);
   if (forced >= 0 && opts.format.empty()) in_format = forced == 0 ? io::Format::text : io::Format::csv;
-  spec.delimiter = forced > 0 ? static_cast<char>(forced)
-                              : (in_format == io::Format::csv ? io::detect_delimiter(input) : ',');
-  const io::Format out_format =
-      opts.output_format.empty() ? in_format : *io::parse_format(opts.output_format);
+  if (!opts.header.empty()) {  // --header: a CSV chunk, whatever its first line looks like
+    if (forced == 0 || (!opts.format.empty() && in_format != io::Format::csv)) {
+      throw UsageError(std::string("--header: only a CSV input has a header line; the input is ")
+                           .append(forced == 0 ? "text (--delimiter space)" : opts.format));
+    }
+    in_format = io::Format::csv;
+    spec.header = opts.header;
+  }
+  spec.delimiter = forced > 0                         ? static_cast<char>(forced)
+                   : !opts.header.empty()             ? io::delimiter_of(opts.header)
+                   : in_format == io::Format::csv     ? io::detect_delimiter(input)
+                                                      : ',';
   const char out_delimiter = in_format == io::Format::csv ? spec.delimiter : ',';
-  const std::unique_ptr<io::Reader> reader = io::make_reader(in_format, input, spec);
-  const std::unique_ptr<io::Writer> writer =
-      io::make_writer(out_format, output, opts.precision, out_delimiter);
+  std::unique_ptr<io::Reader> reader;
+  try {
+    reader = io::make_reader(in_format, input, spec);
+  } catch (const io::NameError& e) {  // --header's names
+    throw UsageError(e.what());
+  }
+  const std::unique_ptr<io::Writer> writer = opts.writer(output, in_format, out_delimiter);
   const std::optional<io::Cleaner> cleaner = opts.cleaner(flow.scales);
   RecordSink sink(*writer, source, opts.strict, diag, cleaner);
 

@@ -67,6 +67,15 @@ std::string listing_source(const CommonOptions& o, bool output) {
 
 }  // namespace
 
+std::unique_ptr<io::Writer> CommonOptions::writer(io::Output& out, io::Format fallback, char csv_delimiter) const {
+  const io::Format f = output_format.empty() ? fallback : *io::parse_format(output_format);
+  if (headerless_output && f != io::Format::csv) {
+    throw UsageError(std::string("--headerless-output: only CSV output has a header row; the output is ")
+                         .append(io::format_name(f)));
+  }
+  return io::make_writer(f, out, precision, csv_delimiter, !headerless_output);
+}
+
 std::optional<io::Cleaner> CommonOptions::cleaner(std::vector<Scale> scales) const {
   if (exact && precision >= 0) {
     throw UsageError("--exact and --precision contradict each other: --precision " +
@@ -139,9 +148,10 @@ constexpr Taken kTaken[] = {
     {"--to-row-vectors", kOutputConventions}, {"--to-column-vectors", kOutputConventions},
     {"--to-column-major", kOutputConventions}, {"--to-row-major", kOutputConventions},
     {"--to-frame", kOutputFrame}, {"--pose", kPose}, {"--input", kRecordsIn}, {"--format", kRecordsIn},
-    {"--delimiter", kRecordsIn}, {"--columns", kRecordsIn},
+    {"--delimiter", kRecordsIn}, {"--header", kRecordsIn}, {"--columns", kRecordsIn},
     {"--threads", kRecordsIn}, {"--block-size", kRecordsIn}, {"--output", kRecordsOut},
-    {"--output-format", kRecordsOut}, {"--to-columns", kRecordsOut}, {"--unbuffered", kRecordsOut},
+    {"--output-format", kRecordsOut}, {"--to-columns", kRecordsOut},
+    {"--headerless-output", kRecordsOut}, {"--unbuffered", kRecordsOut},
     {"--precision", kRecordsOut}, {"--exact", kRecordsOut}, {"--keep-going", kErrors}, {"--strict", kErrors},
     {"--continuous", kContinuity}, {"--time-column", kTime},
 };
@@ -320,6 +330,16 @@ void add_options(CLI::App& cmd, CommonOptions& o, unsigned caps) {
                                         : "--delimiter " + d + ": give one character, tab or space";
         })
         ->group(output);
+    cmd.add_option("--header", o.header,
+                   "The header line of a CSV input that has none (a chunk of a file), as the file "
+                   "writes it; a first line equal to it is that header")
+        ->type_name("LINE")
+        ->check(CLI::Validator([](std::string& v) {
+          return v.find_first_not_of(" \t") != std::string::npos && v.find_first_of("\r\n") == std::string::npos
+                     ? std::string()
+                     : "--header: give the header line, field names and delimiters, on one line";
+        }, ""))
+        ->group(output);
     cmd.add_option("--columns", o.columns,
                    "Input fields holding a rotation's values: names (qx,qy,qz,qw, read by name "
                    "when they are a rotation's), 1-based positions or ranges (5-8) in order; once per rotation of a record")
@@ -354,6 +374,9 @@ void add_options(CLI::App& cmd, CommonOptions& o, unsigned caps) {
         ->group(output);
   }
   if (has(kRecordsOut)) {
+    cmd.add_flag("--headerless-output", o.headerless_output,
+                 "Write CSV without its header row, so that chunks' outputs concatenate")
+        ->group(output);
     cmd.add_flag("--unbuffered", o.unbuffered,
                  "Write each record as soon as it is converted (always so on a terminal)")
         ->group(output);

@@ -1,6 +1,7 @@
 // The options every command shares: conventions, output, error policy. Defined once.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +48,8 @@ struct CommonOptions {
   std::string output_format;  // empty: the input's (text for command-line values)
   std::vector<std::string> columns;  // --columns, once per rotation: its fields (names or positions)
   std::string delimiter;      // --delimiter: csv's field delimiter (empty: detected)
+  std::string header;         // --header: a headerless CSV input's header line (empty: none)
+  bool headerless_output = false;  // --headerless-output: no CSV header row written
   unsigned threads = 1;       // --threads: 0 every core (cli/blocks.hpp)
   std::size_t block_size = 1 << 18;  // --block-size: the bytes of a block of --threads
   bool explain = false;       // orient explain COMMAND: the worked steps, then the output
@@ -60,6 +63,10 @@ struct CommonOptions {
   /// How output values at `scales` are cleaned: nullopt under --exact or --precision
   /// (which rounds them itself). Throws UsageError when both are given.
   std::optional<io::Cleaner> cleaner(std::vector<Scale> scales) const;
+  /// The writer of the records written to `out`: in --output-format, else `fallback`,
+  /// with --precision, and `csv_delimiter` for CSV. Throws UsageError for --headerless-output
+  /// unless the output is CSV (no other format has a header row to leave out).
+  std::unique_ptr<io::Writer> writer(io::Output& out, io::Format fallback, char csv_delimiter = ',') const;
   /// Whether output numbers are cleaned (neither --exact nor --precision).
   bool cleans() const { return !exact && precision < 0; }
 };
@@ -79,9 +86,10 @@ enum Capability : unsigned {
   kOutputFrame = 1U << 2,
   /// --pose: rotations with translations.
   kPose = 1U << 3,
-  /// Records read: --input --format --delimiter --columns --threads --block-size.
+  /// Records read: --input --format --delimiter --header --columns --threads --block-size.
   kRecordsIn = 1U << 4,
-  /// Records written: --output --output-format --to-columns --unbuffered --precision --exact.
+  /// Records written: --output --output-format --to-columns --headerless-output --unbuffered
+  /// --precision --exact.
   kRecordsOut = 1U << 5,
   /// A stream's errors: --keep-going; --strict for what needs more than rounding.
   kErrors = 1U << 6,

@@ -129,13 +129,31 @@ class CsvReader : public Reader {
  public:
   CsvReader(LineInput& in, const InputSpec& spec)
       : in_(&in), spec_(spec), d_(spec.delimiter), grouped_(!spec.groups.empty()),
-        check_(spec.delimiter) {}
+        check_(spec.delimiter) {
+    if (spec.header.empty()) return;
+    // --header: the names of a headerless input (a chunk of a file), read as its first
+    // line would be. What is wrong with them is the option's fault, not a line's.
+    QuoteCheck quotes(d_);
+    if (quotes.feed(spec.header) != QuoteCheck::Result::complete) {
+      throw NameError(std::string("--header ").append(spec.header).append(": its quotes are not those of a CSV line"));
+    }
+    std::vector<RawField> names;
+    split(spec.header, spec.header.find('"') != std::string::npos, d_, names);
+    try {
+      read_header(names, 0);
+    } catch (const InputError& e) {
+      throw NameError(std::string("--header ").append(spec.header).append(": ").append(e.what()));
+    }
+  }
 
   bool next(Record& rec) override {
     if (fatal_) return false;
     std::string_view text;
     if (!read_line(text)) return false;
-    if (!started_) {
+    if (!started_ && !spec_.header.empty()) {  // the chunk that has the header line itself
+      started_ = true;
+      if (text == spec_.header && !read_line(text)) return false;
+    } else if (!started_) {
       started_ = true;
       complete(text);
       split(text, has_quotes_, d_, fields_);
@@ -622,8 +640,8 @@ class CsvReader : public Reader {
 // names.
 class CsvWriter : public Writer {
  public:
-  CsvWriter(Output& out, int precision, char delimiter)
-      : out_(&out), precision_(precision), d_(delimiter) {}
+  CsvWriter(Output& out, int precision, char delimiter, bool header)
+      : out_(&out), precision_(precision), d_(delimiter), write_header_(header) {}
   std::unique_ptr<Writer> fork(Output& out) const override {
     auto w = std::make_unique<CsvWriter>(*this);
     w->out_ = &out;
@@ -651,11 +669,10 @@ class CsvWriter : public Writer {
     } else if (shape_ == Shape::none) {  // a header exactly when the input named its fields
       shape_ = Shape::named;
       names(in, values.size(), [&](const std::string& name) { header_.push_back(name); });
-      for (std::size_t n = 0; n < header_.size(); ++n) {
-        if (n != 0) b += d_;
+      for (std::size_t n = 0; n < header_.size() && write_header_; ++n) {
         detail::append_csv_field(b, header_[n], d_);
+        b += n + 1 < header_.size() ? d_ : '\n';
       }
-      b += '\n';
     } else {
       check_named(in, values.size());
     }
@@ -747,6 +764,7 @@ class CsvWriter : public Writer {
   Output* out_;
   int precision_;
   char d_;  // the delimiter
+  bool write_header_;  // false: --headerless-output (the rows are checked against it all the same)
   Shape shape_ = Shape::none;
   std::vector<std::string> header_;  // the names written, under Shape::named
   std::size_t count_ = 0;            // the fields of every row, under Shape::positional
@@ -758,8 +776,8 @@ std::unique_ptr<Reader> make_csv_reader(LineInput& in, const InputSpec& spec) {
   return std::make_unique<CsvReader>(in, spec);
 }
 
-std::unique_ptr<Writer> make_csv_writer(Output& out, int precision, char delimiter) {
-  return std::make_unique<CsvWriter>(out, precision, delimiter);
+std::unique_ptr<Writer> make_csv_writer(Output& out, int precision, char delimiter, bool header) {
+  return std::make_unique<CsvWriter>(out, precision, delimiter, header);
 }
 
 }  // namespace orient::io

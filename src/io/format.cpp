@@ -9,7 +9,7 @@ namespace orient::io {
 
 // The readers and writers of each format (csv.cpp, json.cpp, text.cpp).
 std::unique_ptr<Reader> make_csv_reader(LineInput& in, const InputSpec& spec);
-std::unique_ptr<Writer> make_csv_writer(Output& out, int precision, char delimiter);
+std::unique_ptr<Writer> make_csv_writer(Output& out, int precision, char delimiter, bool header);
 std::unique_ptr<Reader> make_jsonl_reader(LineInput& in, const InputSpec& spec);
 std::unique_ptr<Reader> make_json_reader(LineInput& in, const InputSpec& spec);
 std::unique_ptr<Writer> make_json_writer(Output& out, int precision, bool document);
@@ -48,9 +48,11 @@ Format detect_format(LineInput& in) {
   return line.find_first_of(",;\t") != std::string_view::npos ? Format::csv : Format::text;
 }
 
-char detect_delimiter(LineInput& in) {
+char detect_delimiter(LineInput& in) { return delimiter_of(in.peek_data_line()); }
+
+char delimiter_of(std::string_view line) {
   bool quoted = false, semicolon = false;
-  for (char c : in.peek_data_line()) {
+  for (char c : line) {
     if (c == '"') quoted = !quoted;
     if (quoted) continue;
     if (c == '\t') return '\t';
@@ -131,9 +133,9 @@ std::unique_ptr<Reader> make_reader(Format f, LineInput& in, const InputSpec& sp
   return make_text_reader(in, spec);
 }
 
-std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision, char delimiter) {
+std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision, char delimiter, bool header) {
   switch (f) {
-    case Format::csv: return make_csv_writer(out, precision, delimiter);
+    case Format::csv: return make_csv_writer(out, precision, delimiter, header);
     case Format::jsonl: return make_json_writer(out, precision, false);
     case Format::json: return make_json_writer(out, precision, true);
     case Format::text: break;

@@ -28,9 +28,11 @@ std::string_view format_name(Format f);
 /// text otherwise (an empty input is text).
 Format detect_format(LineInput& in);
 
-/// The CSV delimiter of the first data line: a tab or ';' when it has one outside quotes
-/// (neither is ever part of a number, and ';' is how spreadsheets that write decimal
-/// commas separate fields), else ','.
+/// The CSV delimiter of a line: a tab or ';' when it has one outside quotes (neither is
+/// ever part of a number, and ';' is how spreadsheets that write decimal commas separate
+/// fields), else ','.
+char delimiter_of(std::string_view line);
+/// delimiter_of() the first data line.
 char detect_delimiter(LineInput& in);
 
 /// "tab", "space", or one character: the delimiter --delimiter names ('\0' for space,
@@ -65,6 +67,9 @@ struct InputSpec {
   /// Groups are placed in the record in the order their first fields appear.
   std::vector<ColumnGroup> groups;
   char delimiter = ',';              // csv: the field delimiter
+  /// csv: the header line of an input that has none (--header), as the file writes it;
+  /// a first line equal to it is that header. Empty: the first line says.
+  std::string header;
   /// The command's unit, for values written as students write them in CSV and text
   /// fields (pi/4, 45 deg, sqrt(2)/2: parse_value).
   orient::AngleUnit unit = orient::AngleUnit::degrees;
@@ -128,7 +133,8 @@ class Writer {
   virtual std::unique_ptr<Writer> fork(Output& out) const = 0;
 };
 
-/// `delimiter`: csv's field delimiter.
-std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision, char delimiter = ',');
+/// `delimiter`: csv's field delimiter; `header`: whether csv writes its header row.
+std::unique_ptr<Writer> make_writer(Format f, Output& out, int precision, char delimiter = ',',
+                                    bool header = true);
 
 }  // namespace orient::io

@@ -94,7 +94,7 @@ TEST_CASE("times: grid samples are start + k dt rounded once, never accumulated"
         "0 0.03336666666666667 0.06673333333333334 ");  // 1001/30000 = 0.0333666...: 3 steps pass --end 0.1
 }
 
-TEST_CASE("times: a short decimal dt is exact; the last keyframe takes the place of a rounded fraction's sample") {
+TEST_CASE("times: a short decimal dt is exact, the last keyframe takes the place of a rounded fraction's sample") {
   // 0.0333333 is 1/30 rounded (within 5e-8, and 30 is far below 10^(7/2)): the keyframe 1
   // lies on the 1/30 grid (sample 30), so it is written in place of 30 * 0.0333333, with a note.
   const auto r = run_orient(words("interp --dt 0.0333333"), kTwoKeys);
@@ -183,7 +183,7 @@ TEST_CASE("keyframes: --method step holds each keyframe until the next") {
         "t,alpha,beta,gamma\n0.5,0,0,190\n");
 }
 
-TEST_CASE("keyframes: Euler keyframes come out as given; --method euler's samples are not wrapped") {
+TEST_CASE("keyframes: Euler keyframes come out as given, --method euler's samples are not wrapped") {
   // 190 to 350 about z: halfway 270, each keyframe as given (not -170 and -10).
   CHECK(run_orient(words("interp --from euler --method euler --steps 2"), "t,alpha,beta,gamma\n0,0,0,190\n1,0,0,350\n").out ==
         "t,alpha,beta,gamma\n0,0,0,190\n0.5,0,0,270\n1,0,0,350\n");

@@ -69,7 +69,7 @@ TEST_CASE("check: tolerance edges, in degrees") {
   CHECK(run_orient(words("check --from axis --tolerance 1 0 0 1 10  0 0 1 11.1")).status == 1);
 }
 
-TEST_CASE("check: an answer rounded to one decimal is right to that decimal; with --tolerance, off by its rounding") {
+TEST_CASE("check: an answer rounded to one decimal is right to that decimal, with --tolerance, off by its rounding") {
   // XYZ (45, 45, 45) is (0.7325, 0.4619, 0.1913, 0.4619): to one decimal, 0.7 0.5 0.2 0.5.
   const auto r = run_orient(words("check --from euler --given quat --order XYZ 45 45 45  0.7 0.5 0.2 0.5"));
   CHECK(r.status == 0);
@@ -80,7 +80,7 @@ TEST_CASE("check: an answer rounded to one decimal is right to that decimal; wit
   CHECK(has(t.out, "consistent with the rounding of the values given"));
 }
 
-TEST_CASE("check: a stream of pairs gets a result record each; status 1 if any differs") {
+TEST_CASE("check: a stream of pairs gets a result record each, status 1 if any differs") {
   const auto r = run_orient({"check", "--from", "euler", "--given", "quat"},
                             "expected_alpha,expected_beta,expected_gamma,given_w,given_x,given_y,given_z,id\n"
                             "0,0,90,0.7071067811865476,0,0,0.7071067811865476,a\n"

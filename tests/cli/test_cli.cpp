@@ -46,7 +46,7 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<d
 
 }  // namespace
 
-TEST_CASE("cli: orient --help lists every command; --version names the version") {
+TEST_CASE("cli: orient --help lists every command, --version names the version") {
   const auto r = run_orient({"--help"});
   CHECK(r.status == 0);
   for (const auto& c : kCommands) CHECK(r.out.find(c) != std::string::npos);
@@ -123,7 +123,7 @@ TEST_CASE("cli: --radians, --scalar-last, --canonical and --precision") {
   CHECK(run_orient(words("euler2quat --precision 3 45 45 45")).out == "0.845 0.191 0.462 0.191\n");
 }
 
-TEST_CASE("cli: default output is the decimal a result stands for; --exact the double itself") {
+TEST_CASE("cli: default output is the decimal a result stands for, --exact the double itself") {
   // Blender's 30 degrees about its z (up) is 30 degrees about three.js's y (up): 0 30 0.
   const std::string b2t = "convert --from euler --to euler --preset blender --to-preset three 0 0 30";
   CHECK(run_orient(words(b2t)).out == "0 30 0\n");
@@ -186,7 +186,7 @@ TEST_CASE("cli: Euler orders, intrinsic and extrinsic, proper and Tait-Bryan") {
   CHECK(r.err.find("gimbal lock") != std::string::npos);
 }
 
-TEST_CASE("cli: compose applies the rightmost first; --left and --right fix a factor") {
+TEST_CASE("cli: compose applies the rightmost first, --left and --right fix a factor") {
   // 90 about x, then 90 about z: takes y to z (x first) then z stays: rotate confirms.
   const std::string qx = "0.7071067811865476 0.7071067811865476 0 0";
   const std::string qz = "0.7071067811865476 0 0 0.7071067811865476";
@@ -305,7 +305,7 @@ TEST_CASE("cli: mistakes get orient's own message and the nearest name") {
   }
 }
 
-TEST_CASE("cli: -- ends the options; orient help is --help") {
+TEST_CASE("cli: -- ends the options, orient help is --help") {
   // 5 degrees about -z after "--", in that order.
   CHECK(run_orient(words("euler2quat -- 0 0 -5")).out == run_orient(words("euler2quat 0 0 -5")).out);
   CHECK(run_orient(words("help")).out == run_orient(words("--help")).out);

@@ -13,7 +13,7 @@ using orient::test::Result;
 using orient::test::run_orient;
 using orient::test::words;
 
-TEST_CASE("delta: consecutive steps, the first record giving none; each written in the later record's place") {
+TEST_CASE("delta: consecutive steps, the first record giving none, each written in the later record's place") {
   CHECK(run_orient(words("delta --from euler 0 0 30  0 0 90  0 0 100")).out == "0 0 60\n0 0 10\n");
   const Result r = run_orient(words("delta --from euler"), "frame,alpha,beta,gamma,note\n1,0,0,30,a\n2,0,0,90,b\n3,0,0,100,c\n");
   CHECK(r.out == "frame,alpha,beta,gamma,note\n2,0,0,60,b\n3,0,0,10,c\n");

@@ -107,7 +107,7 @@ TEST_CASE("errors: --keep-going reports each invalid record, skips it, and still
   CHECK(has(r.err, "stdin:4:1: expected 3 angles"));
 }
 
-TEST_CASE("errors: a non-unit quaternion is normalised with a warning; --strict rejects it") {
+TEST_CASE("errors: a non-unit quaternion is normalised with a warning, --strict rejects it") {
   const auto r = run_orient(words("quat2mat 0 0 0 2"));
   CHECK(r.status == 0);
   CHECK(has(r.err, "warning: command line: quaternion normalised: its norm was 2"));

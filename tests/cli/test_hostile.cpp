@@ -112,7 +112,7 @@ TEST_CASE("hostile: a failed write is status 4 with a message, for every command
   }
 }
 
-TEST_CASE("hostile: mean writes no mean of the records before an invalid one; with --keep-going, of the good ones") {
+TEST_CASE("hostile: mean writes no mean of the records before an invalid one, with --keep-going, of the good ones") {
   // The identity, a zero quaternion, 90 degrees about z: the mean of the two good ones is
   // 45 degrees about z (equal weights, by the symmetry of the two).
   const std::string in = "1,0,0,0\n0,0,0,0\n0.7071067811865476,0,0,0.7071067811865476\n";

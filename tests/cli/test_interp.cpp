@@ -7,6 +7,7 @@
 
 #include "support/process.hpp"
 
+using orient::test::has;
 using orient::test::numbers;
 using orient::test::run_orient;
 using orient::test::words;
@@ -68,7 +69,7 @@ TEST_CASE("interp: --steps N gives (K-1)N+1 records, each keyframe exactly once,
   }
 }
 
-TEST_CASE("interp: --dt samples t0, t0+dt, ... up to the last keyframe; --at exactly the times") {
+TEST_CASE("interp: --dt samples t0, t0+dt, ... up to the last keyframe, --at exactly the times") {
   const std::string keys = "0 1 0 0 0\n1 0 0 0 1\n";
   const auto r = run_orient({"interp", "--dt", "0.1"}, keys);
   REQUIRE(r.status == 0);
@@ -76,9 +77,15 @@ TEST_CASE("interp: --dt samples t0, t0+dt, ... up to the last keyframe; --at exa
   CHECK(r.out.rfind("1 0 0 0 1\n") == r.out.size() - 10);
   const auto fps = run_orient({"interp", "--dt", "0.04"}, "0 1 0 0 0\n2 0 0 0 1\n");  // 25 fps
   CHECK(lines(fps.out) == 51);
-  const auto at = run_orient({"interp", "--at", "0.75,0.25"}, keys);
+  const auto at = run_orient({"interp", "--at", "0.25,0.75"}, keys);
   CHECK(lines(at.out) == 2);
-  CHECK(numbers(at.out)[0] == 0.25);  // in time order
+  CHECK(numbers(at.out)[0] == 0.25);
+  // A stream is sampled as it is read, so the times are taken in the order given: a
+  // decreasing one is a usage error, not a silent sort.
+  const auto back = run_orient({"interp", "--at", "0.75,0.25"}, keys);
+  CHECK(back.status == 2);
+  CHECK(has(back.err, "0.25 after 0.75"));
+  CHECK(back.out.empty());
 }
 
 TEST_CASE("interp: the shorter arc, whatever the sign of each keyframe") {
@@ -102,7 +109,7 @@ TEST_CASE("interp: the shorter arc, whatever the sign of each keyframe") {
   }
 }
 
-TEST_CASE("interp: named time fields keep their name; other formats work") {
+TEST_CASE("interp: named time fields keep their name, other formats work") {
   const auto r = run_orient({"interp", "--from", "euler", "--steps", "2"},
                             "time,alpha,beta,gamma\n0,0,0,0\n10,0,0,90\n");
   CHECK(r.out.rfind("time,alpha,beta,gamma\n0,0,0,0\n5,0,0,", 0) == 0);

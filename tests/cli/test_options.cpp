@@ -138,7 +138,7 @@ TEST_CASE("options: each command lists exactly the shared options of what it doe
   }
 }
 
-TEST_CASE("options: --input reads the file as standard input is read; --output writes what standard output gets") {
+TEST_CASE("options: --input reads the file as standard input is read, --output writes what standard output gets") {
   for (const Command& c : kCommandsTaking) {
     INFO(c.name);
     std::vector<std::string> base = {c.name};  // a stream, or the values on the command line
@@ -187,7 +187,7 @@ TEST_CASE("options: --keep-going goes past an invalid record, still exiting 3") 
   }
 }
 
-TEST_CASE("options: explain and identify take no --input; explain writes its steps and output to --output") {
+TEST_CASE("options: explain and identify take no --input, explain writes its steps and output to --output") {
   CHECK(has(run_orient(words("identify --input x 1 0 0 0 1 0 0 0")).err, "identify does not take --input"));
   const Result e = run_orient(words("explain euler2quat --input x"));
   CHECK(e.status == 2);

@@ -132,7 +132,7 @@ TEST_CASE("poses: compose, inverse and rotate, multiplied out by hand") {
   check_close(numbers(run_orient(words("rotate --pose " + kRz90T123 + "  1 0 0")).out), {1, 3, 3});
 }
 
-TEST_CASE("poses: inverse times pose is the identity; composition is associative") {
+TEST_CASE("poses: inverse times pose is the identity, composition is associative") {
   const std::string a = "0.3 -1.2 5 0.5 0.5 0.5 0.5", b = "-2 0.25 1 0.9 0.1 -0.3 0.2", c = "7 8 -9 0.1 0.2 0.3 0.9";
   const auto inv = run_orient(words("inverse --pose " + a));
   check_close(numbers(run_orient(words("compose --pose --canonical " + a + " " + inv.out)).out), {0, 0, 0, 1, 0, 0, 0});

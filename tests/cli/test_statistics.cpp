@@ -57,7 +57,7 @@ TEST_CASE("mean: scipy's Rotation.mean, unweighted and weighted") {
                 {-0.11237008672142018, -0.212575708538992, -0.3318489585284884, -0.9121736679344143}, 1e-12);
 }
 
-TEST_CASE("mean: of copies of R is R, whatever their signs; of 30 and 90 degrees about z, 60") {
+TEST_CASE("mean: of copies of R is R, whatever their signs, of 30 and 90 degrees about z, 60") {
   const std::string r = "0.5 0.5 0.5 0.5\n-0.5 -0.5 -0.5 -0.5\n0.5 0.5 0.5 0.5\n";
   same_rotation(numbers(run_orient(words("mean --format text"), r).out), {0.5, 0.5, 0.5, 0.5}, 1e-15);
   const auto sixty = numbers(run_orient(words("mean --from euler 0 0 30  0 0 90")).out);

@@ -128,7 +128,7 @@ TEST_CASE("threads: commands with state say they run on one thread, and do") {
   CHECK(run_orient(words("delta --threads 1"), "1,0,0,0\n0,0,0,1\n").err.empty());
 }
 
-TEST_CASE("threads: a closed pipe ends the run with status 0; a bad record stops it as on one thread") {
+TEST_CASE("threads: a closed pipe ends the run with status 0, a bad record stops it as on one thread") {
   const Result r = run_shell(
       "awk 'BEGIN { for (k = 0; k < 400000; k++) print k % 90 \",0,0\" }' | "
       "{ \"$ORIENT\" euler2quat --threads 2 --block-size 4096; echo \"status $?\" >&2; } | head -1");

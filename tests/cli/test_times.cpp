@@ -109,7 +109,7 @@ TEST_CASE("times: --dt 0.1, --dt 1/30, --fps 30000/1001 and --dt 0.0333333, ever
   CHECK(has(r.err, "--dt 0.0333333 is 1/30 rounded"));
 }
 
-TEST_CASE("times: frame numbers at 24 fps, resampled at 12: frames 1, 3, 5; and units on the options") {
+TEST_CASE("times: frame numbers at 24 fps, resampled at 12: frames 1, 3, 5, and units on the options") {
   std::string in = "frame,w,x,y,z\n";
   for (int f = 1; f <= 9; ++f) in += std::to_string(f) + (f % 2 == 1 ? ",1,0,0,0\n" : ",0,0,0,1\n");
   CHECK(times(run_orient(words("interp --time-unit frames --fps 24 --to-fps 12"), in).out) ==

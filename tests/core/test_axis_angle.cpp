@@ -20,7 +20,7 @@ TEST_CASE("axis_angle_to_quat: the lecture's pitch, yaw and roll by +-45 degrees
   }
 }
 
-TEST_CASE("axis_angle_to_quat: the axis need not be unit length; zero axis and angle is identity") {
+TEST_CASE("axis_angle_to_quat: the axis need not be unit length, zero axis and angle is identity") {
   const Quat q = axis_angle_to_quat(Vec3(0, 0, 5), 90, AngleUnit::degrees);
   CHECK(q.w == Approx(std::sqrt(0.5)));
   CHECK(q.z == Approx(std::sqrt(0.5)));

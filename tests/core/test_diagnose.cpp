@@ -148,7 +148,7 @@ TEST_CASE("judge: one Euler angle wrong is named, with its expected value") {
   CHECK(v.mistake_degrees == -1);
 }
 
-TEST_CASE("judge_pose: the inverse pose is named; a translation apart is not the same pose") {
+TEST_CASE("judge_pose: the inverse pose is named, a translation apart is not the same pose") {
   Convention pose;
   pose.pose = true;
   // T = (90 about z, t = (1, 0, 0)); T^-1 = (-90 about z, -R^T t) = (-90, (0, 1, 0)) by hand.

@@ -16,7 +16,7 @@ const Quat kIdentity(1, 0, 0, 0);
 const Quat kZ90(std::cos(kPi / 4), 0, 0, std::sin(kPi / 4));
 }  // namespace
 
-TEST_CASE("keyframes: slerp halfway between the identity and 90 about z is 45 about z; positions linearly") {
+TEST_CASE("keyframes: slerp halfway between the identity and 90 about z is 45 about z, positions linearly") {
   const std::vector<Keyframe> w = {key(0, kIdentity, Vec3(0, 0, 0), {10}), key(2, kZ90, Vec3(2, 4, 6), {20})};
   const Segment s(w, 0, InterpMethod::slerp, EulerOrder{}, AngleUnit::degrees);
   const Quat q = s.rotation(0.5);

@@ -189,7 +189,7 @@ TEST_CASE("preset ros: tf2 setRPY(roll, pitch, yaw), fixed axes x, y, z") {
   CHECK(field_names(Rep::euler, c, 3) == std::vector<std::string>{"roll", "pitch", "yaw"});
 }
 
-TEST_CASE("preset aerospace: yaw, pitch, roll; R = Rz(yaw) Ry(pitch) Rx(roll), body to NED") {
+TEST_CASE("preset aerospace: yaw, pitch, roll, R = Rz(yaw) Ry(pitch) Rx(roll), body to NED") {
   const Convention c = in_radians(preset("aerospace"));
   check_euler(c, 1, [](double yaw, double pitch, double roll) { return qz(yaw) * qy(pitch) * qx(roll); });
   const Quat q = dec(Rep::euler, {0.5, -0.2, 0.1}, c);

@@ -129,7 +129,7 @@ TEST_CASE("axis_rotation: the lecture's (cos theta/2, sin theta/2 u) about x, y 
   CHECK(same(axis_rotation(2, 180, AngleUnit::degrees), K));
 }
 
-TEST_CASE("renormalize: unit to rounding is left alone; a few ulps off is corrected") {
+TEST_CASE("renormalize: unit to rounding is left alone, a few ulps off is corrected") {
   const double r = 0.70710678118654757;  // sqrt(1/2) correctly rounded: |q|^2 = 1 + 2.2e-16
   CHECK(same(renormalize(Quat(r, r, 0, 0)), Quat(r, r, 0, 0)));
   // (0.5 + 1 ulp) x 4: |q|^2 = 1 + 4.4e-16, corrected to exactly 0.5.

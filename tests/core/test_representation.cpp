@@ -25,7 +25,7 @@ Quat dec(Rep rep, std::vector<double> v, const Convention& c = {}) {
 const Quat kRz90(std::sqrt(0.5), 0, 0, std::sqrt(0.5));
 }  // namespace
 
-TEST_CASE("encode mat: row-major, column vectors; --row-vectors and --column-major transpose") {
+TEST_CASE("encode mat: row-major, column vectors, --row-vectors and --column-major transpose") {
   const std::vector<double> m = enc(Rep::mat, kRz90);
   const std::vector<double> expected = {0, -1, 0, 1, 0, 0, 0, 0, 1};
   const std::vector<double> transposed = {0, 1, 0, -1, 0, 0, 0, 0, 1};
@@ -76,7 +76,7 @@ TEST_CASE("decode quat: scalar first by default, x y z w with --scalar-last") {
   CHECK(out == std::vector<double>{0.1, 0.2, 0.3, 0.5});
 }
 
-TEST_CASE("decode quat: normalised, with the norm noted; rounding alone is not renormalised") {
+TEST_CASE("decode quat: normalised, with the norm noted, rounding alone is not renormalised") {
   Notes notes;
   const Quat q = decode(Rep::quat, std::vector<double>{0, 0, 0, 2}, Convention{}, notes);
   CHECK(q.z == 1);
@@ -117,7 +117,7 @@ TEST_CASE("decode mat: a rounded matrix is projected, and noted beyond rounding"
   CHECK(test::quat_gap(q, test::from_axis(Vec3(0, 0, 1), std::atan2(0.5, 0.87))) < 1e-15);
 }
 
-TEST_CASE("decode axis and rotvec; encode axis in degrees unless radians") {
+TEST_CASE("decode axis and rotvec, encode axis in degrees unless radians") {
   const Quat q = dec(Rep::axis, {0, 0, 2, 90});
   CHECK(test::quat_gap(q, kRz90) < test::kFewUlps);
   CHECK(test::quat_gap(dec(Rep::rotvec, {0, 0, test::kPi / 2}), kRz90) < test::kFewUlps);

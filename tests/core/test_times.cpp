@@ -44,7 +44,7 @@ TEST_CASE("times: exact comparison and arithmetic at the size of nanosecond stam
   CHECK(time_text(*quotient(Rational{1, 4}, Rational{1, 100})) == "25");
 }
 
-TEST_CASE("times: options in seconds or with their unit; frames at a rate") {
+TEST_CASE("times: options in seconds or with their unit, frames at a rate") {
   const auto dt = parse_quantity("10ms");
   REQUIRE(dt.has_value());
   CHECK(dt->unit == TimeUnit::ms);

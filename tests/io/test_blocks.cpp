@@ -79,7 +79,7 @@ std::string joined(const std::vector<std::string>& v) {
 
 }  // namespace
 
-TEST_CASE("blocks: JSON Lines and text records end at a newline; a bracketed matrix when it closes") {
+TEST_CASE("blocks: JSON Lines and text records end at a newline, a bracketed matrix when it closes") {
   CHECK(record_end(io::Format::jsonl, "[1,0,0,0]\n[0,1") == 10);
   CHECK(record_end(io::Format::jsonl, "[1,0,0,0") == 0);
   CHECK(record_end(io::Format::text, "1 0 0 0\n0 1") == 8);

@@ -21,7 +21,7 @@ TEST_CASE("detect_format: JSON by its first byte, csv by a comma on the first li
   CHECK(convert("", spec).detected == Format::text);
 }
 
-TEST_CASE("text: numbers per line; blank and # lines skipped; a non-number names line and column") {
+TEST_CASE("text: numbers per line, blank and # lines skipped, a non-number names line and column") {
   const auto c = convert("1 2 3\n\n# a comment\n  -4\t5.5   6\r\n1 x2 3\n", quat_spec());
   CHECK(c.out == "1 2 3\n-4 5.5 6\n");
   CHECK(c.errors == "in:5:3: not a number: \"x2\"\n");
@@ -33,7 +33,7 @@ TEST_CASE("csv: without a header every field is a value, and no header is writte
   CHECK(c.errors.empty());
 }
 
-TEST_CASE("csv: a header names the fields; others pass through in place") {
+TEST_CASE("csv: a header names the fields, others pass through in place") {
   const auto c = convert("frame,w,x,y,z,label\n7,1,0,0,0,first\n8,0,1,0,0,\"a, \"\"quoted\"\" b\"\n",
                          quat_spec());
   CHECK(c.out ==
@@ -45,7 +45,7 @@ TEST_CASE("csv: named fields in any order are read in the representation's order
   CHECK(c.out == "{\"w\":2,\"x\":0,\"y\":0,\"z\":0.5,\"t\":9}\n");
 }
 
-TEST_CASE("csv: a quoted field may hold a line break; CRLF line ends are accepted") {
+TEST_CASE("csv: a quoted field may hold a line break, CRLF line ends are accepted") {
   // Output lines end in LF, and so does the line break inside the quoted field.
   const auto c = convert("w,x,y,z,note\r\n1,0,0,0,\"two\r\nlines\"\r\n0,0,0,1,x\r\n", quat_spec());
   CHECK(c.out == "w,x,y,z,note\n1,0,0,0,\"two\nlines\"\n0,0,0,1,x\n");
@@ -118,7 +118,7 @@ TEST_CASE("json: one array of records, read and written as a stream") {
   CHECK(convert("[]", quat_spec()).out == "[]\n");
 }
 
-TEST_CASE("json: a bad record is skipped; a broken document stops with its position") {
+TEST_CASE("json: a bad record is skipped, a broken document stops with its position") {
   const auto c = convert("[[1,0,0,0],{\"a\":1},[0,1,0,0] [0,0,1,0]]", quat_spec());
   CHECK(c.out == "[\n[1,0,0,0],\n[0,1,0,0]\n]\n");
   CHECK(c.errors.find("in:1:12: the object names no rotation fields") == 0);

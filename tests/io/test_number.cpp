@@ -9,7 +9,7 @@
 using namespace orient::io;
 using orient::kPi;
 
-TEST_CASE("parse_number: signs, points, exponents, inf and nan; nothing trailing") {
+TEST_CASE("parse_number: signs, points, exponents, inf and nan, nothing trailing") {
   CHECK(*parse_number("45") == 45);
   CHECK(*parse_number("-30") == -30);
   CHECK(*parse_number("+1.5") == 1.5);
@@ -107,7 +107,7 @@ TEST_CASE("clean: within 2^-47 of the scale, and only decimals with 10 digits be
   CHECK(clean(1e13 + 0.001, 1e13) == 1e13 + 0.001);
 }
 
-TEST_CASE("clean: random decimals with rounding noise come back; farther ones stay") {
+TEST_CASE("clean: random decimals with rounding noise come back, farther ones stay") {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> places(0, 9), noise(-30, 30);
   for (const double scale : {1.0, 180.0, kPi}) {

@@ -93,7 +93,7 @@ TEST_CASE("lecture, Matrices and Quaternions: trace(M) = 4w^2, x = (m32 - m23)/4
   check_quat(mat_to_quat(m), q.w, q.x, q.y, q.z, kExact);
 }
 
-TEST_CASE("lecture, Matrices and Quaternions: the trace path fails at 180 degrees; Shepperd's does not") {
+TEST_CASE("lecture, Matrices and Quaternions: the trace path fails at 180 degrees, Shepperd's does not") {
   const Mat3 m = test::rows(-1, 0, 0, 0, 1, 0, 0, 0, -1);  // 180 degrees about y: trace4 = 0
   CHECK(element(m, 0, 0) + element(m, 1, 1) + element(m, 2, 2) + 1 == 0);
   check_quat(canonical(mat_to_quat(m)), 0, 0, 1, 0, 0);
