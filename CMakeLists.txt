@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(orient VERSION 0.1.0 LANGUAGES CXX
-        DESCRIPTION "3D rotations on the command line: Euler angles, quaternions, matrices, axis-angle")
+# (No DESCRIPTION: CPack would prepend it to each package's own synopsis, below.)
+project(orient VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -59,31 +59,57 @@ if(ORIENT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(TARGETS orient RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES man/orient.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Two packages' worth of files (cpack -G DEB makes one .deb each): "runtime" is the binary
+# with its man page (gzipped, as Debian keeps them), completions and copyright; "dev" the
+# core library as a CMake package: find_package(orient) gives orient::core, its headers
+# under include/orient (#include "core/quaternion.hpp"), GLM found for it.
+install(TARGETS orient RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/orient.1.gz
+  COMMAND gzip -9nc ${PROJECT_SOURCE_DIR}/man/orient.1 > ${PROJECT_BINARY_DIR}/orient.1.gz
+  DEPENDS ${PROJECT_SOURCE_DIR}/man/orient.1 COMMENT "orient.1.gz")
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/changelog.gz
+  COMMAND gzip -9nc ${PROJECT_SOURCE_DIR}/cmake/changelog > ${PROJECT_BINARY_DIR}/changelog.gz
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/changelog COMMENT "changelog.gz")
+add_custom_target(orient_man ALL DEPENDS ${PROJECT_BINARY_DIR}/orient.1.gz ${PROJECT_BINARY_DIR}/changelog.gz)
+install(FILES ${PROJECT_BINARY_DIR}/orient.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
+install(FILES cmake/copyright ${PROJECT_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/orient
+        COMPONENT runtime)
+install(FILES cmake/copyright ${PROJECT_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/liborient-dev
+        COMPONENT dev)
 
-# The core library as a CMake package: find_package(orient) gives orient::core, its
-# headers under include/orient (#include "core/quaternion.hpp") and GLM found for it.
-set_target_properties(orient_warnings PROPERTIES EXPORT_NAME warnings)  # (linked privately)
-install(TARGETS orient_core orient_warnings EXPORT orientTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY src/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orient/core FILES_MATCHING PATTERN "*.hpp")
-install(EXPORT orientTargets NAMESPACE orient:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
+install(TARGETS orient_core EXPORT orientTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY src/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orient/core COMPONENT dev
+        FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT orientTargets NAMESPACE orient:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient COMPONENT dev)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/orientConfig.cmake.in ${PROJECT_BINARY_DIR}/orientConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/orientConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/orientConfig.cmake ${PROJECT_BINARY_DIR}/orientConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orient COMPONENT dev)
 
-# cpack -G DEB: a Debian package of the binary, the man page and the library's package.
+# cpack -G DEB: orient_VERSION_ARCH.deb (the binary: a static one depends on nothing) and
+# liborient-dev_VERSION_ARCH.deb (depends on libglm-dev, which its headers include).
 set(CPACK_PACKAGE_NAME orient)
-set(CPACK_PACKAGE_CONTACT "orient maintainers <orient@localhost>")
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)          # libc, libstdc++ from the binary itself
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev")  # for the CMake package's orient::core
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_PACKAGE_CONTACT "orient maintainers <maintainers@orient.example.org>")
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL runtime dev)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME orient)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)  # libc, libstdc++ of a dynamic binary; none of a static one
+set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "3D rotations on the command line
+Converts, composes, interpolates and checks rotations between Euler angles (12
+sequences, intrinsic and extrinsic), quaternions, rotation matrices, axis-angle
+and rotation vectors, record by record on CSV and JSON streams.")
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME liborient-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libglm-dev")
+set(CPACK_DEBIAN_DEV_DESCRIPTION "3D rotation library of orient (C++20, static)
+The core of the orient tool: exact conversions between Euler angles,
+quaternions, matrices and axis-angle, interpolation and averaging, as the
+CMake package orient (find_package(orient), target orient::core).")
 include(CPack)
 
 # `cmake --build --preset dev --target format` formats the sources (if clang-format is there).

@@ -19,7 +19,10 @@ add_library(orient::core ALIAS orient_core)
 target_include_directories(orient_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orient>)
 set_target_properties(orient_core PROPERTIES EXPORT_NAME core)  # find_package(orient): orient::core
-target_link_libraries(orient_core PUBLIC glm::glm PRIVATE orient_warnings)
+# Its headers need C++20 (a consumer gets it from the package); the warnings are this
+# build's own, never exported.
+target_compile_features(orient_core PUBLIC cxx_std_20)
+target_link_libraries(orient_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:orient_warnings>)
 
 # I/O: numbers and records in and out.
 add_library(orient_io STATIC
@@ -85,6 +88,9 @@ add_custom_command(
   COMMENT "Shell completions from orient's own definitions"
   VERBATIM)
 add_custom_target(orient_completions ALL DEPENDS ${orient_completions}/orient)
-install(FILES ${orient_completions}/orient DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
-install(FILES ${orient_completions}/_orient DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
-install(FILES ${orient_completions}/orient.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+install(FILES ${orient_completions}/orient DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        COMPONENT runtime)
+install(FILES ${orient_completions}/_orient DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions
+        COMPONENT runtime)
+install(FILES ${orient_completions}/orient.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d
+        COMPONENT runtime)

@@ -77,13 +77,19 @@ add_test(NAME "install: bash completes commands, options and their values"
 add_test(NAME "install: find_package(orient) gives orient::core"
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.sh ${PROJECT_BINARY_DIR})
 add_test(NAME "install: cpack makes a .deb that declares, holds and runs orient"
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${PROJECT_BINARY_DIR})
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("install: cpack makes a .deb that declares, holds and runs orient" PROPERTIES SKIP_RETURN_CODE 77)
 
 # A CSV over every core with GNU parallel equals one process's output (skipped without it).
 add_test(NAME "example: parallel"
-  COMMAND env ORIENT=$<TARGET_FILE:orient> sh ${PROJECT_SOURCE_DIR}/examples/parallel.sh)
+  COMMAND env ORIENT=$<TARGET_FILE:orient> sh ${PROJECT_SOURCE_DIR}/examples/parallel.sh --check)
 set_tests_properties("example: parallel" PROPERTIES SKIP_RETURN_CODE 77)
+
+# examples/spark_pipe.py on PySpark in local[2] equals one process (label spark; skipped
+# without the PySpark and Java that scripts/oracles.sh installs).
+add_test(NAME "example: spark"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/spark/check_spark.sh ${ORIENT_ORACLES} $<TARGET_FILE:orient>)
+set_tests_properties("example: spark" PROPERTIES LABELS spark SKIP_RETURN_CODE 77)
 
 # Every example in examples/ is run and compared with its expected output.
 foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames blender-to-three kitti-to-tum gltf-channel continuous-euler)

@@ -35,7 +35,8 @@ const std::vector<std::pair<std::string, std::string>> kShared = {
     {"--to-frame", "ENU"},     {"--input", "FILE"},      {"--format", "csv"},        {"--delimiter", ","},
     {"--columns", "1-4"},      {"--output", "FILE"},     {"--output-format", "jsonl"}, {"--to-columns", "a,b,c,d"},
     {"--unbuffered", ""},      {"--precision", "3"},     {"--exact", ""},            {"--keep-going", ""},
-    {"--strict", ""},          {"--continuous", ""},     {"--time-column", "1"},
+    {"--strict", ""},          {"--continuous", ""},     {"--time-column", "1"},    {"--header", "qw,qx,qy,qz"},
+    {"--headerless-output", ""}, {"--threads", "2"},     {"--block-size", "4096"},
 };
 
 enum Group : unsigned {
@@ -56,6 +57,8 @@ const std::map<std::string, unsigned> kGroupOf = {
     {"--output-format", records_out}, {"--to-columns", records_out}, {"--unbuffered", records_out},
     {"--precision", records_out},  {"--exact", records_out},       {"--keep-going", errors},
     {"--strict", errors},          {"--continuous", continuity},   {"--time-column", time},
+    {"--header", records_in},      {"--headerless-output", records_out}, {"--threads", records_in},
+    {"--block-size", records_in},
 };
 
 struct Command {
