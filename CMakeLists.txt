@@ -16,7 +16,7 @@ option(ORIENT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; see t
 # A static binary starts without the dynamic loader (a one-value call costs about half as
 # much; bench/README.md) and runs on any x86-64 Linux. Sanitizers need dynamic linking.
 option(ORIENT_STATIC "Link the orient binary statically (glibc, libstdc++)" ON)
-if(ORIENT_SANITIZE OR ORIENT_FUZZ)
+if(ORIENT_SANITIZE OR ORIENT_FUZZ OR EMSCRIPTEN)
   set(ORIENT_STATIC OFF)
 endif()
 
@@ -38,9 +38,22 @@ if(ORIENT_FUZZ)  # every target instrumented for coverage; the targets link libF
   target_link_options(orient_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-find_package(glm REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3.11 REQUIRED)
+if(EMSCRIPTEN)
+  # The web page's build (scripts/build-web.sh): orient as a WebAssembly module. The
+  # header-only libraries are the host's Debian packages, seen through ORIENT_WEB_INCLUDE
+  # (their directories alone: the host's /usr/include would hide emscripten's libc).
+  set(ORIENT_WEB_INCLUDE "" CACHE PATH "A directory holding glm/, CLI/ and nlohmann/ (scripts/build-web.sh)")
+  foreach(dep glm::glm CLI11::CLI11 nlohmann_json::nlohmann_json)
+    add_library(${dep} INTERFACE IMPORTED)
+    set_target_properties(${dep} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${ORIENT_WEB_INCLUDE})
+  endforeach()
+  add_compile_options(-fexceptions)  # orient reports bad input by exceptions
+  add_link_options(-fexceptions)
+else()
+  find_package(glm REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3.11 REQUIRED)
+endif()
 
 include(GNUInstallDirs)
 add_subdirectory(src)

@@ -33,4 +33,9 @@ mkdir -p "$dir/js"
 if [[ ! -f $dir/js/node_modules/three/package.json ]]; then
   (cd "$dir/js" && npm install --silent --no-audit --no-fund --prefix . three@0.187.0 >/dev/null)
 fi
+# The web page's browser tests (label browser): Debian's Chromium, driven by playwright-core.
+bash scripts/apt-install.sh chromium
+if [[ ! -f $dir/js/node_modules/playwright-core/package.json ]]; then
+  (cd "$dir/js" && npm install --silent --no-audit --no-fund --prefix . playwright-core@1.57.0 >/dev/null)
+fi
 echo "oracles installed in $dir: bpy $("$dir/venv/bin/python" -c 'import bpy; print(bpy.app.version_string)' 2>/dev/null), evo $("$dir/evo/bin/python" -c 'import evo; print(evo.__version__)'), three $(node -p "require('./$dir/js/node_modules/three/package.json').version"), pyspark $("$dir/spark/bin/python" -c 'import pyspark; print(pyspark.__version__)')"

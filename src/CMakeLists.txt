@@ -1,5 +1,6 @@
 # Core: pure rotation mathematics. Never prints; throws orient::InvalidValue.
 add_library(orient_core STATIC
+  core/chars.cpp
   core/quaternion.cpp
   core/euler.cpp
   core/matrix.cpp
@@ -74,6 +75,14 @@ add_executable(orient main.cpp)
 target_link_libraries(orient PRIVATE orient_cli orient_warnings)
 if(ORIENT_STATIC)
   target_link_options(orient PRIVATE -static)
+endif()
+if(EMSCRIPTEN)
+  # orient.js + orient.wasm: createOrient(options) makes a fresh instance; the page runs
+  # each command in one (callMain), its standard streams given by FS.init (web/orient-web.js).
+  target_link_options(orient PRIVATE -sMODULARIZE=1 -sEXPORT_NAME=createOrient -sINVOKE_RUN=0
+    -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1 -sFORCE_FILESYSTEM=1 -sENVIRONMENT=web,node
+    "-sEXPORTED_RUNTIME_METHODS=['callMain','FS']")
+  return()  # (no completions: the page has no shell)
 endif()
 
 # Shell completions, written by the binary itself from its own definitions.

@@ -19,6 +19,7 @@ add_executable(orient_core_tests
   core/test_preset.cpp
   core/test_rational.cpp
   core/test_times.cpp
+  core/test_chars.cpp
   io/test_number.cpp
   io/test_formats.cpp
   io/test_argument.cpp
@@ -90,6 +91,12 @@ set_tests_properties("example: parallel" PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME "example: spark"
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/spark/check_spark.sh ${ORIENT_ORACLES} $<TARGET_FILE:orient>)
 set_tests_properties("example: spark" PROPERTIES LABELS spark SKIP_RETURN_CODE 77)
+
+# The web page (scripts/build-web.sh into build/web) in headless Chromium, against the
+# binary (label browser; skipped without the page, Chromium or playwright-core).
+add_test(NAME "web: the page gives the binary's output, draws the rotation, loads"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/web/check_web.sh ${PROJECT_SOURCE_DIR}/build/web $<TARGET_FILE:orient> ${ORIENT_ORACLES})
+set_tests_properties("web: the page gives the binary's output, draws the rotation, loads" PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
 
 # Every example in examples/ is run and compared with its expected output.
 foreach(example lecture pipeline keyframes jsonl-pipeline resample-30fps homework tum-to-euler bvh-frames blender-to-three kitti-to-tum gltf-channel continuous-euler)

@@ -473,10 +473,14 @@ struct Pump {
 unsigned stream_threads(const CommonOptions& opts, const Flow& flow, io::Format in) {
   const unsigned threads = io::thread_count(opts.threads);
   if (threads <= 1) return 1;
+#if defined(__EMSCRIPTEN__)
+  const std::string why = "the web page's orient has no threads";
+#else
   const std::string why = !flow.per_thread ? flow.one_thread
                           : opts.unbuffered ? "--unbuffered writes each record as soon as it is read"
                           : in == io::Format::json ? "a JSON document is read element by element, in order"
                                                    : "";
+#endif
   if (why.empty()) return threads;
   std::fprintf(stderr, "orient: note: --threads: one thread, as %s\n", why.c_str());
   return 1;

@@ -5,6 +5,8 @@
 #include <string>
 #include <system_error>
 
+#include "core/chars.hpp"
+
 namespace orient {
 
 namespace {
@@ -89,7 +91,7 @@ std::optional<Rational> parse_rational(std::string_view text) {
 std::optional<Rational> rational_of(double x) {
   if (!std::isfinite(x) || std::abs(x) > 1e18) return std::nullopt;
   char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  const auto r = chars::shortest(buf, buf + sizeof buf, x);
   return parse_decimal(std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
 }
 
@@ -133,7 +135,7 @@ double to_double(const Rational& r) {
   }
   if (n != 0) s += '1';  // a tail below the last digit: never a tie
   double out = 0;
-  std::from_chars(s.data(), s.data() + s.size(), out);
+  chars::parse(s.data(), s.data() + s.size(), out);
   return out;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/chars.hpp"
+
 namespace orient {
 
 namespace {
@@ -95,7 +97,7 @@ std::string time_text(const Rational& t) {
     }
   }
   char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, to_double(t));
+  const auto r = chars::shortest(buf, buf + sizeof buf, to_double(t));
   return std::string(buf, r.ptr);
 }
 

@@ -7,6 +7,7 @@
 #include <deque>
 #include <optional>
 
+#include "core/chars.hpp"
 #include "io/fields.hpp"
 #include "io/number.hpp"
 #include "io/text.hpp"
@@ -273,7 +274,7 @@ class CsvReader : public Reader {
     for (const char* p = begin;;) {
       while (p < end && (*p == ' ' || *p == tab_pad)) ++p;
       double v = 0;
-      const auto [q, ec] = std::from_chars(p, end, v);
+      const auto [q, ec] = chars::parse(p, end, v);
       if (ec != std::errc()) return false;
       values.push_back(v);
       columns.push_back(static_cast<std::size_t>(p - begin) + 1);

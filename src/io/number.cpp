@@ -8,6 +8,7 @@
 #include <string>
 #include <system_error>
 
+#include "core/chars.hpp"
 #include "core/constants.hpp"
 
 namespace orient::io {
@@ -30,7 +31,7 @@ std::optional<double> parse_number(std::string_view text) {
     return std::nullopt;
   }
   double v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  const auto [end, ec] = chars::parse(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size()) {
     if (ec != std::errc::result_out_of_range || end != text.data() + text.size()) {
       return std::nullopt;
@@ -48,9 +49,9 @@ std::optional<double> parse_number(std::string_view text) {
 char* write_number(char* p, double v, int precision) {
   if (v == 0) v = 0;  // -0 -> 0
   char* const end = p + kMaxNumber;
-  if (precision < 0) return std::to_chars(p, end, v).ptr;
-  std::to_chars_result r = std::to_chars(p, end, v, std::chars_format::fixed, precision);
-  if (r.ec != std::errc()) return std::to_chars(p, end, v).ptr;  // a huge value: shortest
+  if (precision < 0) return chars::shortest(p, end, v).ptr;
+  std::to_chars_result r = chars::fixed(p, end, v, precision);
+  if (r.ec != std::errc()) return chars::shortest(p, end, v).ptr;  // a huge value: shortest
   // A tiny negative rounded to "-0.000" is written "0.000" (shortest text never rounds a
   // non-zero value to zero, and zero itself was made +0 above).
   const std::string_view text(p, static_cast<std::size_t>(r.ptr - p));

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string_view>
 
+#include "core/chars.hpp"
 #include "core/constants.hpp"
 #include "io/fields.hpp"
 #include "io/number.hpp"
@@ -406,7 +407,7 @@ std::optional<double> parse_value(std::string_view t, AngleUnit unit) {
   char op = '*';
   const auto number = [&](double& out) {
     if (t.empty() || !(t[0] == '.' || (t[0] >= '0' && t[0] <= '9'))) return false;
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+    const auto [end, ec] = chars::parse(t.data(), t.data() + t.size(), out);
     if (ec != std::errc()) return false;
     t.remove_prefix(static_cast<std::size_t>(end - t.data()));
     return true;
