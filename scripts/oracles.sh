@@ -14,7 +14,7 @@ mkdir -p "$dir"
 if [[ ! -x $dir/venv/bin/python ]]; then
   python3 -m venv "$dir/venv"
 fi
-"$dir/venv/bin/pip" install --quiet --disable-pip-version-check bpy==5.0.1 scipy==1.17.1
+"$dir/venv/bin/pip" install --quiet --disable-pip-version-check bpy==5.0.1 scipy==1.17.1 transforms3d==0.4.2
 
 # evo (the trajectory tool) wants numpy 2, which bpy 5.0 does not take: a venv of its own.
 if [[ ! -x $dir/evo/bin/python ]]; then

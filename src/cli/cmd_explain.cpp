@@ -214,6 +214,15 @@ class Explainer {
     return rotvec_to_quat(r);
   }
 
+  Quat mrp(std::span<const double> v) {
+    const Vec3 p(v[0], v[1], v[2]);
+    const double n2 = glm::dot(p, p);
+    line("modified Rodrigues parameters p = " + v3(p) + " = u tan(theta/4): |p|^2 = " + n(n2) +
+         (n2 > 1 ? ", more than 1: read as its shadow -p/|p|^2, the same rotation" : "") +
+         "; q = (1 - |p|^2, 2p) / (1 + |p|^2)");
+    return mrp_to_quat(p);
+  }
+
   Quat mat(std::span<const double> v) {
     Notes notes;
     const Quat q = decode(Rep::mat, v, c_, notes);
@@ -287,6 +296,7 @@ class Explainer {
       case Rep::mat: return mat(v);
       case Rep::axis: return axis(v);
       case Rep::rotvec: return rotvec(v);
+      case Rep::mrp: return mrp(v);
       case Rep::all: break;  // (not offered by explain)
     }
     return {};
@@ -357,6 +367,12 @@ class Explainer {
         if (rep == Rep::rotvec) line("rotation vector = theta axis (radians)");
         break;
       }
+      case Rep::mrp: {
+        const Quat cq = canonical(q);
+        line("modified Rodrigues parameters, the shortest (|p| <= 1): p = u / (1 + w) of q with w >= 0 = " +
+             v3(Vec3(cq.x, cq.y, cq.z)) + " / (1 + " + n(cq.w) + ")");
+        break;
+      }
       case Rep::quat:
       case Rep::all: break;
     }
@@ -419,6 +435,7 @@ void listing(Explainer& ex, Rep rep, const Convention& c, std::span<const double
       break;
     case Rep::axis:
     case Rep::rotvec:
+    case Rep::mrp:
     case Rep::all: break;
   }
 }

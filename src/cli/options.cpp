@@ -17,7 +17,8 @@ EulerOrder euler_order(const std::string& flag, const std::string& text) {
   if (!o) {
     throw UsageError(flag + " " + text +
                      ": expected one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz "
-                     "(lower case extrinsic, upper case intrinsic)");
+                     "(lower case extrinsic, upper case intrinsic), or transforms3d's sxyz ... rzyz "
+                     "(s static, r rotating)");
   }
   return *o;
 }

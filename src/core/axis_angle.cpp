@@ -51,4 +51,20 @@ Vec3 quat_to_rotvec(const Quat& q) {
   return a.angle * a.axis;
 }
 
+Quat mrp_to_quat(const Vec3& p) {
+  Vec3 s = p;
+  double n2 = dot(s, s);
+  if (n2 > 1) {  // the shadow, the same rotation, |s| < 1 (p/inf: the identity)
+    s = -p / n2;
+    n2 = dot(s, s);
+  }
+  const double d = 1 + n2;
+  return renormalize(Quat((1 - n2) / d, 2 * s.x / d, 2 * s.y / d, 2 * s.z / d));
+}
+
+Vec3 quat_to_mrp(const Quat& q) {
+  const Quat c = canonical(q);
+  return Vec3(c.x, c.y, c.z) / (1 + c.w);
+}
+
 }  // namespace orient

@@ -27,4 +27,15 @@ Quat rotvec_to_quat(const Vec3& r);
 /// angle * axis of quat_to_axis_angle: |r| in [0, pi].
 Vec3 quat_to_rotvec(const Quat& q);
 
+/// q of the modified Rodrigues parameters p = u tan(theta/4) (scipy's from_mrp):
+/// q = (1 - |p|^2, 2p) / (1 + |p|^2). Every finite p is a rotation; one with |p| > 1 is
+/// taken as its shadow -p/|p|^2, the same rotation (and so never overflows: a huge p is
+/// the identity it tends to).
+Quat mrp_to_quat(const Vec3& p);
+
+/// The shortest modified Rodrigues parameters of q, |p| <= 1 (scipy's as_mrp): v / (1 + w)
+/// of the canonical quaternion (w >= 0; at a half turn, w = 0, the first non-zero
+/// component positive, so that p is one of the two of |p| = 1 always the same).
+Vec3 quat_to_mrp(const Quat& q);
+
 }  // namespace orient

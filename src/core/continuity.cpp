@@ -17,7 +17,8 @@ Continuity::Continuity(Rep rep, const Convention& conv) : conv_(conv) {
       case Equivalence::turns: euler_at_ = at; break;
       case Equivalence::none:  // (matrices are continuous already)
       case Equivalence::axis_turns:
-      case Equivalence::reversed_vector: break;  // (left as computed)
+      case Equivalence::reversed_vector:
+      case Equivalence::shadow: break;  // (left as computed)
     }
     at += static_cast<std::ptrdiff_t>(output_count(part, rotation));
   }

@@ -294,6 +294,11 @@ std::vector<std::vector<double>> equivalents(Rep rep, const std::vector<double>&
       if (len > 0) forms.push_back({e[0] * (1 - 2 * kPi / len), e[1] * (1 - 2 * kPi / len), e[2] * (1 - 2 * kPi / len)});
       break;
     }
+    case Equivalence::shadow: {  // p and its shadow -p / |p|^2, the same rotation
+      const double n2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+      if (n2 > 0) forms.push_back({-e[0] / n2, -e[1] / n2, -e[2] / n2});
+      break;
+    }
     case Equivalence::none: break;
   }
   return forms;

@@ -76,6 +76,15 @@ std::string EulerOrder::name() const {
 }
 
 std::optional<EulerOrder> parse_euler_order(std::string_view text) {
+  // transforms3d's and ROS tf.transformations' axes: s (static: extrinsic) or r (rotating:
+  // intrinsic), then the axes in the order the rotations are applied, the angles listed
+  // in that order, as orient lists them: sxyz is xyz, rzyx is ZYX.
+  if (text.size() == 4 && (text[0] == 's' || text[0] == 'r')) {
+    std::optional<EulerOrder> order = parse_euler_order(text.substr(1));
+    if (!order || order->intrinsic) return std::nullopt;  // (sXYZ: no such name)
+    order->intrinsic = text[0] == 'r';
+    return order;
+  }
   if (text.size() != 3) return std::nullopt;
   EulerOrder order;
   const bool upper = std::isupper(static_cast<unsigned char>(text[0])) != 0;

@@ -26,7 +26,9 @@ struct EulerOrder {
   bool operator==(const EulerOrder&) const = default;
 };
 
-/// "xyz" ... "ZYZ"; nullopt for anything else (mixed case, repeated neighbours, ...).
+/// "xyz" ... "ZYZ", or transforms3d's and ROS tf's axes names "sxyz" ... "rzyz" (s static
+/// = lower case, r rotating = upper case: rzyx is ZYX); nullopt for anything else (mixed
+/// case, repeated neighbours, ...).
 std::optional<EulerOrder> parse_euler_order(std::string_view text);
 
 /// All 24 conventions: the 12 sequences extrinsic, then the 12 intrinsic.

@@ -373,6 +373,37 @@ double rotvec_rounding(double half, const Convention&) {
   return std::sqrt(3.0) * half;
 }
 
+// ---- modified Rodrigues parameters: p = u tan(theta/4), written shortest (|p| <= 1) ----
+
+Quat mrp_decode(const double* v, const Convention&, Notes&) {
+  return mrp_to_quat(Vec3(v[0], v[1], v[2]));
+}
+void mrp_encode(const Quat& q, const Convention&, double* v, Notes&) {
+  const Vec3 p = quat_to_mrp(q);
+  v[0] = p.x;
+  v[1] = p.y;
+  v[2] = p.z;
+}
+std::vector<std::string> mrp_names(const Convention&, std::size_t) {
+  return {"mrp_x", "mrp_y", "mrp_z"};
+}
+std::vector<std::vector<std::string>> mrp_families(const Convention&) {
+  return {{"mrp1", "mrp2", "mrp3"}, {"sigma1", "sigma2", "sigma3"}};
+}
+std::string mrp_describe(const Convention&) {
+  return "3 values (modified Rodrigues parameters p = axis tan(angle/4))";
+}
+std::string mrp_label(const Convention&) {
+  return "modified Rodrigues parameters";
+}
+void mrp_scales(const Convention&, std::vector<Scale>& s) {
+  s.insert(s.end(), 3, Scale{Scale::Kind::fixed, 1.0});
+}
+double mrp_rounding(double half, const Convention&) {
+  // The angle is 4 atan |p|: d(angle)/d|p| <= 4; the direction moves less than that.
+  return 4 * std::sqrt(3.0) * half;
+}
+
 // ---- all: every representation in turn (written, never read) ----
 
 std::vector<std::string> all_names(const Convention& c, std::size_t count);
@@ -390,7 +421,7 @@ double no_rounding(double, const Convention&) {
 constexpr std::size_t kThree[] = {3};
 constexpr std::size_t kFour[] = {4};
 constexpr std::size_t kMatrix[] = {9, 16};
-constexpr std::size_t kAll[] = {23, 30};
+constexpr std::size_t kAll[] = {26, 33};  // every part: the matrix 3x3 or 4x4
 
 // The table. Its order is the order of help and of the <a>2<b> commands.
 const RepInfo kReps[] = {
@@ -409,6 +440,9 @@ const RepInfo kReps[] = {
     {Rep::rotvec, "rotvec", "rotation vectors", kThree, 3, false, Equivalence::reversed_vector, Constraint::none, copy_unlist, rotvec_list, always_own,
      rotvec_decode, rotvec_encode, rotvec_names, rotvec_families, rotvec_describe, rotvec_label, rotvec_scales,
      false, false, false, no_misreadings, rotvec_rounding, "0 0 1.5707963267948966"},
+    {Rep::mrp, "mrp", "modified Rodrigues parameters", kThree, 3, false, Equivalence::shadow, Constraint::none, copy_unlist, rotvec_list, always_own,
+     mrp_decode, mrp_encode, mrp_names, mrp_families, mrp_describe, mrp_label, mrp_scales,
+     false, false, false, no_misreadings, mrp_rounding, "0 0 0.41421356237309503"},
     {Rep::all, "all", "every representation", kAll, 0, false, Equivalence::none, Constraint::none, nullptr, nullptr, nullptr,
      nullptr, nullptr, all_names, no_families, all_describe, all_label, all_scales,
      false, false, false, no_misreadings, no_rounding, ""},
@@ -419,7 +453,7 @@ std::vector<std::string> all_names(const Convention& conv, std::size_t count) {
   // Each part's names; Euler's x y z renamed apart from the quaternion's.
   std::vector<std::string> names;
   for (Rep part : kAllParts) {
-    const std::size_t n = part == Rep::mat ? (count == 30 ? 16 : 9) : value_counts(part)[0];
+    const std::size_t n = part == Rep::mat ? (count == kAll[1] ? 16 : 9) : value_counts(part)[0];
     for (std::string name : info(part).names(conv, n)) {
       names.push_back(part == Rep::euler && conv.xyz_angles ? "euler_" + name : name);
     }

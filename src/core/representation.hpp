@@ -25,7 +25,7 @@ namespace orient {
 
 /// `all` is written, never read: every representation at once (--to all), in the order
 /// quat, mat, euler, axis, rotvec.
-enum class Rep { euler, quat, mat, axis, rotvec, all };
+enum class Rep { euler, quat, mat, axis, rotvec, mrp, all };
 
 /// How values are written. A command has one for its input and one for its output: the
 /// flags set both, so one set serves a pipeline, and the --to- flags change the output's.
@@ -67,7 +67,7 @@ inline constexpr std::size_t kMaxListed = 16;
 /// the other way round, up to whole turns; a rotation vector the other way round.
 /// --continuous chooses among the first two (the others are left as computed), and check
 /// compares an answer with the expected value up to each.
-enum class Equivalence { none, sign, turns, axis_turns, reversed_vector };
+enum class Equivalence { none, sign, turns, axis_turns, reversed_vector, shadow };
 
 /// What values must satisfy, beyond being finite, to be a rotation: a unit norm (a
 /// quaternion, normalised when it is near one), orthogonality (a matrix, projected), or
@@ -136,7 +136,7 @@ std::span<const RepInfo> reps();
 std::span<const RepInfo> readable_reps();
 const RepInfo& info(Rep rep);
 
-/// "euler", "quat", "mat", "axis", "rotvec", "all"; nullopt for anything else.
+/// "euler", "quat", "mat", "axis", "rotvec", "mrp", "all"; nullopt for anything else.
 std::optional<Rep> parse_rep(std::string_view name);
 std::string_view rep_name(Rep rep);
 
@@ -165,7 +165,7 @@ std::vector<Scale> value_scales(Rep rep, const Convention& conv,
                                 Scale translation = Scale{Scale::Kind::vector, 0.0});
 
 /// The representations `all` writes, in its order.
-inline constexpr Rep kAllParts[] = {Rep::quat, Rep::mat, Rep::euler, Rep::axis, Rep::rotvec};
+inline constexpr Rep kAllParts[] = {Rep::quat, Rep::mat, Rep::euler, Rep::axis, Rep::rotvec, Rep::mrp};
 
 /// "w x y z", "3 angles (xyz)", ...: what the values are, for messages and help.
 std::string describe_values(Rep rep, const Convention& conv);

@@ -60,9 +60,9 @@ TEST_CASE("continuous: each --columns group on its own, and --to all, and poses"
         "5,6,7,0.6,0.8,0,0\n5,6,7,0.8,0.6,0,0\n");
   const auto all = run_orient(words("convert --from euler --to all --continuous --output-format csv"), "0,0,170\n0,0,-170\n");
   const auto v = numbers(all.out.substr(all.out.find('\n') + 1));
-  REQUIRE(v.size() == 46);
-  CHECK(v[23 + 15] == 190);  // the Euler part's gamma: after w x y z (4) and the matrix (9)
-  CHECK(v[23] * v[0] + v[23 + 3] * v[3] > 0);  // the quaternion part kept its sign
+  REQUIRE(v.size() == 52);  // two records of 26: 4 + 9 + 3 + 4 + 3 + 3
+  CHECK(v[26 + 15] == 190);  // the Euler part's gamma: after w x y z (4) and the matrix (9)
+  CHECK(v[26] * v[0] + v[26 + 3] * v[3] > 0);  // the quaternion part kept its sign
 }
 
 namespace {

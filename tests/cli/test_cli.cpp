@@ -288,7 +288,7 @@ TEST_CASE("cli: --unbuffered writes each record before the next is read") {
 TEST_CASE("cli: mistakes get orient's own message and the nearest name") {
   const auto rep = run_orient(words("convert --from quaternion 1 0 0 0"));
   CHECK(rep.status == 2);
-  CHECK(rep.err.find("--from: unknown representation 'quaternion'; one of euler, quat, mat, axis, rotvec; did you mean quat?") !=
+  CHECK(rep.err.find("--from: unknown representation 'quaternion'; one of euler, quat, mat, axis, rotvec, mrp; did you mean quat?") !=
         std::string::npos);
   CHECK(run_orient(words("convert --from 1 --to 0 1 0 0")).status == 2);  // the enum's numbers are no names
   const auto command = run_orient(words("quat2eulr 1 0 0 0"));

@@ -113,7 +113,10 @@ TEST_CASE("frames: a code that is not three different axes of one family is a us
 }
 
 TEST_CASE("convert --to all: every representation at once, labelled in text, one member each in JSON") {
-  // 90 degrees about z: quaternion (sqrt 1/2, 0, 0, sqrt 1/2), Rz(90), angle pi/2 about z.
+  // 90 degrees about z: quaternion (sqrt 1/2, 0, 0, sqrt 1/2), Rz(90), angle pi/2 about z,
+  // modified Rodrigues parameters tan(22.5 degrees) = sqrt 2 - 1 = 0.41421356237309505 about
+  // z, written 0.4142135623730951: v / (1 + w) of the rounded sin and cos of 45 degrees,
+  // one ulp above the correctly rounded value.
   CHECK(run_orient(words("convert --from euler --to all 0 0 90")).out ==
         "quaternion (w x y z): 0.7071067811865476 0 0 0.7071067811865476\n"
         "matrix (by rows, p' = M p):\n"
@@ -122,14 +125,16 @@ TEST_CASE("convert --to all: every representation at once, labelled in text, one
         "  0 0 1\n"
         "euler (xyz, degrees): 0 0 90\n"
         "axis-angle (x y z angle, degrees): 0 0 1 90\n"
-        "rotation vector (radians): 0 0 1.5707963267948966\n");
+        "rotation vector (radians): 0 0 1.5707963267948966\n"
+        "modified Rodrigues parameters: 0 0 0.4142135623730951\n");
   CHECK(run_orient(words("convert --from euler --to all --output-format jsonl 0 0 90")).out ==
         "{\"quat\":[0.7071067811865476,0,0,0.7071067811865476],\"mat\":[[0,-1,0],[1,0,0],[0,0,1]],"
-        "\"euler\":[0,0,90],\"axis\":[0,0,1,90],\"rotvec\":[0,0,1.5707963267948966]}\n");
+        "\"euler\":[0,0,90],\"axis\":[0,0,1,90],\"rotvec\":[0,0,1.5707963267948966],\"mrp\":[0,0,0.4142135623730951]}\n");
   const auto csv = run_orient({"convert", "--from", "euler", "--to", "all"}, "alpha,beta,gamma,t\n0,0,90,1\n");
   CHECK(csv.out ==
-        "w,x,y,z,m11,m12,m13,m21,m22,m23,m31,m32,m33,alpha,beta,gamma,ax,ay,az,angle,rx,ry,rz,t\n"
-        "0.7071067811865476,0,0,0.7071067811865476,0,-1,0,1,0,0,0,0,1,0,0,90,0,0,1,90,0,0,1.5707963267948966,1\n");
+        "w,x,y,z,m11,m12,m13,m21,m22,m23,m31,m32,m33,alpha,beta,gamma,ax,ay,az,angle,rx,ry,rz,mrp_x,mrp_y,mrp_z,t\n"
+        "0.7071067811865476,0,0,0.7071067811865476,0,-1,0,1,0,0,0,0,1,0,0,90,0,0,1,90,0,0,1.5707963267948966,0,0,"
+        "0.4142135623730951,1\n");
   // all is written, never read.
   CHECK(run_orient(words("convert --from all --to quat 1 0 0 0")).status == 2);
 }

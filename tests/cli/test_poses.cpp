@@ -235,10 +235,10 @@ TEST_CASE("poses: identify reads both sides' translations under each interpretat
 TEST_CASE("poses: --to all writes the translation, then every representation") {
   CHECK(run_orient(words("convert --pose --to all --output-format jsonl 1 2 3 1 0 0 0")).out ==
         "{\"translation\":[1,2,3],\"quat\":[1,0,0,0],\"mat\":[[1,0,0],[0,1,0],[0,0,1]],\"euler\":[0,0,0],"
-        "\"axis\":[1,0,0,0],\"rotvec\":[0,0,0]}\n");
+        "\"axis\":[1,0,0,0],\"rotvec\":[0,0,0],\"mrp\":[0,0,0]}\n");
   const auto csv = run_orient(words("convert --pose --to all --4x4 --output-format csv 1 2 3 1 0 0 0"));
   CHECK(csv.out.rfind("tx,ty,tz,w,x,y,z,m11,", 0) == 0);
-  CHECK(numbers(csv.out.substr(csv.out.find('\n') + 1)).size() == 33);
+  CHECK(numbers(csv.out.substr(csv.out.find('\n') + 1)).size() == 36);  // 3 + 4 + 16 + 3 + 4 + 3 + 3
   CHECK(has(run_orient(words("convert --pose --to all 1 2 3 1 0 0 0")).out, "translation (tx ty tz): 1 2 3\n"));
 }
 

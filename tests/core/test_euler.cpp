@@ -145,3 +145,23 @@ TEST_CASE("quat_to_euler: 180 degrees about an axis in every sequence") {
     }
   }
 }
+
+TEST_CASE("parse_euler_order: transforms3d's axes names, s static and r rotating") {
+  using orient::parse_euler_order;
+  // s + axes is the extrinsic sequence, r + axes the intrinsic one, the angles in the
+  // order named: rzyx (yaw, pitch, roll) is Rz(a) Ry(b) Rx(c), orient's ZYX.
+  CHECK(parse_euler_order("sxyz") == parse_euler_order("xyz"));
+  CHECK(parse_euler_order("szxz") == parse_euler_order("zxz"));
+  CHECK(parse_euler_order("rzyx") == parse_euler_order("ZYX"));
+  CHECK(parse_euler_order("rxyx") == parse_euler_order("XYX"));
+  for (const char* bad : {"sXYZ", "rZYX", "sxy", "txyz", "sxxz", "Sxyz", "sxyzz"}) {
+    INFO(bad);
+    CHECK_FALSE(parse_euler_order(bad).has_value());
+  }
+  // A quarter turn about z, first of rzyx's angles: (cos 45, 0, 0, sin 45).
+  const orient::Quat q = orient::euler_to_quat(*parse_euler_order("rzyx"), {90, 0, 0}, orient::AngleUnit::degrees);
+  CHECK(q.w == Approx(std::sqrt(0.5)).margin(1e-15));
+  CHECK(q.z == Approx(std::sqrt(0.5)).margin(1e-15));
+  CHECK(q.x == 0);
+  CHECK(q.y == 0);
+}

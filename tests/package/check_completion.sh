@@ -21,7 +21,7 @@ expect() {  # words... -- expected completions
   [ "$got" = "$want" ] || { echo "orient ${args[*]}<TAB>: got '$got', want '$want'"; exit 1; }
 }
 expect orient quat2e -- quat2euler
-expect orient rotvec2 -- rotvec2euler rotvec2quat rotvec2mat rotvec2axis
+expect orient rotvec2 -- rotvec2euler rotvec2quat rotvec2mat rotvec2axis rotvec2mrp
 expect orient convert --ord -- --order
 expect orient convert --order ZY -- ZYX ZYZ
 expect orient euler2quat --preset u -- unity
