@@ -6,7 +6,7 @@
 (function () {
   'use strict';
   const $ = (id) => document.getElementById(id);
-  const REPS = ['euler', 'quat', 'mat', 'axis', 'rotvec'];
+  let reps = [];  // the representations, as orient --help names them
   const FLAGS = [['--radians', 'radians'], ['--scalar-last', 'x y z w'], ['--row-vectors', 'row vectors'],
     ['--column-major', 'column major'], ['--4x4', '4x4'], ['--canonical', 'w ≥ 0'], ['--exact', 'exact doubles']];
   const ORDERS = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
@@ -48,6 +48,12 @@
     }
     if (!stream || command === 'explain') args.push(...values);
     return args;
+  }
+
+  // ["euler2quat", "euler", "quat"] for a conversion's name, else null.
+  function a2b(name) {
+    const [from, to, more] = name.split('2');
+    return more === undefined && reps.includes(from) && reps.includes(to) ? [name, from, to] : null;
   }
 
   function numbers(line) {
@@ -95,7 +101,7 @@
   async function picture(args, stdin) {
     let a = args.slice();
     if (a[0] === 'explain') a.shift();
-    const pair = /^(euler|quat|mat|axis|rotvec)2(euler|quat|mat|axis|rotvec)$/.exec(a[0] || '');
+    const pair = a2b(a[0] || '');
     if (pair) a.splice(0, 1, 'convert', '--from', pair[1]);
     const caption = $('view-caption');
     if (!['convert', 'compose', 'inverse', 'interp'].includes(a[0])) {
@@ -137,7 +143,7 @@
     let a = args.slice();
     let command = a.shift() || '';
     if (command === 'explain') command = (a.shift(), 'explain');
-    const pair = /^(euler|quat|mat|axis|rotvec)2(euler|quat|mat|axis|rotvec)$/.exec(command);
+    const pair = a2b(command);
     if (pair) {
       command = 'convert';
       $('from').value = pair[1];
@@ -210,7 +216,10 @@
   }
 
   async function start() {
-    for (const id of ['from', 'to']) REPS.forEach((r) => option($(id), r));
+    await OrientWeb.load(location.pathname.replace(/\/[^/]*$/, '') || '.');
+    const help = await OrientWeb.run(['--help'], '');
+    reps = (/for A and B of ([a-z ]+):/.exec(help.stdout) || ['', 'euler quat mat axis rotvec'])[1].split(' ');
+    for (const id of ['from', 'to']) reps.forEach((r) => option($(id), r));
     option($('to'), 'all');
     $('to').value = 'quat';
     ORDERS.forEach((o) => { option($('orders'), o); option($('orders'), o.toUpperCase()); });
@@ -222,7 +231,6 @@
       l.append(box, ' ' + label + ' ', Object.assign(document.createElement('code'), { textContent: flag }));
       $('flags').appendChild(l);
     }
-    await OrientWeb.load(location.pathname.replace(/\/[^/]*$/, '') || '.');
     const presets = await OrientWeb.run(['presets'], '');  // orient's own list
     for (const line of presets.stdout.split('\n')) {
       const m = /^(\S+)\s{2,}(.*)$/.exec(line);

@@ -36,6 +36,7 @@ const corpus = [
   ['euler2quat', csv], ['euler2quat --keep-going', csv], ['euler2quat --output-format jsonl --keep-going', csv],
   ['quat2euler', '{"w":1,"x":0,"y":0,"z":0}\n{"w":0.5,"x":0.5,"y":0.5,"z":0.5}\n'],
   ['euler2quat --header frame,alpha,beta,gamma --headerless-output', '7,0,0,90\n'],
+  ['quat2mrp 0.7071067811865476 0 0 0.7071067811865476', ''], ['mrp2euler --order rzyx 0 0 0.5', ''],
   ['euler2quat 1 2', ''], ['euler2quat --bogus 1 2 3', ''], ['nope', ''], ['euler2quat --help', ''],
 ];
 
