@@ -492,7 +492,13 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   Diagnostics diag;
   if (opts.explain && !flow.explain) throw UsageError("explain does not take this command (orient explain --help)");
   if (opts.explain && args.empty()) throw UsageError("explain shows the steps for values given on the command line");
-  if (!args.empty()) return run_command_line(opts, args, flow, diag);
+  if (!args.empty()) {
+    if (const char* stream = opts.stream_option()) {  // (values given: no input is read)
+      throw UsageError(std::string(stream).append(" is for records read from a stream, but the values are given on "
+                                                  "the command line: give one or the other"));
+    }
+    return run_command_line(opts, args, flow, diag);
+  }
 
   Fd in_fd(STDIN_FILENO);
   std::string source = "stdin";

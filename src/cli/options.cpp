@@ -68,6 +68,17 @@ std::string listing_source(const CommonOptions& o, bool output) {
 
 }  // namespace
 
+const char* CommonOptions::stream_option() const {
+  if (!input.empty()) return "--input";
+  if (!format.empty()) return "--format";
+  if (!delimiter.empty()) return "--delimiter";
+  if (!header.empty()) return "--header";
+  if (!columns.empty()) return "--columns";
+  if (threads != 1) return "--threads";
+  if (block_size != CommonOptions{}.block_size) return "--block-size";
+  return nullptr;
+}
+
 std::unique_ptr<io::Writer> CommonOptions::writer(io::Output& out, io::Format fallback, char csv_delimiter) const {
   const io::Format f = output_format.empty() ? fallback : *io::parse_format(output_format);
   if (headerless_output && f != io::Format::csv) {

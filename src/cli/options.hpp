@@ -67,6 +67,10 @@ struct CommonOptions {
   /// with --precision, and `csv_delimiter` for CSV. Throws UsageError for --headerless-output
   /// unless the output is CSV (no other format has a header row to leave out).
   std::unique_ptr<io::Writer> writer(io::Output& out, io::Format fallback, char csv_delimiter = ',') const;
+  /// The first option given that says how a stream is read (--input --format --delimiter
+  /// --header --columns --threads --block-size), for a usage error when the values are on
+  /// the command line instead; nullptr when none is.
+  const char* stream_option() const;
   /// Whether output numbers are cleaned (neither --exact nor --precision).
   bool cleans() const { return !exact && precision < 0; }
 };

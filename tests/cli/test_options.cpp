@@ -203,3 +203,21 @@ TEST_CASE("options: explain and identify take no --input, explain writes its ste
   std::remove(out.c_str());
   CHECK(has(run_orient(words("explain mean 1 0 0 0")).err, "explain does not take mean"));
 }
+
+TEST_CASE("options: a stream's options with values on the command line are refused, not ignored") {
+  // The values given are the record: nothing is read, so an option saying how to read a
+  // stream would be silently dropped.
+  for (const std::vector<std::string> option : {std::vector<std::string>{"--input", "/dev/null"}, {"--format", "csv"},
+                                                {"--delimiter", ";"}, {"--header", "alpha,beta,gamma"},
+                                                {"--columns", "1-3"}, {"--threads", "2"}, {"--block-size", "4096"}}) {
+    std::vector<std::string> args = {"euler2quat"};
+    args.insert(args.end(), option.begin(), option.end());
+    args.insert(args.end(), {"0", "0", "90"});
+    const Result r = run_orient(args);
+    INFO(option[0]);
+    CHECK(r.status == 2);
+    CHECK(has(r.err, option[0] + " is for records read from a stream, but the values are given on the command line"));
+    CHECK(r.out.empty());
+  }
+  CHECK(run_orient(words("euler2quat --threads 1 0 0 90")).status == 0);  // (the default, said)
+}
