@@ -207,7 +207,7 @@ TEST_CASE("options: explain and identify take no --input, explain writes its ste
 TEST_CASE("options: a stream's options with values on the command line are refused, not ignored") {
   // The values given are the record: nothing is read, so an option saying how to read a
   // stream would be silently dropped.
-  for (const std::vector<std::string> option : {std::vector<std::string>{"--input", "/dev/null"}, {"--format", "csv"},
+  for (const std::vector<std::string>& option : {std::vector<std::string>{"--input", "/dev/null"}, {"--format", "csv"},
                                                 {"--delimiter", ";"}, {"--header", "alpha,beta,gamma"},
                                                 {"--columns", "1-3"}, {"--threads", "2"}, {"--block-size", "4096"}}) {
     std::vector<std::string> args = {"euler2quat"};
