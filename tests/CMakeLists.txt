@@ -76,7 +76,8 @@ endforeach()
 add_test(NAME "install: bash completes commands, options and their values"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check_completion.sh $<TARGET_FILE:orient>)
 add_test(NAME "install: find_package(orient) gives orient::core"
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.sh ${PROJECT_BINARY_DIR})
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.sh ${PROJECT_BINARY_DIR} $<BOOL:${ORIENT_SANITIZE}>)
+set_tests_properties("install: find_package(orient) gives orient::core" PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME "install: cpack makes a .deb that declares, holds and runs orient"
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("install: cpack makes a .deb that declares, holds and runs orient" PROPERTIES SKIP_RETURN_CODE 77)

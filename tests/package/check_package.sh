@@ -1,9 +1,12 @@
 #!/bin/sh
 # Installs a build tree into a temporary prefix, then configures, builds and runs a small
 # project that uses orient::core through find_package(orient) against it.
-#   check_package.sh BUILD_DIR
+#   check_package.sh BUILD_DIR [SANITIZED]
+# Skipped (77) for a sanitized build: its library needs the sanitizer runtime, which the
+# package rightly does not pass on to consumers (the release and ci builds test it).
 set -eu
 build=$1
+[ "${2:-0}" = 1 ] && { echo "skipped: a sanitized build's library is no package to consume (tested in the release build)"; exit 77; }
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
