@@ -7,7 +7,8 @@
 # file itself) and runs one orient a block. Only the first block holds the header line, so
 # every job is told it (--header, the file's first line); every job but the first leaves
 # the output header out (--headerless-output), and the outputs concatenate as they are.
-# (The options are passed word by word: none may hold a space.)
+# (The options are passed word by word: none may hold a space.) A failing job stops the
+# run once the running jobs end (--halt soon: their output, the message with it, kept).
 # orient's own --threads does the same inside one process, with less copying: prefer it on
 # one machine (README, "More cores").
 set -e
@@ -22,7 +23,7 @@ convert() {  # FILE COMMAND...: the file through orient on every core, to standa
   export ORIENT ORIENT_HEADER ORIENT_ARGS
   ORIENT=$orient
   # {#} is the job's number: job 1 has the file's first block, and writes the header.
-  parallel --pipepart -a "$file" --keep-order --block "${BLOCK:-1M}" --halt now,fail=1 \
+  parallel --pipepart -a "$file" --keep-order --block "${BLOCK:-1M}" --halt soon,fail=1 \
     'if [ {#} = 1 ]; then h=; else h=--headerless-output; fi; "$ORIENT" $ORIENT_ARGS --header "$ORIENT_HEADER" $h'
 }
 
