@@ -408,9 +408,10 @@ void listing(Explainer& ex, Rep rep, const Convention& c, std::span<const double
   const std::string dir = output ? "written" : "given";
   switch (rep) {
     case Rep::euler:
-      if (c.xyz_angles) {
-        std::string s = "the angles are " + dir + " x y z (" + why(o, output, output ? "--to-preset" : "--xyz-angles") +
-                        ": listed by axis); in the sequence's order (" + c.order.name() + "):";
+      if (!euler_listing_words(c).empty()) {
+        std::string s = "the angles are " + dir + " " + euler_listing_words(c) + " (" +
+                        why(o, output, output ? "--to-preset" : "--xyz-angles") +
+                        "); in the sequence's order (" + c.order.name() + "):";
         for (std::size_t k = 0; k < 3; ++k) s += std::string(k ? "," : "") + " theta" + kAxis[c.order.axes[k]] + " = " + n(own_values[k]);
         ex.line(s);
       }
@@ -649,6 +650,7 @@ std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const dou
     Convention rotation = s.in;
     rotation.pose = false;
     rotation.xyz_angles = false;
+    rotation.negated_axes = 0;
     result.q = decode(Rep::euler, e, rotation, notes);
   } else {
     double dot = glm::dot(a.q, b.q);

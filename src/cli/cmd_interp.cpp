@@ -290,8 +290,8 @@ class Interpolator {
       const double k = to_.unit == conv_.unit ? 1 : to_.unit == AngleUnit::degrees ? 180 / kPi : kPi / 180;
       const std::size_t base = values_.size() - 3;
       for (std::size_t n = 0; n < 3; ++n) {
-        const std::size_t at = to_.xyz_angles ? static_cast<std::size_t>(to_.order.axes[n]) : n;
-        values_[base + at] = (*angles)[static_cast<glm::length_t>(n)] * k;
+        const EulerSlot s = euler_slot(to_, n);
+        values_[base + s.at] = s.sign * (*angles)[static_cast<glm::length_t>(n)] * k;
       }
     }
     if (continuity_) continuity_->apply(values_);
@@ -455,8 +455,8 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
       if (o.from == Rep::euler) {  // as given: in sequence order, however listed
         const std::size_t first = conv.pose ? 3 : 0;  // after tx ty tz
         for (std::size_t n = 0; n < 3; ++n) {
-          const std::size_t from = conv.xyz_angles ? static_cast<std::size_t>(conv.order.axes[n]) : n;
-          angles[static_cast<glm::length_t>(n)] = v[first + from];
+          const EulerSlot s = euler_slot(conv, n);
+          angles[static_cast<glm::length_t>(n)] = s.sign * v[first + s.at];
         }
       }
       return p;

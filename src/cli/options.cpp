@@ -23,11 +23,16 @@ EulerOrder euler_order(const std::string& flag, const std::string& text) {
   return *o;
 }
 
-const Preset& preset_of(const std::string& flag, const std::string& name) {
-  if (const Preset* p = find_preset(name)) return *p;
+// " blender maya ...": every preset's name, each after a space.
+std::string preset_names() {
   std::string names;
   for (const Preset& p : presets()) names.append(" ").append(p.name);
-  throw UsageError(flag + " " + name + ": expected one of" + names + " (orient presets says what each sets)");
+  return names;
+}
+
+const Preset& preset_of(const std::string& flag, const std::string& name) {
+  if (const Preset* p = find_preset(name)) return *p;
+  throw UsageError(flag + " " + name + ": expected one of" + preset_names() + " (orient presets says what each sets)");
 }
 
 std::optional<Frame> frame_of(const std::string& flag, const std::string& code) {
@@ -206,8 +211,7 @@ void add_options(CLI::App& cmd, CommonOptions& o, unsigned caps) {
   const std::string conventions = "Conventions";
   if (has(kConventions)) {
     cmd.add_option("--preset", o.preset,
-                   "A tool's conventions: blender maya three unity godot ros aerospace gltf opengl "
-                   "scipy (orient presets); the flags below override it")
+                   "A tool's conventions:" + preset_names() + " (orient presets); the flags below override it")
         ->type_name("NAME")
         ->group(conventions);
     cmd.add_option("--order", o.order,

@@ -42,14 +42,12 @@ void Continuity::quaternion(std::span<double> q, std::span<const double> before)
 
 void Continuity::euler(std::span<double> a, std::span<const double> before) const {
   const double half = conv_.unit == AngleUnit::degrees ? 180 : kPi, full = 2 * half;
-  // The angles in sequence order (listed x y z with --xyz-angles).
-  auto at = [&](std::size_t n) {
-    return conv_.xyz_angles ? static_cast<std::size_t>(conv_.order.axes[n]) : n;
-  };
+  // The angles in sequence order, however listed.
   std::array<double, 3> first{}, old{};
   for (std::size_t n = 0; n < 3; ++n) {
-    first[n] = a[at(n)];
-    old[n] = before[at(n)];
+    const EulerSlot s = euler_slot(conv_, n);
+    first[n] = s.sign * a[s.at];
+    old[n] = s.sign * before[s.at];
   }
   const std::array<double, 3> second = {first[0] + half, conv_.order.proper() ? -first[1] : half - first[1],
                                         first[2] + half};
@@ -71,7 +69,10 @@ void Continuity::euler(std::span<double> a, std::span<const double> before) cons
   double d1 = 0, d2 = 0;
   const std::array<double, 3> e1 = near(first, d1), e2 = near(second, d2);
   const std::array<double, 3>& best = d1 > d2 ? e2 : e1;
-  for (std::size_t n = 0; n < 3; ++n) a[at(n)] = best[n];
+  for (std::size_t n = 0; n < 3; ++n) {
+    const EulerSlot s = euler_slot(conv_, n);
+    a[s.at] = s.sign * best[n];
+  }
 }
 
 }  // namespace orient

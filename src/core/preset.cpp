@@ -9,9 +9,8 @@ namespace {
 
 // Each row is checked against the tool itself where it runs here (tests/oracles: bpy,
 // three, scipy) and otherwise against the cited formula, coded apart in
-// tests/core/test_preset.cpp. Unreal is left out: its rotator negates pitch and roll and
-// lists them pitch, yaw, roll, which no Convention expresses, and its source is not public.
-const std::array<Preset, 10> kPresets = {{
+// tests/core/test_preset.cpp.
+const std::array<Preset, 11> kPresets = {{
     {.name = "blender",
      .tool = "Blender (mathutils Euler, Quaternion, Matrix)",
      .order = "xyz",  // Blender's 'XYZ': R = Rz Ry Rx
@@ -54,6 +53,22 @@ const std::array<Preset, 10> kPresets = {{
      .frame = "RUF",
      .angle_unit = "degrees",
      .source = "Unity Scripting Reference, Quaternion.Euler and Matrix4x4"},
+    {.name = "unreal",
+     .tool = "Unreal Engine (FRotator pitch yaw roll, FQuat, FMatrix)",
+     // FRotator::Quaternion() is, in Unreal's own axes, the right-handed
+     // Rz(yaw) Ry(-pitch) Rx(-roll): its pitch and roll turn left-handed.
+     .order = "ZYX",
+     .xyz_angles = true,
+     .rpy_names = true,
+     .listed_axes = "yzx",  // FRotator(Pitch, Yaw, Roll)
+     .negated_axes = "xy",
+     .scalar_last = true,   // FQuat(X, Y, Z, W)
+     .row_vectors = true,   // FMatrix::TransformVector: v M, the axes are its rows
+     .column_major = false,
+     .frame = "FRU",        // X forward, Y right, Z up: left-handed
+     .angle_unit = "degrees",
+     .source = "Unreal Engine 4.27, Runtime/Core/Private/Math/UnrealMath.cpp: "
+               "FRotator::Quaternion, FQuat::Rotator, FQuat::ToMatrix"},
     {.name = "godot",
      .tool = "Godot 4 (Node3D.rotation, Basis, Quaternion)",
      .order = "YXZ",  // EULER_ORDER_YXZ, the default: ymat * xmat * zmat
@@ -130,6 +145,10 @@ void apply_preset(const Preset& p, Convention& conv) {
     conv.order = *parse_euler_order(p.order);
     conv.xyz_angles = p.xyz_angles;
     conv.rpy_names = p.rpy_names;
+    conv.listed_axes = {0, 1, 2};
+    for (std::size_t k = 0; k < 3 && p.xyz_angles; ++k) conv.listed_axes[k] = p.listed_axes[k] - 'x';
+    conv.negated_axes = 0;
+    for (char a : p.negated_axes) conv.negated_axes |= 1U << (a - 'x');
   }
   conv.scalar_last = p.scalar_last.value_or(conv.scalar_last);
   conv.row_vectors = p.row_vectors.value_or(conv.row_vectors);
@@ -146,8 +165,14 @@ std::string describe_preset(const Preset& p) {
   if (!p.order.empty()) {
     std::string e = "euler ";
     e += p.order;
-    if (p.xyz_angles) e += " listed x y z";
-    if (p.rpy_names) e += " named roll pitch yaw";
+    Convention c;
+    apply_preset(p, c);
+    if (const std::string listing = euler_listing_words(c); !listing.empty()) (e += ' ') += listing;
+    if (p.rpy_names && !p.negated_axes.empty()) e += ',';
+    if (p.rpy_names) {
+      e += " named";
+      for (const std::string& name : field_names(Rep::euler, c, 3)) (e += ' ') += name;
+    }
     add(e);
   }
   if (p.scalar_last) add(*p.scalar_last ? "quaternion x y z w" : "quaternion w x y z");

@@ -19,6 +19,8 @@ struct Preset {
   std::string_view order{};      // Euler sequence in orient's notation; empty: none
   bool xyz_angles = false;       // the tool lists angles x y z whatever the sequence
   bool rpy_names = false;        // and names them roll pitch yaw (about x, y, z)
+  std::string_view listed_axes = "xyz";  // with xyz_angles, the axes in the listed order
+  std::string_view negated_axes{};  // the axes whose angles the tool turns the other way
   std::optional<bool> scalar_last{}; // quaternion order; nullopt: no quaternions
   std::optional<bool> row_vectors{}; // matrix convention; nullopt: no matrices
   std::optional<bool> column_major{};// matrix listing

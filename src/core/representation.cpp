@@ -62,21 +62,29 @@ std::string pose_entry_name(int row, int col, const Convention& conv) {
   return name;
 }
 
-// ---- Euler angles: three angles in sequence order (or listed x y z) ----
+// ---- Euler angles: three angles in sequence order (or listed by axis) ----
 
-// The listed place of the sequence's n-th angle: n, or with --xyz-angles its axis.
-std::size_t euler_at(const Convention& c, std::size_t n) {
-  return c.xyz_angles ? static_cast<std::size_t>(c.order.axes[n]) : n;
+constexpr char kAxisLetter[3] = {'x', 'y', 'z'};
+
+// The axis of the angle listed n-th.
+std::size_t listed_axis(const Convention& c, std::size_t n) {
+  return static_cast<std::size_t>(c.xyz_angles ? c.listed_axes[n] : c.order.axes[n]);
 }
 
 void euler_unlist(std::span<const double> v, const Convention& c, double* e) {
-  for (std::size_t n = 0; n < 3; ++n) e[n] = v[euler_at(c, n)];
+  for (std::size_t n = 0; n < 3; ++n) {
+    const EulerSlot s = euler_slot(c, n);
+    e[n] = s.sign * v[s.at];
+  }
 }
 void euler_list(const double* e, const Convention& c, double* v) {
-  for (std::size_t n = 0; n < 3; ++n) v[euler_at(c, n)] = e[n];
+  for (std::size_t n = 0; n < 3; ++n) {
+    const EulerSlot s = euler_slot(c, n);
+    v[s.at] = s.sign * e[n];
+  }
 }
 bool euler_as_own(const Convention& c) {
-  return !c.xyz_angles;
+  return !c.xyz_angles && c.negated_axes == 0;
 }
 Quat euler_decode(const double* e, const Convention& c, Notes&) {
   return euler_to_quat(c.order, Vec3(e[0], e[1], e[2]), c.unit);
@@ -91,30 +99,34 @@ std::vector<std::string> euler_names(const Convention& c, std::size_t) {
     static const char* const kByAxis[3] = {"roll", "pitch", "yaw"};
     std::vector<std::string> names;
     for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
-      names.emplace_back(kByAxis[c.xyz_angles ? n : static_cast<std::size_t>(c.order.axes[n])]);
+      names.emplace_back(kByAxis[listed_axis(c, n)]);
     }
     return names;
   }
-  return c.xyz_angles ? std::vector<std::string>{"x", "y", "z"}
-                      : std::vector<std::string>{"alpha", "beta", "gamma"};
+  if (!c.xyz_angles) return {"alpha", "beta", "gamma"};
+  std::vector<std::string> names;
+  for (std::size_t n = 0; n < 3; ++n) names.emplace_back(1, kAxisLetter[listed_axis(c, n)]);
+  return names;
 }
 std::vector<std::vector<std::string>> euler_families(const Convention& c) {
   if (c.order.proper()) return {};
   static const char* const kAngle[2][3] = {{"roll", "pitch", "yaw"}, {"rx", "ry", "rz"}};
   std::vector<std::vector<std::string>> f(2);
   for (std::size_t n = 0; n < 3; ++n) {  // the angle listed n-th is about this axis
-    const auto k = c.xyz_angles ? n : static_cast<std::size_t>(c.order.axes[n]);
+    const std::size_t k = listed_axis(c, n);
     f[0].emplace_back(kAngle[0][k]);
     f[1].emplace_back(kAngle[1][k]);
   }
   return f;
 }
 std::string euler_describe(const Convention& c) {
+  const std::string listing = euler_listing_words(c);
   return "3 angles in " + std::string(unit_name(c.unit)) + " (" + c.order.name() +
-         (c.xyz_angles ? ", listed x y z)" : ")");
+         (listing.empty() ? "" : ", " + listing) + ")";
 }
 std::string euler_label(const Convention& c) {
-  return "euler (" + c.order.name() + (c.xyz_angles ? ", listed x y z, " : ", ") + unit_name(c.unit) + ")";
+  const std::string listing = euler_listing_words(c);
+  return "euler (" + c.order.name() + (listing.empty() ? "" : ", " + listing) + ", " + unit_name(c.unit) + ")";
 }
 void euler_scales(const Convention& c, std::vector<Scale>& s) {
   s.insert(s.end(), 3, Scale{Scale::Kind::fixed, half_turn(c.unit), true});
@@ -623,6 +635,37 @@ std::vector<std::vector<std::string>> field_families(Rep rep, const Convention& 
 
 std::vector<std::vector<std::string>> position_families() {
   return {{"tx", "ty", "tz"}, {"px", "py", "pz"}, {"x", "y", "z"}};
+}
+
+EulerSlot euler_slot(const Convention& c, std::size_t n) {
+  const int axis = c.order.axes[n];
+  std::size_t at = n;
+  if (c.xyz_angles) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (c.listed_axes[k] == axis) at = k;
+    }
+  }
+  return {at, (c.negated_axes >> axis & 1U) != 0 ? -1.0 : 1.0};
+}
+
+std::string euler_listing_words(const Convention& c) {
+  std::string s;
+  if (c.xyz_angles) {
+    s = "listed";
+    for (std::size_t k = 0; k < 3; ++k) (s += ' ') += kAxisLetter[c.listed_axes[k]];
+  }
+  if (c.negated_axes != 0) {
+    if (!s.empty()) s += ", ";
+    s += "the angles about";
+    const char* sep = " ";
+    for (std::size_t k = 0; k < 3; ++k) {
+      if ((c.negated_axes >> k & 1U) == 0) continue;
+      (s += sep) += kAxisLetter[k];
+      sep = " and ";
+    }
+    s += " negated";
+  }
+  return s;
 }
 
 std::vector<double> canonical_values(Rep rep, std::span<const double> v, const Convention& conv) {

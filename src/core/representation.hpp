@@ -8,6 +8,7 @@
 // completions, field names, continuity, check's diagnoses) loops over that table.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <span>
@@ -36,6 +37,10 @@ struct Convention {
                                           // Tait-Bryan sequences only
   bool rpy_names = false;                 // Tait-Bryan angles named roll pitch yaw, for the
                                           // angles about x, y and z (ROS, aerospace)
+  std::array<int, 3> listed_axes{0, 1, 2};  // with xyz_angles, the axis of each listed angle:
+                                          // x y z, or Unreal's FRotator (pitch yaw roll) y z x
+  unsigned negated_axes = 0;              // bit k: the angles about axis k are listed negated
+                                          // (Unreal's pitch and roll turn left-handed)
   AngleUnit unit = AngleUnit::degrees;    // --radians: Euler angles and the axis-angle angle
   bool scalar_last = false;               // --scalar-last: x y z w
   bool row_vectors = false;               // --row-vectors: matrices are the transpose (P' = P R)
@@ -195,6 +200,18 @@ std::vector<std::vector<std::string>> position_families();
 /// --column-major, --row-vectors transposed), as the lecture's p' = M p matrix, before
 /// any check of orthogonality. Throws InvalidValue for a 4x4 that is not a pure rotation.
 Mat3 matrix_from_values(std::span<const double> values, const Convention& conv);
+
+/// Where the sequence's n-th Euler angle is listed under `c` (n, or with xyz_angles the
+/// place of its axis in `listed_axes`) and the sign it is listed with (negated_axes).
+/// Every reader and writer of listed angles goes through it.
+struct EulerSlot {
+  std::size_t at;
+  double sign;
+};
+EulerSlot euler_slot(const Convention& c, std::size_t n);
+
+/// "listed x y z", "listed y z x, the angles about x and y negated", or "" (sequence order).
+std::string euler_listing_words(const Convention& c);
 
 /// The representation's own values (RepInfo) of `values` listed under `conv`: Euler
 /// angles in sequence order, w x y z, the nine entries for column vectors row by row. For

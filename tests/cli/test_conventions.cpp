@@ -2,8 +2,10 @@
 // the output's. Expected values are closed forms derived by hand, not the code under test.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 
 #include "support/process.hpp"
+#include "support/reference.hpp"
 
 using orient::test::has;
 using orient::test::numbers;
@@ -190,9 +192,9 @@ TEST_CASE("presets: field names follow the preset") {
 }
 
 TEST_CASE("presets: unknown names and contradictions are usage errors") {
-  const auto unknown = run_orient(words("euler2quat --preset unreal 1 2 3"));
+  const auto unknown = run_orient(words("euler2quat --preset houdini 1 2 3"));
   CHECK(unknown.status == 2);
-  CHECK(has(unknown.err, "--preset unreal: expected one of blender maya three unity godot ros aerospace gltf opengl scipy"));
+  CHECK(has(unknown.err, "--preset houdini: expected one of blender maya three unity unreal godot ros aerospace gltf opengl scipy"));
   const auto proper = run_orient(words("euler2quat --preset blender --order zxz 1 2 3"));
   CHECK(proper.status == 2);
   CHECK(has(proper.err, "--preset blender lists the angles about x, y and z, but zxz turns twice"));
@@ -203,11 +205,81 @@ TEST_CASE("presets: unknown names and contradictions are usage errors") {
 TEST_CASE("presets: orient presets lists every preset with what it sets") {
   const auto all = run_orient(words("presets"));
   CHECK(all.status == 0);
-  for (const char* name : {"blender", "maya", "three", "unity", "godot", "ros", "aerospace", "gltf", "opengl", "scipy"}) {
+  for (const char* name : {"blender", "maya", "three", "unity", "unreal", "godot", "ros", "aerospace", "gltf", "opengl", "scipy"}) {
     CHECK(has(all.out, std::string("\n") + name + " ") == (std::string(name) != "blender"));
   }
   CHECK(all.out.rfind("blender ", 0) == 0);
   const auto one = run_orient(words("presets unity"));
   CHECK(has(one.out, "sets: euler zxy listed x y z, quaternion x y z w, matrix row by row for column vectors, frame RUF"));
-  CHECK(run_orient(words("presets unreal")).status == 2);
+  CHECK(run_orient(words("presets houdini")).status == 2);
+}
+
+namespace {
+
+using orient::Mat3;
+using orient::Vec3;
+
+// A frame's axes as columns in the reference frame RFU, from its letters (E, N: a viewer
+// facing north), coded apart from orient's frame module.
+Mat3 frame_axes(const std::string& code) {
+  Mat3 m(0.0);
+  for (int k = 0; k < 3; ++k) {
+    Vec3 d(0.0);
+    switch (code[static_cast<std::size_t>(k)]) {
+      case 'R': case 'E': d = {1, 0, 0}; break;
+      case 'L': case 'W': d = {-1, 0, 0}; break;
+      case 'F': case 'N': d = {0, 1, 0}; break;
+      case 'B': case 'S': d = {0, -1, 0}; break;
+      case 'U': d = {0, 0, 1}; break;
+      default: d = {0, 0, -1}; break;  // D
+    }
+    m[k] = d;
+  }
+  return m;
+}
+
+// FRotator::Quaternion() (Unreal Engine 4.27, UnrealMath.cpp) as a matrix for column
+// vectors (the lecture's formula).
+Mat3 unreal_matrix(double pitch, double yaw, double roll) {
+  const double h = M_PI / 360;
+  const double sp = std::sin(pitch * h), cp = std::cos(pitch * h), sy = std::sin(yaw * h),
+               cy = std::cos(yaw * h), sr = std::sin(roll * h), cr = std::cos(roll * h);
+  const double x = cr * sp * sy - sr * cp * cy, y = -cr * sp * cy - sr * cp * sy,
+               z = cr * cp * sy - sr * sp * cy, w = cr * cp * cy + sr * sp * sy;
+  return orient::test::rows(1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+                            2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                            2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y));
+}
+
+}  // namespace
+
+TEST_CASE("presets: --to-preset unreal from every preset is the same turn in Unreal's axes") {
+  // A turn R given in a preset's frame A is M_A R M_A^T in RFU and M_U^T M_A R M_A^T M_U
+  // in Unreal's FRU (left-handed: M_U is a reflection, and the product is still a
+  // rotation). The FRotator written must make that matrix by Unreal's own formula.
+  const Mat3 turn = orient::test::elementary(2, 0.7) * orient::test::elementary(1, -0.4) *
+                    orient::test::elementary(0, 1.9);
+  std::string nine;  // row by row, every digit (%.17g reads back as the same double)
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      char text[32];
+      std::snprintf(text, sizeof text, " %.17g", orient::element(turn, r, c));
+      nine += text;
+    }
+  }
+  const Mat3 unreal = frame_axes("FRU");
+  for (const auto& [name, frame] : std::vector<std::pair<std::string, std::string>>{
+           {"blender", "RFU"}, {"maya", "RUB"}, {"three", "RUB"}, {"unity", "RUF"}, {"unreal", "FRU"},
+           {"godot", "RUB"}, {"ros", "FLU"}, {"aerospace", "NED"}, {"gltf", "RUB"}, {"opengl", "RUB"},
+           {"scipy", "FRU"}}) {  // scipy names no frame: the numbers are taken as Unreal's
+    INFO("--preset " << name);
+    const auto r = run_orient(words("convert --from mat --to euler --preset " + name +
+                                    " --column-vectors --row-major --to-preset unreal" + nine));
+    REQUIRE(r.status == 0);
+    const std::vector<double> rot = numbers(r.out);
+    REQUIRE(rot.size() == 3);
+    const Mat3 a = frame_axes(frame);
+    const Mat3 want = glm::transpose(unreal) * a * turn * glm::transpose(a) * unreal;
+    CHECK(orient::test::mat_gap(unreal_matrix(rot[0], rot[1], rot[2]), want) < 1e-12);
+  }
 }

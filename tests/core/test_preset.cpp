@@ -160,6 +160,76 @@ TEST_CASE("preset unity: the issue's Quaternion.Euler(30, 45, 60)") {
   same_values(got, {0.39190383732912004, 0.2005621211465751, 0.360423405650356, 0.8223631719059994});
 }
 
+// Unreal Engine 4.27, Runtime/Core/Private/Math/UnrealMath.cpp (read in a public mirror):
+// FRotator::Quaternion() term by term, in half angles of (Pitch, Yaw, Roll) in degrees.
+Quat unreal_quaternion(double pitch, double yaw, double roll) {
+  const double h = kPi / 360;
+  const double sp = std::sin(pitch * h), cp = std::cos(pitch * h), sy = std::sin(yaw * h),
+               cy = std::cos(yaw * h), sr = std::sin(roll * h), cr = std::cos(roll * h);
+  return Quat(cr * cp * cy + sr * sp * sy,    // W
+              cr * sp * sy - sr * cp * cy,    // X
+              -cr * sp * cy - sr * cp * sy,   // Y
+              cr * cp * sy - sr * sp * cy);   // Z
+}
+
+TEST_CASE("preset unreal: FRotator(pitch, yaw, roll) is FRotator::Quaternion() both ways") {
+  const Convention c = preset("unreal");
+  std::mt19937_64 rng(27);
+  std::uniform_real_distribution<double> any(-180, 180), half(-90, 90);
+  for (int n = 0; n < 300; ++n) {
+    const double pitch = half(rng), yaw = any(rng), roll = any(rng);
+    INFO("FRotator(" << pitch << ", " << yaw << ", " << roll << ")");
+    const Quat want = unreal_quaternion(pitch, yaw, roll);
+    same_rotation(dec(Rep::euler, {pitch, yaw, roll}, c), want);
+    // Written back as FQuat::Rotator() gives them (away from its pitch = +-90 branch):
+    // the same three angles, in the same places.
+    same_values(enc(Rep::euler, want, c), {pitch, yaw, roll});
+    const std::vector<double> q = enc(Rep::quat, want, c);  // FQuat(X, Y, Z, W)
+    same_rotation(Quat(q[3], q[0], q[1], q[2]), want);
+  }
+  CHECK(field_names(Rep::euler, c, 3) == std::vector<std::string>{"pitch", "yaw", "roll"});
+}
+
+TEST_CASE("preset unreal: FQuat::Rotator() on quaternions, and FQuat::ToMatrix() for row vectors") {
+  const Convention c = preset("unreal");
+  std::mt19937_64 rng(28);
+  std::normal_distribution<double> g;
+  for (int n = 0; n < 300; ++n) {
+    const Quat q = glm::normalize(Quat(g(rng), g(rng), g(rng), g(rng)));
+    const double w = q.w, x = q.x, y = q.y, z = q.z, d = 180 / kPi;
+    // FQuat::Rotator(), its general branch: SingularityTest = Z*X - W*Y.
+    const double test = z * x - w * y;
+    if (std::abs(test) < 0.49) {
+      same_values(enc(Rep::euler, q, c), {std::asin(2 * test) * d,
+                                          std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) * d,
+                                          std::atan2(-2 * (w * x + y * z), 1 - 2 * (x * x + y * y)) * d});
+    }
+    // FQuat::ToMatrix: R.M[row][column], rows the turned X, Y and Z axes (v' = v M).
+    const std::vector<double> m = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y),
+                                   2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x),
+                                   2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
+    same_values(enc(Rep::mat, q, c), m);
+    same_rotation(dec(Rep::mat, m, c), q);
+  }
+}
+
+TEST_CASE("preset unreal: Blender's yaw to the left is Unreal's yaw of -90 (left-handed, X forward)") {
+  // Blender (RFU, right-handed) turning 90 degrees about up takes right to forward;
+  // Unreal (FRU, left-handed, yaw turns X toward Y: forward to right) calls that -90.
+  Convention blender, unreal;
+  apply_preset(*find_preset("blender"), blender);
+  apply_preset(*find_preset("unreal"), unreal);
+  const Quat q = dec(Rep::euler, {0, 0, 90}, blender);
+  same_values(enc(Rep::euler, q, unreal), {0, -90, 0});
+  // Blender's +30 about x (right) raises forward toward up: nose up, which Unreal's
+  // FRotator::Vector() = (cp cy, cp sy, sp) calls pitch +30.
+  same_values(enc(Rep::euler, dec(Rep::euler, {30, 0, 0}, blender), unreal), {30, 0, 0});
+  // Blender's +30 about y (forward) takes up toward right and right down. In Unreal's
+  // axes that is the right-handed turn by -30 about X, which the formula's X = -SR (roll
+  // alone) calls roll +30.
+  same_values(enc(Rep::euler, dec(Rep::euler, {0, 30, 0}, blender), unreal), {0, 0, 30});
+}
+
 TEST_CASE("preset godot: Basis::from_euler in the default order YXZ is ymat * xmat * zmat") {
   // Godot core/math/basis.cpp: case EulerOrder::YXZ: *this = ymat * xmat * zmat; a Basis
   // lists its columns (x, y and z axes), and Quaternion is x y z w.
@@ -235,7 +305,10 @@ TEST_CASE("presets: what each sets, in words, and names found in any case") {
         "euler zxy listed x y z, quaternion x y z w, matrix row by row for column vectors, frame RUF");
   CHECK(describe_preset(*find_preset("opengl")) == "matrix column by column for column vectors, frame RUB");
   CHECK(find_preset("Blender") == find_preset("blender"));
-  CHECK(find_preset("unreal") == nullptr);
+  CHECK(find_preset("houdini") == nullptr);
+  CHECK(describe_preset(*find_preset("unreal")) ==
+        "euler ZYX listed y z x, the angles about x and y negated, named pitch yaw roll, quaternion x y z w, "
+        "matrix row by row for row vectors, frame FRU");
   for (const Preset& p : presets()) {
     Convention c;
     apply_preset(p, c);  // every order and frame in the table parses

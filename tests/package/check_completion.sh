@@ -24,7 +24,7 @@ expect orient quat2e -- quat2euler
 expect orient rotvec2 -- rotvec2euler rotvec2quat rotvec2mat rotvec2axis rotvec2mrp
 expect orient convert --ord -- --order
 expect orient convert --order ZY -- ZYX ZYZ
-expect orient euler2quat --preset u -- unity
+expect orient euler2quat --preset un -- unity unreal
 expect orient interp --method sq -- squad
 expect orient check --gi -- --given
 expect orient convert --output-format j -- jsonl json
