@@ -63,6 +63,7 @@ add_library(orient_cli STATIC
   cli/cmd_delta.cpp
   cli/cmd_distance.cpp
   cli/cmd_random.cpp
+  cli/cmd_swing_twist.cpp
   cli/cmd_completions.cpp)
 target_include_directories(orient_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # --version names the commit of a git checkout (read when CMake configures; empty elsewhere).

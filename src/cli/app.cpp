@@ -107,7 +107,8 @@ constexpr Command kCommands[] = {
     {"rotate", setup_rotate},   {"interp", setup_interp},     {"check", setup_check},
     {"identify", setup_identify}, {"explain", setup_explain}, {"presets", setup_presets},
     {"mean", setup_mean},       {"delta", setup_delta},       {"align", setup_align},
-    {"distance", setup_distance}, {"random", setup_random},   {"completions", setup_completions},
+    {"distance", setup_distance}, {"swing-twist", setup_swing_twist}, {"random", setup_random},
+    {"completions", setup_completions},
 };
 
 bool is_command(std::string_view name) {

@@ -99,6 +99,7 @@ void report(const Notes& notes, const io::Position& where, bool strict, Diagnost
     diag.warn(where, "gimbal lock: only the sum or difference of the first and third angles "
                      "is defined; the third angle was set to 0");
   }
+  if (notes.caveat != nullptr) diag.warn(where, notes.caveat);
 }
 
 // The position of a record as a whole: its first value (SPEC.md: every message names
@@ -141,7 +142,7 @@ class RecordSink final : public Sink {
     if (notes_ == nullptr) return;
     const Notes& n = *notes_;
     notes_ = nullptr;
-    if (n.renormalised() || n.projected() || n.gimbal_lock) {
+    if (n.renormalised() || n.projected() || n.gimbal_lock || n.caveat != nullptr) {
       report(n, record_position(source_, *rec_), strict_, diag_);
     }
   }

@@ -41,6 +41,11 @@ inline constexpr double kOrthogonalEpsilon = 1e-13;
 /// written angles still reproduce the rotation to 1e-12.
 inline constexpr double kGimbalLockTolerance = 1e-12;
 
+/// Swing-twist: when |(w, v.a)| (the cosine of half the swing's angle) is below this, the
+/// swing is a half turn to within 2e-12 radians and the twist is rounding noise: the
+/// identity is taken, and the swing (q itself) leans off the perpendicular by at most this.
+inline constexpr double kSwingTwistSingular = 1e-12;
+
 /// Default output (without --exact): a written value within kCleanTolerance times its
 /// scale (core's Scale: 1 for a unit quaternion's components, a matrix's entries and an
 /// axis; a half turn for angles, pi for a rotation vector; a vector's length for translations

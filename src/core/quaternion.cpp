@@ -155,4 +155,14 @@ double angle_between(const Quat& a, const Quat& b) {
   return 2.0 * std::atan2(glm::length(vec(d)), std::abs(d.w));
 }
 
+SwingTwist swing_twist(const Quat& q_in, const Vec3& axis) {
+  const Quat q = q_in.w < 0 ? -q_in : q_in;
+  const double along = q.x * axis.x + q.y * axis.y + q.z * axis.z;
+  const double t = std::hypot(q.w, along);
+  if (t < kSwingTwistSingular) return {q, Quat(1, 0, 0, 0), 0, true};
+  const double s = along / t;
+  const Quat twist(q.w / t, s * axis.x, s * axis.y, s * axis.z);
+  return {product(q, conjugate(twist)), twist, 2 * std::atan2(along, q.w), false};
+}
+
 }  // namespace orient

@@ -47,6 +47,22 @@ Vec3 rotate(const Quat& q, const Vec3& v);
 /// Precondition: a and b are unit quaternions.
 double angle_between(const Quat& a, const Quat& b);
 
+/// q = swing twist: the twist a turn about the unit `axis`, the swing about an axis
+/// perpendicular to it (Blender's Quaternion.to_swing_twist, Unreal's FQuat::ToSwingTwist).
+/// With q taken as w >= 0, twist = (w, (v.a) a) / t with t = |(w, v.a)|, so its angle
+/// 2 atan2(v.a, w) is in [-pi, pi], and swing = q twist^-1 = (t, ...) has w >= 0. When t
+/// is below kSwingTwistSingular the swing is a half turn (about an axis perpendicular to
+/// `axis`), every twist fits, and the twist is the identity with swing = q (as Blender's
+/// and Unreal's); `singular` says so.
+/// Precondition: q a unit quaternion, axis a unit vector.
+struct SwingTwist {
+  Quat swing;
+  Quat twist;
+  double angle;  // of the twist, radians, in [-pi, pi]
+  bool singular;
+};
+SwingTwist swing_twist(const Quat& q, const Vec3& axis);
+
 /// sin and cos of an angle, exact at multiples of 90 degrees when given in degrees
 /// (cos 90 = 0, not 6.1e-17), so that integer-degree inputs give exact zeros.
 struct SinCos {

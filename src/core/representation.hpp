@@ -58,6 +58,8 @@ struct Notes {
   double quat_norm = 1;             // norm of an input quaternion before normalisation
   double orthogonality_error = 0;   // max |M^T M - I| of an input matrix before projection
   bool gimbal_lock = false;         // written Euler angles had their third angle set to 0
+  const char* caveat = nullptr;     // a choice an operation made where the answer is not
+                                    // unique (swing-twist at a half-turn swing), said once
 
   /// Normalised / projected by more than rounding (kRoundingTolerance) would explain.
   bool renormalised() const { return std::abs(quat_norm - 1) > kRoundingTolerance; }

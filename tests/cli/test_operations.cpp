@@ -1,0 +1,90 @@
+// swing-twist and lookat as a user runs them: options, frames, records, refusals.
+// Expected values are closed forms derived by hand.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "support/process.hpp"
+
+using orient::test::has;
+using orient::test::numbers;
+using orient::test::run_orient;
+using orient::test::words;
+
+namespace {
+
+void check_close(const std::vector<double>& got, const std::vector<double>& want) {
+  REQUIRE(got.size() == want.size());
+  for (std::size_t n = 0; n < got.size(); ++n) CHECK(std::abs(got[n] - want[n]) < 1e-12);
+}
+
+// The numbers of labelled lines ("swing, quaternion (w x y z): 1 0 0 0", a matrix's
+// label alone on its line and its rows below), or of plain ones.
+std::vector<double> values(const std::string& text) {
+  std::vector<double> all;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(at, end - at);
+    if (const std::size_t colon = line.rfind(':'); colon != std::string::npos) line = line.substr(colon + 1);
+    for (double v : numbers(line)) all.push_back(v);
+    at = end + 1;
+  }
+  return all;
+}
+
+}  // namespace
+
+TEST_CASE("swing-twist: Rz(90) Rx(90) about x is the swing Rz(90) after the twist Rx(90)") {
+  // extrinsic xyz (90, 0, 90) = Rz(90) Rx(90); Rx is about the axis, Rz about z, perpendicular.
+  check_close(values(run_orient(words("swing-twist --axis x --from euler --to euler 90 0 90")).out), {0, 0, 90, 90, 0, 0});
+  check_close(values(run_orient(words("swing-twist --axis 1,0,0 --from euler --to-twist-angle 90 0 90")).out), {90});
+  check_close(values(run_orient(words("swing-twist --axis 2,0,0 --from euler --to-twist-angle --to-radians 90 0 90")).out),
+              {M_PI / 2});
+  // A negative axis turns the other way: the twist about -x is -90.
+  check_close(values(run_orient(words("swing-twist --axis -x --from euler --to-twist-angle 90 0 90")).out), {-90});
+  // --to writes both in the representation asked: the twist Rx(90) as a matrix.
+  const std::vector<double> mats = values(run_orient(words("swing-twist --axis x --from euler --to mat 90 0 90")).out);
+  REQUIRE(mats.size() == 18);
+  check_close({mats.begin() + 9, mats.end()}, {1, 0, 0, 0, 0, -1, 0, 1, 0});
+}
+
+TEST_CASE("swing-twist: the axis is in the input's frame, the angle right-handed in its coordinates") {
+  // Unreal's yaw 90 is Rz(90) in its own axes: all twist about its z (up).
+  check_close(values(run_orient(words("swing-twist --preset unreal --from euler --to-twist-angle --axis z 0 90 0")).out), {90});
+  // Its pitch turns left-handed: a pitch of 30 is -30 about y in its (right-handed) numbers.
+  check_close(values(run_orient(words("swing-twist --preset unreal --from euler --to-twist-angle --axis y 30 0 0")).out), {-30});
+  // FRotator(10, 90, 0) = Rz(90) Ry(-10): twist Rz(90), swing Rz(90) Ry(-10) Rz(-90), a turn
+  // of -10 about -x, which Unreal's listing writes as roll -10.
+  check_close(values(run_orient(words("swing-twist --preset unreal --from euler --axis z 10 90 0")).out), {0, 0, -10, 0, 90, 0});
+}
+
+TEST_CASE("swing-twist: records keep their other fields, and the half turn is said") {
+  const auto r = run_orient(words("swing-twist --axis z"), "qw,qx,qy,qz,id\n0,0,0,1,a\n0,1,0,0,b\n");
+  CHECK(r.status == 0);
+  CHECK(r.out == "swing_w,swing_x,swing_y,swing_z,twist_w,twist_x,twist_y,twist_z,id\n"
+                 "1,0,0,0,0,0,0,1,a\n0,1,0,0,1,0,0,0,b\n");
+  CHECK(has(r.err, "stdin:3:1: the swing is a half turn"));
+  CHECK(run_orient(words("swing-twist --axis z --strict"), "0 1 0 0\n").status == 0);  // a choice, not bad input
+  const auto json = run_orient(words("swing-twist --axis z"), "{\"id\":7,\"w\":0,\"x\":0,\"y\":0,\"z\":1}\n");
+  CHECK(json.out == "{\"id\":7,\"swing\":[1,0,0,0],\"twist\":[0,0,0,1]}\n");
+}
+
+TEST_CASE("swing-twist: refusals name what is wrong") {
+  auto refused = [](const std::string& args, const std::string& message) {
+    const auto r = run_orient(words(args));
+    CHECK(r.status == 2);
+    CHECK(has(r.err, message));
+  };
+  refused("swing-twist 1 0 0 0", "--axis is required");
+  refused("swing-twist --axis 0,0,0 1 0 0 0", "--axis 0,0,0: the axis has no direction");
+  refused("swing-twist --axis 1,2 1 0 0 0", "found 2 values");
+  refused("swing-twist --axis w 1 0 0 0", "--axis: not a number: \"w\"");
+  refused("swing-twist --axis z --to all 1 0 0 0", "--to");
+  refused("swing-twist --axis z --pose 0 0 0 1 0 0 0", "does not take --pose");
+  refused("swing-twist --axis z --continuous 1 0 0 0", "does not take --continuous");
+  const auto bad = run_orient(words("swing-twist --axis z"), "1,0,0\n");
+  CHECK(bad.status == 3);
+  CHECK(has(bad.err, "stdin:1"));
+}
