@@ -14,6 +14,7 @@ add_library(orient_core STATIC
   core/rational.cpp
   core/times.cpp
   core/average.cpp
+  core/look_at.cpp
   core/representation.cpp
   core/diagnose.cpp)
 add_library(orient::core ALIAS orient_core)
@@ -64,6 +65,7 @@ add_library(orient_cli STATIC
   cli/cmd_distance.cpp
   cli/cmd_random.cpp
   cli/cmd_swing_twist.cpp
+  cli/cmd_lookat.cpp
   cli/cmd_completions.cpp)
 target_include_directories(orient_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # --version names the commit of a git checkout (read when CMake configures; empty elsewhere).

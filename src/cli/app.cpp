@@ -107,7 +107,8 @@ constexpr Command kCommands[] = {
     {"rotate", setup_rotate},   {"interp", setup_interp},     {"check", setup_check},
     {"identify", setup_identify}, {"explain", setup_explain}, {"presets", setup_presets},
     {"mean", setup_mean},       {"delta", setup_delta},       {"align", setup_align},
-    {"distance", setup_distance}, {"swing-twist", setup_swing_twist}, {"random", setup_random},
+    {"distance", setup_distance}, {"swing-twist", setup_swing_twist}, {"lookat", setup_lookat},
+    {"random", setup_random},
     {"completions", setup_completions},
 };
 

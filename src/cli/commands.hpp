@@ -32,6 +32,7 @@ void setup_mean(CLI::App& app, Context& ctx);
 void setup_delta(CLI::App& app, Context& ctx);
 void setup_align(CLI::App& app, Context& ctx);
 void setup_swing_twist(CLI::App& app, Context& ctx);
+void setup_lookat(CLI::App& app, Context& ctx);
 void setup_completions(CLI::App& app, Context& ctx);  // (after every other command)
 
 }  // namespace orient::cli

@@ -46,6 +46,10 @@ inline constexpr double kGimbalLockTolerance = 1e-12;
 /// identity is taken, and the swing (q itself) leans off the perpendicular by at most this.
 inline constexpr double kSwingTwistSingular = 1e-12;
 
+/// lookat: an up vector whose part perpendicular to the direction is below this (of unit
+/// vectors) is parallel to it, and the roll about the direction is not determined.
+inline constexpr double kLookAtParallel = 1e-12;
+
 /// Default output (without --exact): a written value within kCleanTolerance times its
 /// scale (core's Scale: 1 for a unit quaternion's components, a matrix's entries and an
 /// axis; a half turn for angles, pi for a rotation vector; a vector's length for translations

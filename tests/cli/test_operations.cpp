@@ -88,3 +88,51 @@ TEST_CASE("swing-twist: refusals name what is wrong") {
   CHECK(bad.status == 3);
   CHECK(has(bad.err, "stdin:1"));
 }
+
+TEST_CASE("lookat: forward and up from the frame, as each tool names them") {
+  const double h = std::sqrt(0.5);
+  // ROS (FLU, quaternions x y z w): looking left (+y) is a quarter turn about +z.
+  check_close(values(run_orient(words("lookat --preset ros 0 1 0")).out), {0, 0, h, h});
+  check_close(values(run_orient(words("lookat --preset ros --to euler 0 1 0")).out), {0, 0, 90});
+  // three.js's camera (RUB) looks along -z: to look along +x it turns -90 about +y.
+  check_close(values(run_orient(words("lookat --preset three 1 0 0")).out), {0, -h, 0, h});
+  // Unity (RUF, left-handed) looks along +z: along +x is +90 about +y in its numbers.
+  check_close(values(run_orient(words("lookat --preset unity 1 0 0")).out), {0, h, 0, h});
+  // Without a frame, RFU: +y forward, +z up; --forward-axis and --up-axis change them.
+  check_close(values(run_orient(words("lookat 1 0 0")).out), {h, 0, 0, -h});
+  check_close(values(run_orient(words("lookat --forward-axis +x --up-axis +z 0 1 0")).out), {h, 0, 0, h});
+  // An up vector given: looking along +x (ROS) with up +y turns z onto y about x, and
+  // Rx(t) z = (0, -sin t, cos t) is y at t = -90.
+  check_close(values(run_orient(words("lookat --preset ros --to euler 1 0 0 0 1 0")).out), {-90, 0, 0});
+}
+
+TEST_CASE("lookat: records of directions and up vectors, other fields kept") {
+  const auto r = run_orient(words("lookat --preset ros --to euler"), "name,dx,dy,dz\na,1,0,0\nb,0,1,0\n");
+  CHECK(r.status == 0);
+  CHECK(r.out == "name,roll,pitch,yaw\na,0,0,0\nb,0,0,90\n");
+  const auto up = run_orient(words("lookat --preset ros --to euler"), "{\"dir_x\":1,\"dir_y\":0,\"dir_z\":0,\"up_x\":0,\"up_y\":1,\"up_z\":0}\n");
+  CHECK(up.out == "{\"roll\":-90,\"pitch\":0,\"yaw\":0}\n");
+  // Parallel to up: the shortest turn, said; a zero direction: a bad record with its line.
+  const auto parallel = run_orient(words("lookat --preset ros"), "0 0 1\n");
+  CHECK(parallel.status == 0);
+  check_close(values(parallel.out), {0, -std::sqrt(0.5), 0, std::sqrt(0.5)});
+  CHECK(has(parallel.err, "stdin:1:1: the direction is parallel to up"));
+  const auto zero = run_orient(words("lookat"), "1 0 0\n0 0 0\n");
+  CHECK(zero.status == 3);
+  CHECK(has(zero.err, "stdin:2:1: the direction is zero"));
+  CHECK(values(zero.out).size() == 4);  // the record before is written
+}
+
+TEST_CASE("lookat: refusals name what is wrong") {
+  auto refused = [](const std::string& args, const std::string& message) {
+    const auto r = run_orient(words(args));
+    CHECK(r.status == 2);
+    CHECK(has(r.err, message));
+  };
+  refused("lookat --forward-axis x --up-axis -x 1 0 0", "--forward-axis and --up-axis are one axis");
+  refused("lookat --forward-axis w 1 0 0", "--forward-axis w: give one of +x -x +y -y +z -z");
+  refused("lookat --pose 1 0 0", "does not take --pose");
+  const auto count = run_orient(words("lookat 1 0 0 1"));
+  CHECK(count.status == 2);  // values on the command line: a usage error
+  CHECK(has(count.err, "a direction (3 values), or a direction and an up vector (6)"));
+}

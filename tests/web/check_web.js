@@ -37,6 +37,9 @@ const corpus = [
   ['quat2euler', '{"w":1,"x":0,"y":0,"z":0}\n{"w":0.5,"x":0.5,"y":0.5,"z":0.5}\n'],
   ['euler2quat --header frame,alpha,beta,gamma --headerless-output', '7,0,0,90\n'],
   ['quat2mrp 0.7071067811865476 0 0 0.7071067811865476', ''], ['mrp2euler --order rzyx 0 0 0.5', ''],
+  ['convert --from euler --to euler --preset blender --to-preset unreal 10 20 30', ''],
+  ['swing-twist --axis z 0.5 0.5 0.5 0.5', ''], ['swing-twist --axis x --from euler --to-twist-angle 90 0 90', ''],
+  ['lookat --preset ros 1 2 3', ''], ['lookat --preset ros', 'dx,dy,dz\n0,0,1\n1,1,0\n'],
   ['euler2quat 1 2', ''], ['euler2quat --bogus 1 2 3', ''], ['nope', ''], ['euler2quat --help', ''],
 ];
 
