@@ -81,6 +81,13 @@ void same_on_threads(const std::string& command, const std::string& input) {
 
 TEST_CASE("threads: every one-to-one command writes what one thread writes") {
   const std::string csv = quaternion_csv(170), jsonl = quaternion_jsonl(120), text = matrix_text(60);
+  // Directions with an up vector or not, parallel ones (warned), zero ones and text (bad).
+  std::string directions = "id,dx,dy,dz\n";
+  for (int k = 0; k < 150; ++k) {
+    const std::string id = std::to_string(k) + ",";
+    directions += k % 17 == 3 ? id + "0,0,0\n" : k % 23 == 5 ? id + "0,0,2\n" : k % 29 == 7 ? id + "a,1,0\n"
+                                                 : id + std::to_string(k % 7 - 3) + "," + std::to_string(k % 5 - 2) + ",1\n";
+  }
   for (const char* policy : {"", " --keep-going"}) {
     for (const char* format : {"", " --output-format json", " --output-format jsonl", " --output-format text"}) {
       const std::string tail = std::string(policy) + format;
@@ -89,7 +96,10 @@ TEST_CASE("threads: every one-to-one command writes what one thread writes") {
       same_on_threads("inverse" + tail, jsonl);
       same_on_threads("quat2mat --4x4" + tail, jsonl);
       same_on_threads("mat2axis" + tail, text);
+      same_on_threads("swing-twist --axis z" + tail, csv);
     }
+    same_on_threads(std::string("swing-twist --axis 1,2,3 --to-twist-angle") + policy, jsonl);
+    same_on_threads(std::string("lookat --preset ros --to euler") + policy, directions);
     same_on_threads(std::string("compose --right 0.7071067811865476,0,0,0.7071067811865476") + policy, csv);
     same_on_threads(std::string("rotate --by 0.7071067811865476,0,0,0.7071067811865476 --columns qx,qy,qz") + policy, csv);
     same_on_threads(std::string("delta --reference first") + policy, csv);
