@@ -174,12 +174,13 @@ int run(int argc, char** argv) {
   if (args.size() > 2 && std::string_view(args[1]) == "explain" && args[2][0] != '-') {
     const std::string target = args[2];
     const bool conversion = target.find('2') != std::string::npos;
-    static constexpr std::string_view kExplained[] = {"convert", "inverse", "compose", "rotate", "interp", "check"};
+    static constexpr std::string_view kExplained[] = {"convert", "inverse", "compose", "rotate", "interp", "check",
+                                                      "swing-twist"};
     const bool command = is_command(target) || target == "help";
     const bool known = std::find(std::begin(kExplained), std::end(kExplained), target) != std::end(kExplained);
     if (!known && !(conversion && command)) {
       return usage_error(command ? "explain does not take " + target +
-                                       ": it explains convert and every <a>2<b>, inverse, compose, rotate, interp and check"
+                                       ": it explains convert and every <a>2<b>, inverse, compose, rotate, interp, check and swing-twist"
                                  : "explain: no command '" + target + "'" + did_you_mean(target, all_command_names()),
                          "explain");
     }

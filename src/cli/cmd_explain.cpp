@@ -628,6 +628,34 @@ std::string explain_rotate(Rep from, const Sides& s, std::span<const double> val
   return ex.text;
 }
 
+std::string explain_swing_twist(Rep from, Rep to, const Sides& s, std::span<const double> values, const Vec3& axis,
+                                bool twist_angle) {
+  Explainer ex(s.in);
+  const Pose p = read(ex, from, values, s.in, s.options);
+  const SwingTwist st = swing_twist(p.q, axis);  // the command's own step
+  const Quat q = p.q.w < 0 ? -p.q : p.q;
+  if (p.q.w < 0) ex.line("q and -q are one rotation: q = " + q4(q) + ", with w >= 0");
+  const double along = q.x * axis.x + q.y * axis.y + q.z * axis.z;
+  ex.line("the twist axis a = " + v3(axis) + (s.in.frame ? " (in the reference frame)" : "") + ": v.a = " + n(along) +
+          ", t = |(w, v.a)| = " + n(std::hypot(q.w, along)));
+  if (st.singular) {
+    ex.line("t = 0: the swing is a half turn about an axis perpendicular to a, and every twist fits: twist = (1, 0, 0, 0), "
+            "swing = q");
+  } else {
+    const bool degrees = s.out.unit == AngleUnit::degrees;
+    ex.line("twist = (w, (v.a) a) / t = " + q4(st.twist) + ", a turn of 2 atan2(v.a, w) = " +
+            n(degrees ? st.angle * 180 / kPi : st.angle) + (degrees ? " degrees" : " rad") + " about a");
+    ex.line("swing = q twist^-1 = q (w, -x, -y, -z) of the twist = " + q4(st.swing) +
+            " (its axis is perpendicular to a: R = swing twist, the twist applied first)");
+  }
+  if (twist_angle) return ex.text;
+  ex.line("the swing:");
+  write(ex, to, Pose{st.swing}, s.out, s.options);
+  ex.line("the twist:");
+  write(ex, to, Pose{st.twist}, s.out, s.options);
+  return ex.text;
+}
+
 std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const double> values, double t,
                            const std::string& method) {
   Explainer ex(s.in);

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "cli/explain.hpp"
 #include "core/constants.hpp"
 #include "core/frame.hpp"
 #include "core/quaternion.hpp"
@@ -101,6 +102,9 @@ int run_swing_twist(const SwingTwistOptions& o, const std::vector<std::string>& 
     const std::vector<Scale> twice = m.scales;
     m.scales.insert(m.scales.end(), twice.begin(), twice.end());
   }
+  m.explain = [&](std::span<const double> v) {
+    return explain_swing_twist(o.from, o.to, {o.common, conv, out_conv}, v, axis, o.twist_angle);
+  };
   return run_mapping(o.common, args, m);
 }
 
@@ -130,6 +134,7 @@ void setup_swing_twist(CLI::App& app, Context& ctx) {
       "  twist, quaternion (w x y z): 0.7071067811865475 0 0 0.7071067811865475\n");
   cmd->callback([cmd, opts, to, &ctx] {
     if (to->count() == 0) opts->to = opts->from;
+    opts->common.explain = ctx.explain;
     ctx.status = run_swing_twist(*opts, command_values(*cmd));
   });
 }

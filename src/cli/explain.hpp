@@ -42,6 +42,11 @@ std::string explain_rotate(Rep from, const Sides& sides, std::span<const double>
 std::string explain_interp(Rep from, Rep to, const Sides& sides, std::span<const double> values, double t,
                            const std::string& method);
 
+/// swing-twist: the rotation of `values` split about the unit `axis` (in the reference
+/// frame) by core's swing_twist, each step's numbers; `twist_angle`: only the angle.
+std::string explain_swing_twist(Rep from, Rep to, const Sides& sides, std::span<const double> values, const Vec3& axis,
+                                bool twist_angle);
+
 /// check: both rotations as quaternions and the angle between them (the verdict follows).
 std::string explain_check(Rep expected, Rep given, const Sides& sides, std::span<const double> values,
                           std::size_t split);

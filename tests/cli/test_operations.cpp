@@ -136,3 +136,18 @@ TEST_CASE("lookat: refusals name what is wrong") {
   CHECK(count.status == 2);  // values on the command line: a usage error
   CHECK(has(count.err, "a direction (3 values), or a direction and an up vector (6)"));
 }
+
+TEST_CASE("explain swing-twist: the steps of the command's own path, then its output") {
+  // q = (1/2)(1, 1, 1, 1) about z: v.a = 1/2, t = |(1/2, 1/2)| = sqrt(1/2), the twist
+  // (1/2, 0, 0, 1/2)/t a quarter turn, the swing Ry(90).
+  const auto e = run_orient(words("explain swing-twist --axis z 0.5 0.5 0.5 0.5"));
+  CHECK(e.status == 0);
+  CHECK(has(e.out, "v.a = 0.5, t = |(w, v.a)| = 0.707107"));
+  CHECK(has(e.out, "twist = (w, (v.a) a) / t = (0.707107, 0, 0, 0.707107), a turn of 2 atan2(v.a, w) = 90 degrees"));
+  CHECK(has(e.out, "swing = q twist^-1 = q (w, -x, -y, -z) of the twist = (0.707107, 0, 0.707107, 0)"));
+  const std::string command = run_orient(words("swing-twist --axis z 0.5 0.5 0.5 0.5")).out;
+  CHECK(e.out.size() > command.size());
+  CHECK(e.out.compare(e.out.size() - command.size(), command.size(), command) == 0);
+  CHECK(has(run_orient(words("explain swing-twist --axis z 0 1 0 0")).out, "every twist fits"));
+  CHECK(has(run_orient(words("explain lookat 1 0 0")).err, "explain does not take lookat"));
+}
