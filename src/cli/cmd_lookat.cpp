@@ -20,26 +20,14 @@ struct LookAtOptions {
   std::string up_axis;       // default: its up
 };
 
-// --forward-axis / --up-axis: x y z with an optional sign, as a unit vector.
-Vec3 signed_axis(const std::string& flag, const std::string& text) {
-  const bool negative = text.size() == 2 && text[0] == '-';
-  const std::string letter = text.size() == 2 && (text[0] == '-' || text[0] == '+') ? text.substr(1) : text;
-  if (letter != "x" && letter != "y" && letter != "z") {
-    throw UsageError(flag + " " + text + ": give one of +x -x +y -y +z -z");
-  }
-  Vec3 a(0.0);
-  a[letter[0] - 'x'] = negative ? -1 : 1;
-  return a;
-}
-
 int run_lookat(const LookAtOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
   // Everything in the reference frame RFU (the input's frame M maps vectors there), where
   // forward is +y and up +z: a frame's own forward and up, which the options may change.
   const Mat3 m = conv.frame ? conv.frame->to_reference : Mat3(1.0);
-  const Vec3 forward = o.forward_axis.empty() ? Vec3(0, 1, 0) : m * signed_axis("--forward-axis", o.forward_axis);
-  const Vec3 up = o.up_axis.empty() ? Vec3(0, 0, 1) : m * signed_axis("--up-axis", o.up_axis);
+  const Vec3 forward = o.forward_axis.empty() ? Vec3(0, 1, 0) : m * parse_axis("--forward-axis", o.forward_axis, false);
+  const Vec3 up = o.up_axis.empty() ? Vec3(0, 0, 1) : m * parse_axis("--up-axis", o.up_axis, false);
   if (glm::dot(forward, up) != 0) {
     throw UsageError("--forward-axis and --up-axis are one axis: give two perpendicular ones");
   }

@@ -23,34 +23,13 @@ struct SwingTwistOptions {
   bool twist_angle = false;
 };
 
-// --axis: x, y, z (a sign before one allowed) or three numbers, made a unit vector.
-Vec3 parse_axis(const std::string& text) {
-  const std::string name = text.starts_with('+') ? text.substr(1) : text;
-  const bool negative = name.starts_with('-') && name.size() == 2;
-  const std::string letter = negative ? name.substr(1) : name;
-  if (letter == "x" || letter == "y" || letter == "z") {
-    Vec3 a(0.0);
-    a[letter[0] - 'x'] = negative ? -1 : 1;
-    return a;
-  }
-  const std::vector<double> v = parse_values("--axis", text);
-  if (v.size() != 3) {
-    throw UsageError("--axis " + text + ": give x, y or z (-x ...) or three numbers, found " +
-                     std::to_string(v.size()) + " values");
-  }
-  const Vec3 a(v[0], v[1], v[2]);
-  const double n = length(a);
-  if (!std::isfinite(n) || n == 0) throw UsageError("--axis " + text + ": the axis has no direction");
-  return a / n;
-}
-
 int run_swing_twist(const SwingTwistOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
   if (o.to == Rep::all) throw UsageError("--to all: swing-twist writes two rotations; give one representation");
   // The axis is given in the input's frame; rotations are decoded into the reference frame,
   // where an axis of rotation is P a (the frame's proper part, as for the quaternion's v).
-  Vec3 axis = parse_axis(o.axis);
+  Vec3 axis = parse_axis("--axis", o.axis, true);
   if (conv.frame) {
     const Quat a = to_reference(*conv.frame, Quat(0, axis.x, axis.y, axis.z));
     axis = Vec3(a.x, a.y, a.z);

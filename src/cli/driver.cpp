@@ -14,6 +14,7 @@
 #include "cli/errors.hpp"
 #include "cli/files.hpp"
 #include "core/errors.hpp"
+#include "core/quaternion.hpp"
 #include "io/blocks.hpp"
 #include "io/fields.hpp"
 #include "io/format.hpp"
@@ -436,6 +437,26 @@ std::vector<double> parse_values(const std::string& flag, const std::string& tex
     throw UsageError(flag + ": " + e.what());
   }
   return rec.values;
+}
+
+Vec3 parse_axis(const std::string& flag, const std::string& text, bool vectors) {
+  const bool sign = text.size() == 2 && (text[0] == '+' || text[0] == '-');
+  const std::string letter = sign ? text.substr(1) : text;
+  if (letter == "x" || letter == "y" || letter == "z") {
+    Vec3 a(0.0);
+    a[letter[0] - 'x'] = text[0] == '-' ? -1 : 1;
+    return a;
+  }
+  if (!vectors) throw UsageError(flag + " " + text + ": give one of +x -x +y -y +z -z");
+  const std::vector<double> v = parse_values(flag, text);
+  if (v.size() != 3) {
+    throw UsageError(flag + " " + text + ": give x, y or z (-x ...) or three numbers, found " + std::to_string(v.size()) +
+                     " values");
+  }
+  const Vec3 a(v[0], v[1], v[2]);
+  const double n = length(a);
+  if (!std::isfinite(n) || n == 0) throw UsageError(flag + " " + text + ": the axis has no direction");
+  return a / n;
 }
 
 namespace {

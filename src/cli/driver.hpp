@@ -126,6 +126,11 @@ Vec3 written(const Traced& v, bool clean);
 /// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
 std::vector<double> parse_values(const std::string& flag, const std::string& text);
 
+/// An axis given to an option (swing-twist's --axis, lookat's --forward-axis): x, y or z
+/// with an optional sign, or when `vectors` three numbers ("0 0 1", 0,0,1), made a unit
+/// vector. Throws UsageError naming `flag` for anything else or a vector of no direction.
+Vec3 parse_axis(const std::string& flag, const std::string& text, bool vectors);
+
 /// The rows a matrix written as `rep` under `conv` is nested in JSON as: 3 or 4 (4x3 for
 /// a pose's row vectors); 0 for other representations.
 std::size_t nested_rows(Rep rep, const Convention& conv);
