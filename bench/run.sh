@@ -85,10 +85,10 @@ one_value=$(calls "$orient" euler2quat 10 20 30)
 
 echo "rows: $rows; $(nproc) cores; $(uname -m); $(g++ --version | head -1)"
 echo "floor (from_chars, quaternion, to_chars, no checks), CSV:   ${floor} s"
-echo "orient euler2quat, CSV:                 ${csv} s   ratio to floor $(ratio "$csv" "$floor")  (target <= 1.25)"
+echo "orient euler2quat, CSV:                 ${csv} s   ratio to floor $(ratio "$csv" "$floor")  (target <= 1.15)"
 echo "orient euler2quat --exact, CSV:         ${csv_exact} s   ratio to floor $(ratio "$csv_exact" "$floor")  (no cleaning of numbers)"
 echo "orient euler2quat, CSV with a header:   ${csv_header} s   ratio to floor $(ratio "$csv_header" "$floor")"
-echo "orient euler2quat, JSON Lines arrays:   ${jsonl} s   ratio to orient CSV $(ratio "$jsonl" "$csv")  (target <= 1.5)"
+echo "orient euler2quat, JSON Lines arrays:   ${jsonl} s   ratio to orient CSV $(ratio "$jsonl" "$csv")  (target <= 1.45)"
 echo "orient euler2quat, JSON Lines objects:  ${jsonl_objects} s   ratio to orient CSV $(ratio "$jsonl_objects" "$csv")"
 echo "design: nlohmann DOM per line, JSONL:   ${dom} s   ratio to orient CSV $(ratio "$dom" "$csv")"
 echo "design: nlohmann SAX per line, JSONL:   ${sax} s   ratio to orient CSV $(ratio "$sax" "$csv")"
