@@ -71,6 +71,18 @@ std::size_t listed_axis(const Convention& c, std::size_t n) {
   return static_cast<std::size_t>(c.xyz_angles ? c.listed_axes[n] : c.order.axes[n]);
 }
 
+// "the angles about x and y": those listed negated.
+std::string negated_words(const Convention& c) {
+  std::string s = "the angles about";
+  const char* sep = " ";
+  for (std::size_t k = 0; k < 3; ++k) {
+    if ((c.negated_axes >> k & 1U) == 0) continue;
+    (s += sep) += kAxisLetter[k];
+    sep = " and ";
+  }
+  return s;
+}
+
 void euler_unlist(std::span<const double> v, const Convention& c, double* e) {
   for (std::size_t n = 0; n < 3; ++n) {
     const EulerSlot s = euler_slot(c, n);
@@ -140,6 +152,11 @@ std::vector<Misreading> euler_misreadings(std::span<const double> v, const Conve
   c.order.intrinsic = !conv.order.intrinsic;
   m.push_back({"intrinsic and extrinsic swapped: --order " + c.order.name(), c, given});
   m.push_back({"the angles in reverse order", conv, {v[2], v[1], v[0]}});
+  if (conv.negated_axes != 0) {  // a left-handed tool's turns (Unreal's pitch and roll)
+    c = conv;
+    c.negated_axes = 0;
+    m.push_back({negated_words(conv) + " given right-handed, which this convention turns the other way", c, given});
+  }
   for (const EulerOrder& o : all_euler_orders()) {
     if (o == conv.order || (o.axes == conv.order.axes)) continue;
     c = conv;
@@ -656,14 +673,7 @@ std::string euler_listing_words(const Convention& c) {
   }
   if (c.negated_axes != 0) {
     if (!s.empty()) s += ", ";
-    s += "the angles about";
-    const char* sep = " ";
-    for (std::size_t k = 0; k < 3; ++k) {
-      if ((c.negated_axes >> k & 1U) == 0) continue;
-      (s += sep) += kAxisLetter[k];
-      sep = " and ";
-    }
-    s += " negated";
+    s += negated_words(c) + " negated";
   }
   return s;
 }

@@ -151,3 +151,12 @@ TEST_CASE("explain swing-twist: the steps of the command's own path, then its ou
   CHECK(has(run_orient(words("explain swing-twist --axis z 0 1 0 0")).out, "every twist fits"));
   CHECK(has(run_orient(words("explain lookat 1 0 0")).err, "explain does not take lookat"));
 }
+
+TEST_CASE("check --preset unreal: pitch and roll given right-handed is named as the mistake") {
+  // FRotator(10, 20, 30) is Rz(20) Ry(-10) Rx(-30); a student's (-10, 20, -30) is that
+  // turn written with right-handed pitch and roll.
+  const auto r = run_orient(words("check --from euler --preset unreal --given euler 10 20 30 -10 20 -30"));
+  CHECK(r.status == 1);
+  CHECK(has(r.out, "likely mistake: the angles about x and y given right-handed, which this convention turns the other way"));
+  CHECK(run_orient(words("check --from euler --preset unreal --given euler 10 20 30 10 20 30")).status == 0);
+}
