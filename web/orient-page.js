@@ -38,8 +38,9 @@
     const args = command === 'explain' ? ['explain', 'convert'] : [command];
     const real = command === 'explain' ? 'convert' : command;
     args.push('--from', $('from').value);
-    if (['convert', 'compose', 'inverse', 'interp'].includes(real)) args.push('--to', $('to').value);
+    if (['convert', 'compose', 'inverse', 'interp', 'swing-twist'].includes(real)) args.push('--to', $('to').value);
     if (real === 'interp') args.push('--at', $('at').value);
+    if (real === 'swing-twist') args.push('--axis', $('axis').value);
     if ($('preset').value) args.push('--preset', $('preset').value);
     if ($('to-preset').value && real !== 'check' && real !== 'rotate') args.push('--to-preset', $('to-preset').value);
     if ($('order').value.trim()) args.push('--order', $('order').value.trim());
@@ -153,7 +154,7 @@
     $('command').value = command;
     const values = [];
     const fields = { '--from': 'from', '--to': 'to', '--preset': 'preset', '--to-preset': 'to-preset',
-      '--order': 'order', '--at': 'at' };
+      '--order': 'order', '--at': 'at', '--axis': 'axis' };
     for (let i = 0; i < a.length; ++i) {
       if (fields[a[i]] && i + 1 < a.length) {
         $(fields[a[i]]).value = a[++i];
@@ -200,8 +201,14 @@
   }
 
   let timer = null;
-  function changed() {  // the form changed: a new command line, run shortly after
+  // The fields only one command takes.
+  function fieldsShown() {
     $('at-label').hidden = $('command').value !== 'interp';
+    $('axis-label').hidden = $('command').value !== 'swing-twist';
+  }
+
+  function changed() {  // the form changed: a new command line, run shortly after
+    fieldsShown();
     $('args').value = OrientWeb.line(formArgs());
     clearTimeout(timer);
     timer = setTimeout(run, 250);
@@ -248,7 +255,7 @@
     const params = new URLSearchParams(location.search);
     if (params.has('stdin')) $('stdin').value = params.get('stdin');
     if (params.has('args')) showArgs(OrientWeb.words(params.get('args')));
-    $('at-label').hidden = $('command').value !== 'interp';
+    fieldsShown();
     $('args').value = params.has('args') ? params.get('args') : OrientWeb.line(formArgs());
     document.body.dataset.loadMs = performance.now().toFixed(0);  // from navigation to ready
     await run();

@@ -167,6 +167,23 @@ async function result(page) {
   await page.screenshot({ path: path.join(webDir, 'screenshot.png'), fullPage: true });
   console.log('keyboard: typed values run on Enter; the page\'s link gives the same result');
 
+  // The form's swing and twist: its axis field makes the command line, which runs as the binary does.
+  await page.goto(base);
+  await result(page);
+  await page.selectOption('#command', 'swing-twist');
+  await page.fill('#axis', 'x');
+  await page.fill('#values', '0.5 0.5 0.5 0.5');
+  await page.selectOption('#from', 'quat');
+  await page.waitForFunction(() => document.getElementById('args').value === 'swing-twist --from quat --to quat --axis x 0.5 0.5 0.5 0.5');
+  await page.waitForFunction(() => document.getElementById('output').textContent.startsWith('swing'));
+  const formed = await result(page);
+  const nativeSwing = spawnSync(orient, words('swing-twist --from quat --to quat --axis x 0.5 0.5 0.5 0.5'), { encoding: 'utf8' });
+  if (formed.stdout !== nativeSwing.stdout || formed.status !== nativeSwing.status) {
+    failures.push(`the form's swing-twist gives ${JSON.stringify(formed)}, the binary ${JSON.stringify(nativeSwing.stdout)}`);
+  }
+  if (await page.$eval('#axis-label', (e) => e.hidden)) failures.push('the axis field is hidden for swing-twist');
+  console.log('form: swing and twist about the axis typed, as the binary writes it');
+
   if (offPage.length) failures.push('requests off the page: ' + offPage.join(', '));
   loads.sort((a, b) => a - b);
   console.log(`load (navigation to first result, wasm and scripts): median ${loads[loads.length >> 1]} ms, ` +
