@@ -20,9 +20,12 @@ if(ORIENT_SANITIZE OR ORIENT_FUZZ OR EMSCRIPTEN)
   set(ORIENT_STATIC OFF)
 endif()
 
-# Every target links this one INTERFACE target: one place for warnings and sanitizers.
+# Every target links this one INTERFACE target: one place for warnings, sanitizers and the
+# floating-point rule. -ffp-contract=off: a * b + c is two roundings in every build, never
+# a fused multiply-add where the target has one (-march=native, a wasm FMA), so that the
+# binary and the web page compute the same bits (src/core/libm.hpp).
 add_library(orient_warnings INTERFACE)
-target_compile_options(orient_warnings INTERFACE
+target_compile_options(orient_warnings INTERFACE -ffp-contract=off
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow
   -Wnon-virtual-dtor -Wold-style-cast -Wnull-dereference -Wdouble-promotion
   $<$<BOOL:${ORIENT_WERROR}>:-Werror>)

@@ -1,6 +1,7 @@
 # Core: pure rotation mathematics. Never prints; throws orient::InvalidValue.
 add_library(orient_core STATIC
   core/chars.cpp
+  core/libm.cpp
   core/quaternion.cpp
   core/euler.cpp
   core/matrix.cpp

@@ -7,6 +7,7 @@ target_link_libraries(orient_test_main PUBLIC Catch2::Catch2)
 # The core library, tested directly: one file per module, the generic property tester,
 # and the lecture's examples.
 add_executable(orient_core_tests
+  core/test_libm.cpp
   core/test_quaternion.cpp
   core/test_euler.cpp
   core/test_matrix.cpp

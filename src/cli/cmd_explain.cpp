@@ -19,6 +19,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/interpolate.hpp"
+#include "core/libm.hpp"
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
 #include "io/number.hpp"
@@ -134,16 +135,16 @@ class Explainer {
          "(b) R" + kAxis[i] + "(a)" + (o.intrinsic ? " (intrinsic " + o.name() + " written in reverse)" : "") + ":");
     const double sb = -e * r(k, i);
     line("  b = asin(" + std::string(e > 0 ? "-" : "") + name(k, i) + ") = asin(" + n(sb) + ") = " +
-         deg(std::asin(std::clamp(sb, -1.0, 1.0))));
+         deg(libm::asin(std::clamp(sb, -1.0, 1.0))));
     if (std::abs(sb) > 1 - 1e-12) {
       line("  cos b = 0: gimbal lock; a and c are not determined apart (only their " +
            std::string(sb > 0 ? "difference" : "sum") + "): the quaternion route below sets the third to 0");
       return;
     }
     line("  a = atan2(" + es + name(k, j) + ", " + name(k, k) + ") = atan2(" + n(e * r(k, j)) + ", " + n(r(k, k)) +
-         ") = " + deg(std::atan2(e * r(k, j), r(k, k))));
+         ") = " + deg(libm::atan2(e * r(k, j), r(k, k))));
     line("  c = atan2(" + es + name(j, i) + ", " + name(i, i) + ") = atan2(" + n(e * r(j, i)) + ", " + n(r(i, i)) +
-         ") = " + deg(std::atan2(e * r(j, i), r(i, i))));
+         ") = " + deg(libm::atan2(e * r(j, i), r(i, i))));
   }
 
   // euler -> quaternion, the product of the factor quaternions.
@@ -336,11 +337,11 @@ class Explainer {
       line("  a proper sequence: a = w, b = q_i, c = q_j, d = e q_k (k the third axis, e the sign of i j k)");
     }
     line("  a = " + n(t.a) + ", b = " + n(t.b) + ", c = " + n(t.c) + ", d = " + n(t.d));
-    const double mid = 2 * std::atan2(std::hypot(t.c, t.d), std::hypot(t.a, t.b));
+    const double mid = 2 * libm::atan2(libm::hypot(t.c, t.d), libm::hypot(t.a, t.b));
     line("  middle = 2 atan2(sqrt(c^2 + d^2), sqrt(a^2 + b^2))" +
          std::string(t.tait_bryan ? " - 90 degrees" : "") + " = " +
          deg(t.tait_bryan ? mid - kPi / 2 : mid));
-    line("  atan2(b, a) = " + deg(std::atan2(t.b, t.a)) + ", atan2(d, c) = " + deg(std::atan2(t.d, t.c)) +
+    line("  atan2(b, a) = " + deg(libm::atan2(t.b, t.a)) + ", atan2(d, c) = " + deg(libm::atan2(t.d, t.c)) +
          ": first = their difference, third = their sum" + (t.tait_bryan ? " times e" : ""));
     if (e.gimbal_lock) {
       line("  the middle angle is singular (gimbal lock): only the sum or difference of the " +
@@ -637,7 +638,7 @@ std::string explain_swing_twist(Rep from, Rep to, const Sides& s, std::span<cons
   if (p.q.w < 0) ex.line("q and -q are one rotation: q = " + q4(q) + ", with w >= 0");
   const double along = q.x * axis.x + q.y * axis.y + q.z * axis.z;
   ex.line("the twist axis a = " + v3(axis) + (s.in.frame ? " (in the reference frame)" : "") + ": v.a = " + n(along) +
-          ", t = |(w, v.a)| = " + n(std::hypot(q.w, along)));
+          ", t = |(w, v.a)| = " + n(libm::hypot(q.w, along)));
   if (st.singular) {
     ex.line("t = 0: the swing is a half turn about an axis perpendicular to a, and every twist fits: twist = (1, 0, 0, 0), "
             "swing = q");
@@ -696,12 +697,12 @@ std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const dou
               q4((1 - t) * a.q + t * b.q) + " normalised");
       result.q = nlerp(a.q, b.q, t);
     } else {
-      const double omega = std::acos(std::min(1.0, dot));
+      const double omega = libm::acos(std::min(1.0, dot));
       ex.line("Omega = acos(q1.q2) = " + ex.deg(omega) + " (half the angle between the rotations)");
-      if (std::sin(omega) < 1e-9) {
+      if (libm::sin(omega) < 1e-9) {
         ex.line("sin Omega = 0: the rotations are the same, and so is every point between them");
       } else {
-        const double w1 = std::sin((1 - t) * omega) / std::sin(omega), w2 = std::sin(t * omega) / std::sin(omega);
+        const double w1 = libm::sin((1 - t) * omega) / libm::sin(omega), w2 = libm::sin(t * omega) / libm::sin(omega);
         ex.line("slerp(q1, q2, t) = sin((1 - t) Omega)/sin Omega q1 + sin(t Omega)/sin Omega q2 with t = " + n(t) + ":");
         ex.line("  weights " + n(w1) + " and " + n(w2));
         ex.line("  = " + q4(w1 * a.q + w2 * b.q));
@@ -729,7 +730,7 @@ std::string explain_check(Rep expected, Rep given, const Sides& s, std::span<con
     const double dot = glm::dot(a, b);
     ex.line("as a quaternion: q2 = " + q4(b));
     ex.line("<q1, q2> = " + n(dot) + "; q and -q are the same rotation, so the angle between them is");
-    ex.line("angle = 2 acos |<q1, q2>| = " + n(2 * std::acos(std::min(1.0, std::abs(dot))) * 180 / kPi) + " degrees");
+    ex.line("angle = 2 acos |<q1, q2>| = " + n(2 * libm::acos(std::min(1.0, std::abs(dot))) * 180 / kPi) + " degrees");
   } catch (const InvalidValue& e) {
     ex.line(std::string("it is no rotation: ") + e.what());
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "core/libm.hpp"
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
 
@@ -201,8 +202,8 @@ double Random::uniform() {
 Quat Random::rotation() {
   const double u1 = uniform(), u2 = uniform(), u3 = uniform();
   const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  const Quat q(a * std::sin(2 * kPi * u2), a * std::cos(2 * kPi * u2), b * std::sin(2 * kPi * u3),
-               b * std::cos(2 * kPi * u3));
+  const Quat q(a * libm::sin(2 * kPi * u2), a * libm::cos(2 * kPi * u2), b * libm::sin(2 * kPi * u3),
+               b * libm::cos(2 * kPi * u3));
   return q.w < 0 ? -q : q;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/libm.hpp"
 #include "core/quaternion.hpp"
 
 namespace orient {
@@ -35,7 +36,7 @@ AxisAngle quat_to_axis_angle(const Quat& q) {
   const Vec3 u(c.x, c.y, c.z);
   const double s = glm::length(u);
   if (s == 0) return {Vec3(1, 0, 0), 0};
-  return {u / s, 2 * std::atan2(s, c.w)};
+  return {u / s, 2 * libm::atan2(s, c.w)};
 }
 
 Quat rotvec_to_quat(const Vec3& r) {

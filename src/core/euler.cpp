@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "core/libm.hpp"
 #include "core/quaternion.hpp"
 
 namespace orient {
@@ -26,9 +27,9 @@ EulerAngles extrinsic_angles(std::array<int, 3> axes, const Quat& q, bool zero_f
   const double a = t.a, b = t.b, c = t.c, d = t.d, eps = t.eps;
   const bool proper = !t.tait_bryan;
 
-  double middle = 2 * std::atan2(std::hypot(c, d), std::hypot(a, b));  // [0, pi]
-  const double half_sum = std::atan2(b, a);
-  const double half_diff = std::atan2(d, c);
+  double middle = 2 * libm::atan2(libm::hypot(c, d), libm::hypot(a, b));  // [0, pi]
+  const double half_sum = libm::atan2(b, a);
+  const double half_diff = libm::atan2(d, c);
   const bool at_zero = std::abs(middle) <= kGimbalLockTolerance;
   const bool at_pi = std::abs(middle - kPi) <= kGimbalLockTolerance;
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/libm.hpp"
 #include "core/quaternion.hpp"
 
 namespace orient {
@@ -17,23 +18,23 @@ Quat slerp(const Quat& a, const Quat& b, double t) {
   const Vec3 u(d.x, d.y, d.z);
   const double s = glm::length(u);
   if (s == 0) return a;
-  const double half = std::atan2(s, d.w);  // half the angle from a to b, in [0, pi/2]
-  const Vec3 v = (std::sin(t * half) / s) * u;
-  return product(a, Quat(std::cos(t * half), v.x, v.y, v.z));
+  const double half = libm::atan2(s, d.w);  // half the angle from a to b, in [0, pi/2]
+  const Vec3 v = (libm::sin(t * half) / s) * u;
+  return product(a, Quat(libm::cos(t * half), v.x, v.y, v.z));
 }
 
 Vec3 log_unit(const Quat& q) {
   const Vec3 v(q.x, q.y, q.z);
   const double s = glm::length(v);
   if (s == 0) return Vec3(0.0);
-  return (std::atan2(s, q.w) / s) * v;
+  return (libm::atan2(s, q.w) / s) * v;
 }
 
 Quat exp_pure(const Vec3& v) {
   const double a = glm::length(v);
   if (a == 0) return {1, 0, 0, 0};
-  const Vec3 u = (std::sin(a) / a) * v;
-  return {std::cos(a), u.x, u.y, u.z};
+  const Vec3 u = (libm::sin(a) / a) * v;
+  return {libm::cos(a), u.x, u.y, u.z};
 }
 
 Quat squad_tangent(const Quat& prev, const Quat& q, const Quat& next, double dt_prev,

@@ -6,6 +6,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/libm.hpp"
 
 namespace orient {
 
@@ -100,7 +101,10 @@ Quat canonical(const Quat& q) {
 }
 
 SinCos sincos(double angle, AngleUnit unit) {
-  if (unit == AngleUnit::radians) return {std::sin(angle), std::cos(angle)};
+  if (unit == AngleUnit::radians) {
+    const libm::SinCosPair sc = libm::sincos(angle);
+    return {sc.sin, sc.cos};
+  }
   // Reduce to [-45, 45] degrees exactly (fmod and the subtraction of a multiple of 90 are
   // exact in binary floating point), then rotate by the quadrant. fmod is slow, and angles
   // within one turn need none.
@@ -121,8 +125,8 @@ SinCos sincos(double angle, AngleUnit unit) {
     c = kSqrt3Half;
   } else {
     const double rem = rem_degrees * (kPi / 180.0);
-    s = std::sin(rem);
-    c = std::cos(rem);
+    s = libm::sin_small(rem);  // |rem| <= pi/4 and some ulps: the kernels, no reduction
+    c = libm::cos_small(rem);
   }
   switch (quadrant & 3) {  // two's complement: -1 & 3 = 3
     case 0: return {s, c};
@@ -152,17 +156,17 @@ Vec3 rotate(const Quat& q, const Vec3& v) {
 double angle_between(const Quat& a, const Quat& b) {
   const Quat d = product(conjugate(a), b);
   // atan2 of the half-angle's sine and cosine: exact near 0 and near 180, unlike acos.
-  return 2.0 * std::atan2(glm::length(vec(d)), std::abs(d.w));
+  return 2.0 * libm::atan2(glm::length(vec(d)), std::abs(d.w));
 }
 
 SwingTwist swing_twist(const Quat& q_in, const Vec3& axis) {
   const Quat q = q_in.w < 0 ? -q_in : q_in;
   const double along = q.x * axis.x + q.y * axis.y + q.z * axis.z;
-  const double t = std::hypot(q.w, along);
+  const double t = libm::hypot(q.w, along);
   if (t < kSwingTwistSingular) return {q, Quat(1, 0, 0, 0), 0, true};
   const double s = along / t;
   const Quat twist(q.w / t, s * axis.x, s * axis.y, s * axis.z);
-  return {product(q, conjugate(twist)), twist, 2 * std::atan2(along, q.w), false};
+  return {product(q, conjugate(twist)), twist, 2 * libm::atan2(along, q.w), false};
 }
 
 }  // namespace orient

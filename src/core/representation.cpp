@@ -9,6 +9,7 @@
 #include "core/axis_angle.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/libm.hpp"
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
 
@@ -768,8 +769,8 @@ Pose decode_pose(Rep rep, std::span<const double> v, const Convention& conv, Not
     }
     // A uniform scale s keeps the columns orthogonal with length s: name it, as a
     // rotation's check would only say "far from orthogonal".
-    const double s0 = std::hypot(r[0], r[3], r[6]), s1 = std::hypot(r[1], r[4], r[7]),
-                 s2 = std::hypot(r[2], r[5], r[8]);
+    const double s0 = libm::hypot(r[0], r[3], r[6]), s1 = libm::hypot(r[1], r[4], r[7]),
+                 s2 = libm::hypot(r[2], r[5], r[8]);
     const double smax = std::max({s0, s1, s2}), smin = std::min({s0, s1, s2});
     if (smax - smin <= kOrthogonalityLimit * smax && std::abs(smax - 1) > kOrthogonalityLimit) {
       throw InvalidValue("the 3x3 part of the pose has a uniform scale of " + number_text(smax) +

@@ -43,12 +43,22 @@ const corpus = [
   ['euler2quat 1 2', ''], ['euler2quat --bogus 1 2 3', ''], ['nope', ''], ['euler2quat --help', ''],
 ];
 
-// 200 random rotations, for the rate of libm differences (reported, see libmOnly).
+// Random rows through every elementary function orient uses (src/core/libm.hpp: sin and
+// cos after the exact degree reduction, and in radians after the reduction by pi/2, up to
+// 1e22 radians; atan2, hypot), where a system libm would round differently in the browser.
 let seed = 12345;
 const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
-let angles = 'alpha,beta,gamma\n';
-for (let k = 0; k < 200; ++k) angles += [360 * random() - 180, 180 * random() - 90, 360 * random() - 180].map((v) => v.toFixed(4)).join(',') + '\n';
-corpus.push(['euler2quat', angles], ['euler2mat --order ZYX', angles], ['quat2euler', 'w,x,y,z\n0.5,0.5,0.5,0.5\n0.1,0.2,0.3,0.927362\n']);
+const rows = (n, f) => Array.from({ length: n }, f).map((r) => r.join(',')).join('\n') + '\n';
+const angles = 'alpha,beta,gamma\n' +
+  rows(200, () => [360 * random() - 180, 180 * random() - 90, 360 * random() - 180].map((v) => v.toFixed(4)));
+const quats = 'w,x,y,z\n' + rows(200, () => [0, 0, 0, 0].map(() => (2 * random() - 1).toFixed(6)));
+const radians = rows(100, (_, k) => [0, 0, 0].map(() => (2 * random() - 1) * 10 ** (k % 23)));
+corpus.push(['euler2quat', angles], ['euler2mat --order ZYX', angles], ['euler2axis --order zxz', angles],
+  ['quat2euler', quats], ['quat2euler --order ZXZ --radians', quats], ['quat2rotvec', quats],
+  ['euler2quat --radians --exact', radians], ['rotvec2quat --exact', radians],
+  ['interp --method squad --from euler --dt 0.25', 't,' + angles.split('\n').slice(0, 6).map((r, k) => (k ? k + ',' : '') + r).join('\n')],
+  ['random --seed 11 --count 100 --to euler', ''],
+  ['explain convert --from quat --to euler 0.1 0.2 0.3 0.927362', '']);
 
 function serve(dir) {
   const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm',
@@ -64,25 +74,6 @@ function serve(dir) {
     fs.createReadStream(file).pipe(res);
   });
   return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
-
-// The one difference the page is known to have (issue 24, open): the browser's libm
-// (musl's, in emscripten) rounds sin, cos, atan2 and hypot differently from glibc's in the
-// last bit of a few results in a hundred, and an Euler angle in degrees carries that on
-// as some ulps. Such a difference is allowed, counted and reported: the same text around
-// the numbers, each number within 1e-13 of the binary's (relative, or absolute below 1).
-const libmDifferences = [];
-function libmOnly(a, b, line) {
-  const number = /-?\d+(?:\.\d+)?(?:e[+-]?\d+)?/g;
-  if (a.replace(number, '#') !== b.replace(number, '#')) return false;
-  const x = a.match(number) || [], y = b.match(number) || [];
-  for (let k = 0; k < x.length; ++k) {
-    const u = Number(x[k]), v = Number(y[k]);
-    if (u === v) continue;
-    if (!(Math.abs(u - v) <= 1e-13 * Math.max(1, Math.abs(u), Math.abs(v)))) return false;
-    libmDifferences.push(`orient ${line}: ${x[k]} in the page, ${y[k]} in the binary`);
-  }
-  return true;
 }
 
 async function result(page) {
@@ -118,16 +109,13 @@ async function result(page) {
     await page.goto(url);
     const web = await result(page);
     loads.push(Number(await page.evaluate(() => document.body.dataset.loadMs)));
-    const same = web.status === native.status && web.stderr === native.stderr &&
-                 (web.stdout === native.stdout || libmOnly(web.stdout, native.stdout, line));
+    const same = web.status === native.status && web.stderr === native.stderr && web.stdout === native.stdout;
     if (!same) {
       failures.push(`orient ${line}: page ${JSON.stringify(web)}\n  binary ${JSON.stringify({ stdout: native.stdout, stderr: native.stderr, status: native.status })}`);
     }
     if (Date.now() - start > 20000) failures.push(`orient ${line}: took ${Date.now() - start} ms`);
   }
-  console.log(`corpus: ${corpus.length - failures.length} of ${corpus.length} commands give the binary's output and status; ` +
-              `${libmDifferences.length} numbers differ in their last bits (libm, see above):`);
-  for (const d of libmDifferences) console.log('  ' + d);
+  console.log(`corpus: ${corpus.length - failures.length} of ${corpus.length} commands give the binary's bytes and status`);
 
   // The picture: a quarter turn about z takes x to y and y to -x; about x, y to z.
   const project = ([x, y, z]) => [90 * (y - x) * Math.sqrt(3) / 2, -90 * (z - (x + y) / 2)];

@@ -1,0 +1,71 @@
+// orient's own elementary functions: sin, cos, atan2 and hypot in double precision, the
+// same operations in every build, so that the native binary and the web page (and a static
+// musl binary, and a glibc on another CPU) write the same bits. The system's libm would not:
+// glibc and musl round differently in the last bit, and glibc picks an FMA variant of sin,
+// cos and atan2 at run time on CPUs that have FMA.
+//
+// The code is musl's (src/math: __sin.c, __cos.c, sin.c, cos.c, sincos.c, __rem_pio2.c,
+// __rem_pio2_large.c, atan.c, atan2.c, hypot.c; MIT licence), which is FreeBSD msun's,
+// which is Sun's fdlibm ("Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
+// Developed at SunSoft, a Sun Microsystems, Inc. business. Permission to use, copy, modify,
+// and distribute this software is freely granted, provided that this notice is
+// preserved."). It is the code emscripten compiles for the web page, unchanged except
+// for C++ spelling and the floating-point exception flags, which orient never reads.
+// Errors: sin and cos within 1 ulp (the kernels' polynomials to 2^-58), atan2 within
+// about 1 ulp, hypot within 1 ulp. The file must be compiled without contracting a * b + c
+// into fused multiply-adds (-ffp-contract=off, set for the whole project), or the
+// splitting in hypot and the kernels' evaluation order change.
+#pragma once
+
+namespace orient::libm {
+
+/// sin(x) for |x| <= pi/4 (and a few ulps beyond: the degree reduction's remainder), x
+/// in radians: musl's __sin(x, 0, 0) with sin's shortcut for |x| < 2^-26.
+inline double sin_small(double x) {
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  if (x > -0x1p-26 && x < 0x1p-26) return x;
+  const double z = x * x, w = z * z;
+  const double r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+  const double v = z * x;
+  return x + v * (S1 + z * r);
+}
+
+/// cos(x) for |x| <= pi/4 (and a few ulps beyond): musl's __cos(x, 0).
+inline double cos_small(double x) {
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  const double z = x * x, w = z * z;
+  const double r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+  const double hz = 0.5 * z, one_hz = 1.0 - hz;
+  return one_hz + (((1.0 - one_hz) - hz) + z * r);
+}
+
+struct SinCosPair {
+  double sin, cos;
+};
+
+/// sin and cos of x radians, any finite x (NaN for infinities and NaN): musl's sincos.
+SinCosPair sincos(double x);
+double sin(double x);
+double cos(double x);
+
+/// atan2(y, x) in [-pi, pi], with C's special values: musl's atan2.
+double atan2(double y, double x);
+
+/// sqrt(x^2 + y^2) without overflow or underflow: musl's hypot.
+double hypot(double x, double y);
+
+/// sqrt(x^2 + y^2 + z^2) as hypot(hypot(x, y), z): within 2 ulps.
+inline double hypot(double x, double y, double z) { return hypot(hypot(x, y), z); }
+
+/// asin(x) = atan2(x, sqrt((1 - x)(1 + x))) for x in [-1, 1] (NaN outside), within about
+/// 2 ulps; used only where explain shows an angle, never on a conversion's path.
+double asin(double x);
+
+/// acos(x) = atan2(sqrt((1 - x)(1 + x)), x) for x in [-1, 1] (NaN outside), as asin.
+double acos(double x);
+
+}  // namespace orient::libm
