@@ -65,6 +65,10 @@ catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: " EXTRA_ARGS --warn NoTe
 add_test(NAME "docs: man page renders cleanly and names every command"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_SOURCE_DIR}/man/orient.1 $<TARGET_FILE:orient>)
 
+# No sin, cos, atan2, hypot or pow of the C library in src/ (the web page's bits, src/core/libm.hpp).
+add_test(NAME "docs: every elementary function is orient's own, as the web page's"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_libm.sh ${PROJECT_SOURCE_DIR}/src)
+
 # The presets and poses against the tools themselves (Blender as bpy, three.js, SciPy, evo), in
 # build/oracles by scripts/oracles.sh; skipped with a message when they are missing.
 set(ORIENT_ORACLES ${PROJECT_SOURCE_DIR}/build/oracles CACHE PATH "Where scripts/oracles.sh installs the oracle tools")

@@ -14,6 +14,7 @@
 #include "cli/files.hpp"
 #include "core/diagnose.hpp"
 #include "core/errors.hpp"
+#include "core/libm.hpp"
 #include "core/pose.hpp"
 #include "io/number.hpp"
 #include "io/text.hpp"
@@ -135,7 +136,7 @@ std::string command_line_verdict(const CheckOptions& o, const std::vector<std::s
     const std::size_t split = split_point(o.from, o.given, v.size(), conv);
     decode_or_throw(o.from, v.first(split), conv, 0);  // a question that is no rotation
     // An answer that is no rotation is a wrong answer, not invalid input.
-    const double rounding = a.decimals[1] > 0 ? 0.5 * std::pow(10.0, -a.decimals[1]) : 0;
+    const double rounding = a.decimals[1] > 0 ? 0.5 * libm::ten_to_minus(a.decimals[1]) : 0;
     const std::optional<std::string> not_rotation =
         conv.pose ? std::nullopt : not_a_rotation(o.given, v.subspan(split), conv, rounding);
     if (!not_rotation) decode_or_throw(o.given, v.subspan(split), conv, split);

@@ -6,6 +6,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/libm.hpp"
 #include "core/pose.hpp"
 #include "core/quaternion.hpp"
 
@@ -179,7 +180,7 @@ std::vector<Reading> readings(Rep rep, std::span<const double> v, const Conventi
 
 double rounding_degrees(Rep rep, int decimals, const Convention& conv) {
   if (decimals <= 0) return 0;
-  const double half = 0.5 * std::pow(10.0, -decimals);  // the largest rounding of a value
+  const double half = 0.5 * libm::ten_to_minus(decimals);  // the largest rounding of a value
   return info(rep).rounding_radians(half, conv) * 180 / kPi;
 }
 
@@ -313,7 +314,7 @@ RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decima
   encode(rep, want, conv, e, notes);
   RoundingVerdict best;
   if (e.size() != given.size()) return best;
-  const double unit = std::pow(10.0, -decimals);
+  const double unit = libm::ten_to_minus(decimals);
   for (const std::vector<double>& f : equivalents(rep, e, given, conv)) {
     RoundingVerdict v{true, f, {}};
     for (std::size_t k = 0; k < f.size(); ++k) {

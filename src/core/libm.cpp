@@ -560,6 +560,18 @@ double hypot(double x, double y) {
   return z * (r + (((s.hi - r2.hi) - r2.lo) + s_lo) / (2 * r));
 }
 
+double ten_to_minus(int n) {
+  static constexpr double powers[] = {
+      1e0,   1e-1,  1e-2,  1e-3,  1e-4,  1e-5,  1e-6,  1e-7,  1e-8,  1e-9,  1e-10, 1e-11, 1e-12, 1e-13,
+      1e-14, 1e-15, 1e-16, 1e-17, 1e-18, 1e-19, 1e-20, 1e-21, 1e-22, 1e-23, 1e-24, 1e-25, 1e-26, 1e-27,
+      1e-28, 1e-29, 1e-30, 1e-31, 1e-32, 1e-33, 1e-34, 1e-35, 1e-36, 1e-37, 1e-38, 1e-39, 1e-40,
+  };
+  constexpr int last = 40;
+  if (n <= 0) return 1;
+  if (n <= last) return powers[n];
+  return n - last <= last ? powers[last] * powers[n - last] : 0.0;
+}
+
 double asin(double x) { return atan2(x, std::sqrt((1 - x) * (1 + x))); }
 
 double acos(double x) { return atan2(std::sqrt((1 - x) * (1 + x)), x); }

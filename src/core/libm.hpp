@@ -61,6 +61,11 @@ double hypot(double x, double y);
 /// sqrt(x^2 + y^2 + z^2) as hypot(hypot(x, y), z): within 2 ulps.
 inline double hypot(double x, double y, double z) { return hypot(hypot(x, y), z); }
 
+/// 10^-n for n >= 0: correctly rounded (the compiler's reading of the literals) for n up
+/// to 40, a product of two of them beyond (check's rounding bounds of an answer's
+/// decimals).
+double ten_to_minus(int n);
+
 /// asin(x) = atan2(x, sqrt((1 - x)(1 + x))) for x in [-1, 1] (NaN outside), within about
 /// 2 ulps; used only where explain shows an angle, never on a conversion's path.
 double asin(double x);

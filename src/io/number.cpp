@@ -67,9 +67,25 @@ namespace {
 // A grid that takes nothing: every value fails the first test (a value at an exact scale).
 constexpr Cleaner::Grid kNoGrid = {1, 1, true, -1, -1, std::numeric_limits<double>::quiet_NaN()};
 
+// floor(log10(s)) exactly, for s in [1e-12, 1e12], by products that round alike in every
+// build (a C library's log10 rounds the double below 100 up to 2, and not in every libm).
+int decimal_exponent(double s) {
+  int e = 0;
+  double p = 1;
+  if (s >= 1) {
+    for (p = 10; p <= s; p *= 10) ++e;  // 10^e <= s < 10^(e+1), the powers exact
+  } else {
+    do {
+      p *= 10;
+      --e;
+    } while (s * p < 1);
+  }
+  return e;
+}
+
 Cleaner::Grid grid(double scale) {
   if (!(scale >= 1e-12 && scale <= 1e12)) return kNoGrid;  // (and not NaN)
-  const int k = static_cast<int>(std::floor(std::log10(scale))) - kCleanDigits;
+  const int k = decimal_exponent(scale) - kCleanDigits;
   double power = 1;  // 10^|k| <= 10^22: exact in a double
   for (int i = 0; i < (k < 0 ? -k : k); ++i) power *= 10;
   const double tolerance = kCleanTolerance * scale;

@@ -199,3 +199,13 @@ TEST_CASE("libm asin and acos: the closed forms") {
   CHECK(libm::asin(0.5) == 0.5235987755982988730771072305465838140329);  // pi/6 (mpmath), rounded
   CHECK(std::isnan(libm::asin(1.5)));
 }
+
+TEST_CASE("libm ten_to_minus: the doubles nearest 10^-n, as the compiler reads the decimals") {
+  CHECK(libm::ten_to_minus(0) == 1.0);
+  CHECK(libm::ten_to_minus(1) == 0.1);
+  CHECK(libm::ten_to_minus(4) == 0.0001);
+  CHECK(libm::ten_to_minus(17) == 0.00000000000000001);
+  CHECK(libm::ten_to_minus(40) == 1e-40);
+  CHECK(libm::ten_to_minus(45) == Approx(1e-45).epsilon(1e-15));
+  CHECK(libm::ten_to_minus(400) == 0.0);
+}
