@@ -29,27 +29,8 @@ double from_bits(std::uint64_t u) {
 std::uint32_t high_word(double x) { return static_cast<std::uint32_t>(bits(x) >> 32); }
 std::uint32_t low_word(double x) { return static_cast<std::uint32_t>(bits(x)); }
 
-// musl __sin(x, y, 1) and __cos(x, y): the kernels on ~[-pi/4, pi/4] for x + y, y the tail
-// of a reduced argument (origin: FreeBSD /usr/src/lib/msun/src/k_sin.c, k_cos.c).
-double sin_tail(double x, double y) {
-  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
-                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
-                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-  const double z = x * x, w = z * z;
-  const double r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-  const double v = z * x;
-  return x - ((z * (0.5 * y - v * r) - y) - v * S1);
-}
-
-double cos_tail(double x, double y) {
-  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-  const double z = x * x, w = z * z;
-  const double r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-  const double hz = 0.5 * z, one_hz = 1.0 - hz;
-  return one_hz + (((1.0 - one_hz) - hz) + (z * r - x * y));
-}
+double sin_tail(double x, double y) { return sin_kernel(x, y, true); }
+double cos_tail(double x, double y) { return cos_kernel(x, y, true); }
 
 // origin: FreeBSD /usr/src/lib/msun/src/k_rem_pio2.c (musl __rem_pio2_large), for double
 // precision only (prec 1, jk 4, the first 66 entries of 2/pi).

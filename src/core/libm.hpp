@@ -19,29 +19,40 @@
 
 namespace orient::libm {
 
-/// sin(x) for |x| <= pi/4 (and a few ulps beyond: the degree reduction's remainder), x
-/// in radians: musl's __sin(x, 0, 0) with sin's shortcut for |x| < 2^-26.
-inline double sin_small(double x) {
+/// musl's __sin(x, y, iy) and __cos(x, y), fdlibm's kernels (k_sin.c, k_cos.c): sin and
+/// cos of x + y on ~[-pi/4, pi/4], y the tail of a reduced argument (has_tail false: y is
+/// 0, and the shorter forms, which no compiler may derive: x * 0 is not 0 for every x).
+inline double sin_kernel(double x, double y, bool has_tail) {
   constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
                    S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
                    S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-  if (x > -0x1p-26 && x < 0x1p-26) return x;
   const double z = x * x, w = z * z;
   const double r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
   const double v = z * x;
-  return x + v * (S1 + z * r);
+  if (!has_tail) return x + v * (S1 + z * r);
+  return x - ((z * (0.5 * y - v * r) - y) - v * S1);
 }
 
-/// cos(x) for |x| <= pi/4 (and a few ulps beyond): musl's __cos(x, 0).
-inline double cos_small(double x) {
+inline double cos_kernel(double x, double y, bool has_tail) {
   constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
                    C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
                    C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
   const double z = x * x, w = z * z;
   const double r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
   const double hz = 0.5 * z, one_hz = 1.0 - hz;
-  return one_hz + (((1.0 - one_hz) - hz) + z * r);
+  if (!has_tail) return one_hz + (((1.0 - one_hz) - hz) + z * r);  // (z r - x 0 is z r)
+  return one_hz + (((1.0 - one_hz) - hz) + (z * r - x * y));
 }
+
+/// sin(x) for |x| <= pi/4 (and a few ulps beyond: the degree reduction's remainder), x
+/// in radians: the kernel, with sin's shortcut for |x| < 2^-26 (musl's sin there).
+inline double sin_small(double x) {
+  if (x > -0x1p-26 && x < 0x1p-26) return x;
+  return sin_kernel(x, 0, false);
+}
+
+/// cos(x) for |x| <= pi/4 (and a few ulps beyond): the kernel.
+inline double cos_small(double x) { return cos_kernel(x, 0, false); }
 
 struct SinCosPair {
   double sin, cos;
