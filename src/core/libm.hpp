@@ -9,12 +9,16 @@
 // which is Sun's fdlibm ("Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
 // Developed at SunSoft, a Sun Microsystems, Inc. business. Permission to use, copy, modify,
 // and distribute this software is freely granted, provided that this notice is
-// preserved."). It is the code emscripten compiles for the web page, unchanged except
-// for C++ spelling and the floating-point exception flags, which orient never reads.
-// Errors: sin and cos within 1 ulp (the kernels' polynomials to 2^-58), atan2 within
-// about 1 ulp, hypot within 1 ulp. The file must be compiled without contracting a * b + c
-// into fused multiply-adds (-ffp-contract=off, set for the whole project), or the
-// splitting in hypot and the kernels' evaluation order change.
+// preserved."). sin, cos and their reductions are musl's statements in C++ spelling,
+// without the floating-point exception flags, which orient never reads. atan2 and hypot
+// keep musl's special values, reductions and polynomial, and carry the rounding errors
+// of the quotient, the reduction and the sum of squares in double-double, so that they
+// round as nearly correctly as glibc's.
+// Errors, against long double (tests/core/test_libm.cpp): sin and cos within 0.87 ulp
+// (the kernels' polynomials to 2^-58), correctly rounded 97% of the time; atan2 within
+// 0.66 ulp (99.6%); hypot within 0.5 ulp (99.97%). Everything must be compiled without
+// contracting a * b + c into fused multiply-adds (-ffp-contract=off, set for the whole
+// project), or the splittings and the kernels' evaluation order change.
 #pragma once
 
 namespace orient::libm {
@@ -63,13 +67,13 @@ SinCosPair sincos(double x);
 double sin(double x);
 double cos(double x);
 
-/// atan2(y, x) in [-pi, pi], with C's special values: musl's atan2.
+/// atan2(y, x) in [-pi, pi], with C's special values (musl's atan2, in double-double).
 double atan2(double y, double x);
 
-/// sqrt(x^2 + y^2) without overflow or underflow: musl's hypot.
+/// sqrt(x^2 + y^2) without overflow or underflow (musl's hypot, its root corrected).
 double hypot(double x, double y);
 
-/// sqrt(x^2 + y^2 + z^2) as hypot(hypot(x, y), z): within 2 ulps.
+/// sqrt(x^2 + y^2 + z^2) as hypot(hypot(x, y), z): within about 1 ulp (two roundings).
 inline double hypot(double x, double y, double z) { return hypot(hypot(x, y), z); }
 
 /// 10^-n for n >= 0: correctly rounded (the compiler's reading of the literals) for n up
