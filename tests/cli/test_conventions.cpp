@@ -4,20 +4,17 @@
 #include <cmath>
 #include <cstdio>
 
+#include "support/close.hpp"
 #include "support/process.hpp"
 #include "support/reference.hpp"
 
+using orient::test::check_close;
 using orient::test::has;
 using orient::test::numbers;
 using orient::test::run_orient;
 using orient::test::words;
 
 namespace {
-
-void check_close(const std::vector<double>& got, const std::vector<double>& want) {
-  REQUIRE(got.size() == want.size());
-  for (std::size_t n = 0; n < got.size(); ++n) CHECK(std::abs(got[n] - want[n]) < 1e-12);
-}
 
 constexpr double kHalf = 0.7071067811865476;  // sqrt(1/2), correctly rounded
 

@@ -4,19 +4,16 @@
 
 #include <cmath>
 
+#include "support/close.hpp"
 #include "support/process.hpp"
 
+using orient::test::check_close;
 using orient::test::has;
 using orient::test::numbers;
 using orient::test::run_orient;
 using orient::test::words;
 
 namespace {
-
-void check_close(const std::vector<double>& got, const std::vector<double>& want) {
-  REQUIRE(got.size() == want.size());
-  for (std::size_t n = 0; n < got.size(); ++n) CHECK(std::abs(got[n] - want[n]) < 1e-12);
-}
 
 // The numbers of labelled lines ("swing, quaternion (w x y z): 1 0 0 0", a matrix's
 // label alone on its line and its rows below), or of plain ones.

@@ -4,19 +4,16 @@
 #include <cmath>
 #include <string>
 
+#include "support/close.hpp"
 #include "support/process.hpp"
 
+using orient::test::check_close;
 using orient::test::has;
 using orient::test::numbers;
 using orient::test::run_orient;
 using orient::test::words;
 
 namespace {
-
-void check_close(const std::vector<double>& got, const std::vector<double>& want, double tol = 1e-12) {
-  REQUIRE(got.size() == want.size());
-  for (std::size_t n = 0; n < got.size(); ++n) CHECK(std::abs(got[n] - want[n]) <= tol);
-}
 
 // Rz(90) with t = (1, 2, 3): H = [[0,-1,0,1],[1,0,0,2],[0,0,1,3],[0,0,0,1]].
 const std::string kRz90T123 = "1 2 3 0.7071067811865476 0 0 0.7071067811865476";
