@@ -729,6 +729,10 @@ class CsvWriter : public Writer {
   }
 
   void check_positional(std::size_t count) {
+    if (shape_ == Shape::positional && count == count_) return;  // every row after the first
+    check_first_positional(count);
+  }
+  [[gnu::noinline]] void check_first_positional(std::size_t count) {
     if (shape_ == Shape::none) {
       shape_ = Shape::positional;
       count_ = count;

@@ -46,10 +46,9 @@ std::optional<double> parse_number(std::string_view text) {
   return negative ? -v : v;
 }
 
-char* write_number(char* p, double v, int precision) {
+char* write_fixed(char* p, double v, int precision) {
   if (v == 0) v = 0;  // -0 -> 0
   char* const end = p + kMaxNumber;
-  if (precision < 0) return chars::shortest(p, end, v).ptr;
   std::to_chars_result r = chars::fixed(p, end, v, precision);
   if (r.ec != std::errc()) return chars::shortest(p, end, v).ptr;  // a huge value: shortest
   // A tiny negative rounded to "-0.000" is written "0.000" (shortest text never rounds a
@@ -94,30 +93,10 @@ Cleaner::Grid grid(double scale) {
           std::numeric_limits<double>::quiet_NaN()};
 }
 
-double snap(double v, const Cleaner::Grid& g) {
-  // The count of grid steps v / 10^k, within 2^-51 |steps| of the exact quotient (for a
-  // coarse grid, 1/10^k is rounded too). When v is within the tolerance (far below half a
-  // step) of a grid decimal, its nearest integer is that decimal's count n, and
-  // n / 10^-k (or n * 10^k) is the double nearest the decimal, correctly rounded as both
-  // are exact.
-  const double steps = v * g.multiplier;
-  if (!(std::abs(steps) < 1e15)) return v;  // beyond 15 digits (or not finite)
-  // The nearest integer: below 2^51, adding 1.5 * 2^52 (where doubles are integers) rounds
-  // to one, ties to even, and subtracting it again is exact. (std::rint does the same in
-  // four times the instructions; orient is never built with -ffast-math, which would fold it.)
-  constexpr double kRound = 0x1.8p52;
-  const double n = (steps + kRound) - kRound;
-  // Most values are far from every grid decimal: in steps, farther than the tolerance plus
-  // the rounding of `steps`. Only the others pay the division and the exact test.
-  if (std::abs(steps - n) > g.steps_tolerance + std::abs(steps) * 0x1p-51) return v;
-  const double d = g.fine ? n / g.power : n * g.power;
-  return std::abs(d - v) <= g.tolerance ? d : v;
-}
-
 }  // namespace
 
 double clean(double v, double scale) {
-  return snap(v, grid(scale));
+  return Cleaner::snap(v, grid(scale));
 }
 
 Cleaner::Cleaner(std::vector<Scale> scales) : scales_(std::move(scales)) {
@@ -129,20 +108,15 @@ Cleaner::Cleaner(std::vector<Scale> scales) : scales_(std::move(scales)) {
   }
 }
 
-void Cleaner::apply(std::span<const double> in, std::span<double> out) const {
+void Cleaner::apply_general(std::span<const double> in, std::span<double> out) const {
   const std::size_t n = scales_.size();
   const std::size_t size = in.size();
   if (n == 0 || (size != n && size % n != 0)) {  // as it is
     std::copy(in.begin(), in.end(), out.begin());
     return;
   }
-  if (!varying_) {  // fixed scales (and exact ones, whose grid takes nothing): the common case
-    for (std::size_t from = 0; from < size; from += n) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const double o = snap(in[from + i], grids_[i]);
-        out[from + i] = o == grids_[i].wrap ? -o : o;  // (never true of NaN: no wrap)
-      }
-    }
+  if (!varying_) {  // fixed scales, a record of several rotations (--columns groups)
+    for (std::size_t from = 0; from < size; from += n) apply(in.subspan(from, n), out.subspan(from, n));
     return;
   }
   for (std::size_t from = 0; from < size; from += n) {

@@ -1,6 +1,7 @@
 // Numbers in and out: std::from_chars / std::to_chars, nothing locale-dependent.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <span>
@@ -8,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/chars.hpp"
 #include "core/types.hpp"
 
 namespace orient::io {
@@ -22,8 +24,16 @@ std::optional<double> parse_number(std::string_view text);
 void append_number(std::string& out, double v, int precision = -1);
 
 /// The same written at `p`, which has room for kMaxNumber bytes; returns the end.
+/// (Inline: the shortest form is every writer's hot path, four calls a quaternion.)
 inline constexpr std::size_t kMaxNumber = 64;
-char* write_number(char* p, double v, int precision = -1);
+char* write_fixed(char* p, double v, int precision);
+inline char* write_number(char* p, double v, int precision = -1) {
+  if (precision >= 0) return write_fixed(p, v, precision);
+  // -0 + 0 is +0 (IEEE 754, rounding to nearest), and v + 0 is v for every other v:
+  // one addition, where a test of v == 0 cost five instructions a number. (Without
+  // -ffast-math, which orient is never built with, the compiler keeps it.)
+  return chars::shortest(p, p + kMaxNumber, v + 0.0).ptr;
+}
 
 /// The decimal a computed value stands for, at `scale`: the nearest double to the decimal
 /// with no digit below 10^(floor(log10 scale) - kCleanDigits) that is within
@@ -41,7 +51,17 @@ class Cleaner {
  public:
   explicit Cleaner(std::vector<Scale> scales);
   /// Writes the values of `in` cleaned to `out` (the same size; it may be `in`).
-  void apply(std::span<const double> in, std::span<double> out) const;
+  /// (Inline for one rotation of fixed scales, every record of most commands.)
+  void apply(std::span<const double> in, std::span<double> out) const {
+    if (varying_ || in.size() != grids_.size() || in.empty()) {
+      apply_general(in, out);
+      return;
+    }
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const double o = snap(in[i], grids_[i]);
+      out[i] = o == grids_[i].wrap ? -o : o;  // (never true of NaN: no wrap)
+    }
+  }
   void apply(std::span<double> values) const { apply(values, values); }
 
   /// The grid of decimals at one scale, 10^k, computed once for fixed scales.
@@ -54,7 +74,29 @@ class Cleaner {
     double wrap = std::numeric_limits<double>::quiet_NaN();  // -size of a half-open scale
   };
 
+  /// v at grid g: the grid decimal within g's tolerance of v, or v.
+  static double snap(double v, const Grid& g) {
+    // The count of grid steps v / 10^k, within 2^-51 |steps| of the exact quotient (for a
+    // coarse grid, 1/10^k is rounded too). When v is within the tolerance (far below half a
+    // step) of a grid decimal, its nearest integer is that decimal's count n, and
+    // n / 10^-k (or n * 10^k) is the double nearest the decimal, correctly rounded as both
+    // are exact.
+    const double steps = v * g.multiplier;
+    if (!(std::abs(steps) < 1e15)) return v;  // beyond 15 digits (or not finite)
+    // The nearest integer: below 2^51, adding 1.5 * 2^52 (where doubles are integers) rounds
+    // to one, ties to even, and subtracting it again is exact. (std::rint does the same in
+    // four times the instructions; orient is never built with -ffast-math, which would fold it.)
+    constexpr double kRound = 0x1.8p52;
+    const double n = (steps + kRound) - kRound;
+    // Most values are far from every grid decimal: in steps, farther than the tolerance plus
+    // the rounding of `steps`. Only the others pay the division and the exact test.
+    if (std::abs(steps - n) > g.steps_tolerance + std::abs(steps) * 0x1p-51) return v;
+    const double d = g.fine ? n / g.power : n * g.power;
+    return std::abs(d - v) <= g.tolerance ? d : v;
+  }
+
  private:
+  void apply_general(std::span<const double> in, std::span<double> out) const;
   std::vector<Scale> scales_;
   std::vector<Grid> grids_;  // per scale: its grid when fixed
   bool vectors_ = false;     // whether any scale is a vector's length

@@ -148,10 +148,10 @@ struct Record {
     values.clear();
     columns.clear();
     layout = nullptr;
-    passthrough.clear();
     values_at = 0;
-    groups.clear();
-    time.clear();
+    if (!passthrough.empty()) passthrough.clear();  // (the tests: most records have none)
+    if (!groups.empty()) groups.clear();
+    if (!time.empty()) time.clear();
   }
 };
 
