@@ -1,6 +1,10 @@
 // Quaternion algebra as in the lecture: q = (s, u) = w + xi + yj + zk.
 #pragma once
 
+#include <cmath>
+
+#include "core/constants.hpp"
+#include "core/libm.hpp"
 #include "core/types.hpp"
 
 namespace orient {
@@ -30,7 +34,14 @@ Quat normalize(const Quat& q);
 /// root and no division: this is on the hot path of every conversion. A q whose |q|^2 is
 /// within kUnitSquaredNoise of 1 is returned unchanged.
 /// Precondition: | |q|^2 - 1 | < 1e-8; use normalize() otherwise.
-Quat renormalize(const Quat& q);
+inline Quat renormalize(const Quat& q) {
+  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  // Within one ulp of 1, |q|^2 cannot tell a unit quaternion from its rounding: leave
+  // q as it is (so (sqrt 1/2, sqrt 1/2, 0, 0) keeps its correctly rounded components).
+  if (std::abs(n2 - 1) <= kUnitSquaredNoise) return q;
+  const double f = (3 - n2) / 2;
+  return {q.w * f, q.x * f, q.y * f, q.z * f};
+}
 
 /// The representative of {q, -q} with w > 0, or with w = 0 and the first non-zero
 /// vector component positive.
@@ -69,6 +80,43 @@ struct SinCos {
   double sin;
   double cos;
 };
-SinCos sincos(double angle, AngleUnit unit);
+/// (Inline: euler2quat calls it three times a record.)
+inline SinCos sincos(double angle, AngleUnit unit) {
+  constexpr double kSqrtHalf = 0.70710678118654752440;   // sqrt(1/2)
+  constexpr double kSqrt3Half = 0.86602540378443864676;  // sqrt(3)/2
+  if (unit == AngleUnit::radians) {
+    const libm::SinCosPair sc = libm::sincos(angle);
+    return {sc.sin, sc.cos};
+  }
+  // Reduce to [-45, 45] degrees exactly (fmod and the subtraction of a multiple of 90 are
+  // exact in binary floating point), then rotate by the quadrant. fmod is slow, and angles
+  // within one turn need none.
+  const double r = std::abs(angle) <= 360.0 ? angle : std::fmod(angle, 360.0);
+  // Any nearby quadrant will do: the remainder stays exact and within 45 degrees (+ulps).
+  // (Rounded by truncation: nearbyint is a library call on baseline x86-64.)
+  const double scaled = r * (1.0 / 90.0);
+  const int quadrant = static_cast<int>(scaled + (scaled < 0 ? -0.5 : 0.5));
+  const double rem_degrees = r - 90.0 * quadrant;
+  double s, c;
+  // 30 and 45 degrees, the homework angles, correctly rounded (sin of the rounded pi/4 is
+  // one ulp below sqrt(1/2), and sin of the rounded pi/6 is one ulp below 0.5).
+  if (std::abs(rem_degrees) == 45) {
+    s = std::copysign(kSqrtHalf, rem_degrees);
+    c = kSqrtHalf;
+  } else if (std::abs(rem_degrees) == 30) {
+    s = std::copysign(0.5, rem_degrees);
+    c = kSqrt3Half;
+  } else {
+    const double rem = rem_degrees * (kPi / 180.0);
+    s = libm::sin_small(rem);  // |rem| <= pi/4 and some ulps: the kernels, no reduction
+    c = libm::cos_small(rem);
+  }
+  switch (quadrant & 3) {  // two's complement: -1 & 3 = 3
+    case 0: return {s, c};
+    case 1: return {c, -s};
+    case 2: return {-s, -c};
+    default: return {-c, s};
+  }
+}
 
 }  // namespace orient

@@ -340,30 +340,35 @@ void append_json_string(std::string& out, std::string_view text) {
                                                 nlohmann::json::error_handler_t::replace);
 }
 
-bool is_json_number(std::string_view t) {
-  std::size_t i = 0;
-  auto digits = [&] {
-    const std::size_t from = i;
-    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
-    return i > from;
+std::size_t json_number_end(std::string_view t, std::size_t i) {
+  const char* const begin = t.data();
+  const char* const end = begin + t.size();
+  const char* p = begin + i;
+  auto digit = [&] { return p < end && static_cast<unsigned>(*p - '0') < 10; };
+  auto digits = [&] {  // one or more
+    if (!digit()) return false;
+    do ++p; while (digit());
+    return true;
   };
-  if (i < t.size() && t[i] == '-') ++i;
-  if (i < t.size() && t[i] == '0') {
-    ++i;
+  if (p < end && *p == '-') ++p;
+  if (p < end && *p == '0') {
+    ++p;
   } else if (!digits()) {
-    return false;
+    return i;
   }
-  if (i < t.size() && t[i] == '.') {
-    ++i;
-    if (!digits()) return false;
+  if (const char* point = p; p < end && *p == '.') {
+    ++p;
+    if (!digits()) return static_cast<std::size_t>(point - begin);
   }
-  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
-    ++i;
-    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
-    if (!digits()) return false;
+  if (const char* e = p; p < end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    if (p < end && (*p == '+' || *p == '-')) ++p;
+    if (!digits()) return static_cast<std::size_t>(e - begin);
   }
-  return i == t.size();
+  return static_cast<std::size_t>(p - begin);
 }
+
+bool is_json_number(std::string_view t) { return !t.empty() && json_number_end(t, 0) == t.size(); }
 
 std::size_t utf8_sequence(std::string_view s, std::size_t i) {
   auto byte = [&](std::size_t k) {

@@ -138,6 +138,10 @@ void append_json_string(std::string& out, std::string_view text);
 /// Whether `text` is a JSON number as it stands (so it can be written unquoted).
 bool is_json_number(std::string_view text);
 
+/// The end of the longest JSON number (RFC 8259: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?)
+/// that starts at text[i]; i itself when none does.
+std::size_t json_number_end(std::string_view text, std::size_t i);
+
 /// The length (1 to 4) of the valid UTF-8 sequence starting at s[i], or 0 if none does:
 /// no overlong forms, no surrogates, nothing past U+10FFFF (RFC 3629).
 std::size_t utf8_sequence(std::string_view s, std::size_t i);

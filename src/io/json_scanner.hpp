@@ -5,11 +5,13 @@
 #pragma once
 
 #include <cmath>
+#include <system_error>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/chars.hpp"
 #include "io/errors.hpp"
 #include "io/fields.hpp"
 #include "io/number.hpp"
@@ -117,9 +119,23 @@ class Scanner {
 
   double number() {
     const std::size_t from = i_;
-    while (i_ < s_.size() && std::string_view("+-.0123456789eE").find(s_[i_]) != std::string_view::npos) ++i_;
+    // The number's characters as far as they go (1.2.3 is one bad number, not 1.2 and a
+    // stray .3), of which the whole must be JSON's grammar.
+    const std::size_t end = detail::json_number_end(s_, from);
+    auto part = [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E'; };
+    i_ = end;
+    while (i_ < s_.size() && part(s_[i_])) ++i_;
     const std::string_view t = since(from);
-    const std::optional<double> v = detail::is_json_number(t) ? parse_number(t) : std::nullopt;
+    std::optional<double> v;
+    if (end == i_ && end > from) {
+      double d = 0;
+      const char* const begin = s_.data() + from;
+      if (chars::parse(begin, begin + t.size(), d).ec == std::errc()) {
+        v = d;
+      } else {
+        v = parse_number(t);  // out of range: as every reader rounds it (io/number.cpp)
+      }
+    }
     if (!v) {
       i_ = from;
       unexpected("a number");

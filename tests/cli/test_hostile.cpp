@@ -221,3 +221,28 @@ TEST_CASE("hostile: a time or weight that is one of the rotation's fields is a u
   CHECK(w.status == 2);
   CHECK(has(w.err, "--weights qw: qw is a field of the rotation"));
 }
+
+TEST_CASE("hostile: JSON numbers read as RFC 8259 writes them, whatever else is refused at its column") {
+  // The scan that finds a number's end checks its grammar too (issue 25): the same
+  // numbers as before, the same refusals. Expected angles by hand: q = (0, 1, 0, 0) is a
+  // half turn about x.
+  for (const char* good : {"[0,1,0,0]", "[-0,1,0,0]", "[0,1E+0,0,0]", "[0e0,10e-1,0.0,-0]", "[1e-400,1,0,0]"}) {
+    INFO(good);
+    const Result r = run_orient(words("quat2euler"), std::string(good) + "\n");
+    CHECK(r.status == 0);
+    CHECK(r.out == "[180,0,0]\n");
+  }
+  for (const char* bad : {"[1.2.3,0,0,0]", "[01,0,0,0]", "[1.,0,0,0]", "[-,0,0,0]", "[+1,0,0,0]", "[.5,0,0,0]"}) {
+    INFO(bad);
+    const Result r = run_orient(words("quat2euler --keep-going"), std::string(bad) + "\n[0,1,0,0]\n");
+    CHECK(r.status == 3);
+    CHECK(r.out == "[180,0,0]\n");  // the record after it kept
+    CHECK(has(r.err, "stdin:1:2: expected a number, found \"" + std::string(bad + 1) + "\""));
+  }
+  const Result tail = run_orient(words("quat2euler"), "[1,0,0,0e]\n");
+  CHECK(tail.status == 3);
+  CHECK(has(tail.err, "stdin:1:8: expected a number, found \"0e]\""));
+  const Result huge = run_orient(words("quat2euler"), "[1e400,0,0,0]\n");
+  CHECK(huge.status == 3);
+  CHECK(has(huge.err, "stdin:1:2: a number beyond the range of a double: \"1e400\""));
+}

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/constants.hpp"
+#include "io/fields.hpp"
 #include "io/number.hpp"
 
 using namespace orient::io;
@@ -189,5 +190,28 @@ TEST_CASE("Cleaner: each value at its scale, repeated over groups") {
     std::vector<double> v = {0.49999999999999994, 0.49999999999999994, 0.49999999999999994};
     Cleaner({unit, unit}).apply(v);
     CHECK(v == std::vector<double>(3, 0.49999999999999994));
+  }
+}
+
+TEST_CASE("json_number_end: the longest prefix in RFC 8259's number grammar") {
+  using orient::io::detail::is_json_number;
+  using orient::io::detail::json_number_end;
+  // -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, matched by hand: an optional part
+  // that does not complete leaves the end before it.
+  struct Case {
+    const char* text;
+    std::size_t from, end;
+  };
+  for (const Case c : {Case{"0", 0, 1}, {"-0", 0, 2}, {"12.50", 0, 5}, {"1e5", 0, 3}, {"1E+2", 0, 4},
+                       {"-0.5e-1", 0, 7}, {"01", 0, 1}, {"1.", 0, 1}, {"1.e5", 0, 1}, {"1e", 0, 1},
+                       {"1e+", 0, 1}, {"1.2.3", 0, 3}, {"-", 0, 0}, {"+1", 0, 0}, {".5", 0, 0},
+                       {"[3.25,", 1, 5}, {"x-7]", 1, 3}, {"", 0, 0}}) {
+    INFO(c.text);
+    CHECK(json_number_end(c.text, c.from) == c.end);
+  }
+  CHECK(is_json_number("-0.5e-1"));
+  for (const char* bad : {"", "01", "1.", "1e", "+1", ".5", "1.2.3", "nan", "-"}) {
+    INFO(bad);
+    CHECK(!is_json_number(bad));
   }
 }
