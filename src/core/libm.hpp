@@ -51,7 +51,7 @@ inline double cos_kernel(double x, double y, bool has_tail) {
 /// sin(x) for |x| <= pi/4 (and a few ulps beyond: the degree reduction's remainder), x
 /// in radians: the kernel, with sin's shortcut for |x| < 2^-26 (musl's sin there).
 inline double sin_small(double x) {
-  if (x > -0x1p-26 && x < 0x1p-26) return x;
+  if (__builtin_fabs(x) < 0x1p-26) return x;  // one test: the sign of x is a coin toss to a branch
   return sin_kernel(x, 0, false);
 }
 

@@ -111,12 +111,13 @@ inline SinCos sincos(double angle, AngleUnit unit) {
     s = libm::sin_small(rem);  // |rem| <= pi/4 and some ulps: the kernels, no reduction
     c = libm::cos_small(rem);
   }
-  switch (quadrant & 3) {  // two's complement: -1 & 3 = 3
-    case 0: return {s, c};
-    case 1: return {c, -s};
-    case 2: return {-s, -c};
-    default: return {-c, s};
-  }
+  // By the quadrant (two's complement: -1 & 3 = 3): (s, c), (c, -s), (-s, -c), (-c, s).
+  // By tables, not a switch: random angles make a switch's branch a coin toss, which cost
+  // more than the sines. A product with +-1 is exact, and -1 * 0 is -0 as -0.0 is.
+  constexpr double kSinSign[4] = {1, 1, -1, -1}, kCosSign[4] = {1, -1, -1, 1};
+  const unsigned q = static_cast<unsigned>(quadrant) & 3;
+  const double both[2] = {s, c};
+  return {both[q & 1] * kSinSign[q], both[(q & 1) ^ 1] * kCosSign[q]};
 }
 
 }  // namespace orient
