@@ -271,15 +271,22 @@ class CsvReader : public Reader {
     ends_.clear();
     const char d = d_;
     const char tab_pad = d == '\t' ? ' ' : '\t';  // a tab pads a field unless it delimits
+    // Padding is rare: one test of a byte above ' ' (a digit, '-', the delimiter) skips the
+    // loop for the common field.
+    auto pad = [&](const char* p) {
+      if (p < end && static_cast<unsigned char>(*p) <= ' ') {
+        while (p < end && (*p == ' ' || *p == tab_pad)) ++p;
+      }
+      return p;
+    };
     for (const char* p = begin;;) {
-      while (p < end && (*p == ' ' || *p == tab_pad)) ++p;
+      p = pad(p);
       double v = 0;
       const auto [q, ec] = chars::parse(p, end, v);
       if (ec != std::errc()) return false;
       values.push_back(v);
       columns.push_back(static_cast<std::size_t>(p - begin) + 1);
-      p = q;
-      while (p < end && (*p == ' ' || *p == tab_pad)) ++p;
+      p = pad(q);
       if (named) ends_.push_back(static_cast<std::size_t>(p - begin));
       if (p == end) break;
       if (*p != d) return false;
