@@ -12,7 +12,6 @@ namespace orient {
 
 namespace {
 
-
 Vec3 vec(const Quat& q) {
   return {q.x, q.y, q.z};
 }

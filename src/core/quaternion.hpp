@@ -75,12 +75,12 @@ struct SwingTwist {
 SwingTwist swing_twist(const Quat& q, const Vec3& axis);
 
 /// sin and cos of an angle, exact at multiples of 90 degrees when given in degrees
-/// (cos 90 = 0, not 6.1e-17), so that integer-degree inputs give exact zeros.
+/// (cos 90 = 0, not 6.1e-17), so that integer-degree inputs give exact zeros. Inline:
+/// euler2quat calls it three times a record.
 struct SinCos {
   double sin;
   double cos;
 };
-/// (Inline: euler2quat calls it three times a record.)
 inline SinCos sincos(double angle, AngleUnit unit) {
   constexpr double kSqrtHalf = 0.70710678118654752440;   // sqrt(1/2)
   constexpr double kSqrt3Half = 0.86602540378443864676;  // sqrt(3)/2

@@ -5,10 +5,10 @@
 #pragma once
 
 #include <cmath>
-#include <system_error>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "core/chars.hpp"
