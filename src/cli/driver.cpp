@@ -187,8 +187,9 @@ std::string count_message(const Flow& flow, const io::Record& rec, std::size_t f
 
 // `accepted`: a value count of a stream record already accepted (a stream's records are
 // mostly of one count, and asking the flow is two std::function calls on the hot path).
-void flow_record(const Flow& flow, const Flow::Record& record, const io::Record& rec, const std::string& source,
-                 RecordSink& sink, std::size_t& accepted) {
+// (Inline in the record loop: this is the hot path.)
+[[gnu::always_inline]] inline void flow_record(const Flow& flow, const Flow::Record& record, const io::Record& rec,
+                                               const std::string& source, RecordSink& sink, std::size_t& accepted) {
   if (rec.groups.empty() && rec.values.size() != accepted) {
     if (!flow.accepts(rec.values.size(), rec.line == 0)) {
       throw io::InputError(record_position(source, rec), count_message(flow, rec, rec.values.size()));

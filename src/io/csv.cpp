@@ -432,9 +432,18 @@ class CsvReader : public Reader {
 
   // The next line that is not blank and not a comment (first non-blank byte '#'). The
   // last comment before the first row is kept: it may be a header.
-  bool read_line(std::string_view& text) {
-    for (;;) {
-      if (!next_line(text, line_)) return false;
+  // (Inline for the common line: no lines given back, a first byte that starts a field.)
+  [[gnu::always_inline]] bool read_line(std::string_view& text) {
+    if (!replay_.empty()) return read_line_slow(text, false);
+    if (!in_->next(text)) return false;
+    line_ = in_->line_number();
+    if (!text.empty() && text[0] != ' ' && text[0] != '\t' && text[0] != '#') return true;
+    return read_line_slow(text, true);
+  }
+  // read_line(), `text` a line read already when `have`.
+  [[gnu::noinline]] bool read_line_slow(std::string_view& text, bool have) {
+    for (;; have = false) {
+      if (!have && !next_line(text, line_)) return false;
       if (!text.empty() && text[0] != ' ' && text[0] != '\t' && text[0] != '#') return true;
       const std::string_view t = trim(text);
       if (t.empty()) continue;

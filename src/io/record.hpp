@@ -144,14 +144,20 @@ struct Record {
   /// times: 1403636579758555392 is no double).
   std::string time;
 
-  void clear() {
+  /// Inline for the hot path; what most records do not hold is cleared out of line.
+  [[gnu::always_inline]] void clear() {
     values.clear();
     columns.clear();
     layout = nullptr;
     values_at = 0;
-    if (!passthrough.empty()) passthrough.clear();  // (the tests: most records have none)
-    if (!groups.empty()) groups.clear();
-    if (!time.empty()) time.clear();
+    if (!passthrough.empty() || !groups.empty() || !time.empty()) clear_rest();
+  }
+
+ private:
+  [[gnu::noinline]] void clear_rest() {
+    passthrough.clear();
+    groups.clear();
+    time.clear();
   }
 };
 

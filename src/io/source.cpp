@@ -90,7 +90,7 @@ void LineInput::skip_byte_order_mark() {
   }
 }
 
-bool LineInput::next(std::string_view& line) {
+bool LineInput::next_slow(std::string_view& line) {
   std::size_t scanned = begin_;
   for (;;) {
     const void* nl = std::memchr(buf_.data() + scanned, '\n', end_ - scanned);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -81,7 +82,21 @@ class LineInput {
   /// The next line without its terminator, valid until the next call; false at the end.
   /// Throws InputError for a line longer than kMaxLine (and skips it, so that the caller
   /// may go on with the next line).
-  bool next(std::string_view& line);
+  /// (Inline for the common line, whose newline is in the buffer and which is not too
+  /// long; the rest is next_slow.)
+  [[gnu::always_inline]] bool next(std::string_view& line) {
+    const char* const data = buf_.data();
+    const void* nl = std::memchr(data + begin_, '\n', end_ - begin_);
+    if (nl == nullptr) return next_slow(line);
+    const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nl) - data);
+    std::size_t len = at - begin_;
+    if (len > kMaxLine) return next_slow(line);
+    if (len > 0 && data[at - 1] == '\r') --len;
+    line = std::string_view(data + begin_, len);
+    begin_ = at + 1;
+    line_ = next_line_++;
+    return true;
+  }
 
   /// The k-th (0-based) byte that is not whitespace, looking ahead without consuming
   /// anything; -1 when the input ends first. Used to detect the format.
@@ -105,6 +120,7 @@ class LineInput {
   const std::string& name() const { return name_; }
 
  private:
+  bool next_slow(std::string_view& line);  // next(), when the buffer holds no whole line
   bool fill();  // reads more bytes; false at the end
   void skip_byte_order_mark();  // once, at the start of the input
 
