@@ -143,12 +143,11 @@ class RecordSink final : public Sink {
     if (notes_ == nullptr) return;
     const Notes& n = *notes_;
     notes_ = nullptr;
-    if (n.renormalised() || n.projected() || n.gimbal_lock || n.caveat != nullptr) {
-      report(n, record_position(source_, *rec_), strict_, diag_);
-    }
+    if (n.renormalised() || n.projected() || n.gimbal_lock || n.caveat != nullptr) say(n);
   }
 
  private:
+  [[gnu::noinline]] void say(const Notes& n) { report(n, record_position(source_, *rec_), strict_, diag_); }
   io::Writer& writer_;
   const std::string& source_;
   bool strict_;
@@ -731,36 +730,46 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
       io::Record shaped;                   // a positional record given the positional layout
       std::vector<Continuity> continuity;  // one for each group of a record
     };
-    return [&mapping, s = std::make_shared<State>()](const io::Record& in, Sink& sink, Notes& notes) {
-      std::vector<double>& out = s->out;
+    // The uncommon records out of line, so that the common one's call is lean (the hot path).
+    auto rest = [](const Mapping& m, State& s, const io::Record& in, Sink& sink,
+                   Notes& notes) __attribute__((noinline)) {
+      std::vector<double>& out = s.out;
       auto continuous = [&](std::size_t group, std::size_t from) {
-        while (s->continuity.size() <= group) s->continuity.push_back(*mapping.continuity);
-        s->continuity[group].apply(std::span<double>(out).subspan(from));
+        while (s.continuity.size() <= group) s.continuity.push_back(*m.continuity);
+        s.continuity[group].apply(std::span<double>(out).subspan(from));
       };
-      out.clear();
       if (in.groups.empty()) {
-        mapping.map(in.values, out, notes);
-        if (mapping.continuity) continuous(0, 0);
+        m.map(in.values, out, notes);
+        if (m.continuity) continuous(0, 0);
       } else {  // --columns: each rotation of the record on its own, its output in its place
         const std::span<const double> all(in.values);
         for (std::size_t k = 0; k < in.groups.size(); ++k) {
           const io::Group& g = in.groups[k];
           const std::size_t from = out.size();
           try {
-            mapping.map(all.subspan(g.first, g.count), out, notes);
+            m.map(all.subspan(g.first, g.count), out, notes);
           } catch (const InvalidValue& e) {
             throw InvalidValue(e.what(), static_cast<int>(g.first) + std::max(e.value_index(), 0));
           }
-          if (mapping.continuity) continuous(k, from);
+          if (m.continuity) continuous(k, from);
         }
       }
-      if (mapping.positional && in.layout == nullptr && in.groups.empty()) {
-        s->shaped = in;
-        s->shaped.layout = &*mapping.positional;
-        sink.emit(s->shaped, out);
+      if (m.positional && in.layout == nullptr && in.groups.empty()) {
+        s.shaped = in;
+        s.shaped.layout = &*m.positional;
+        sink.emit(s.shaped, out);
         return;
       }
       sink.emit(in, out);
+    };
+    return [&mapping, rest, s = std::make_shared<State>()](const io::Record& in, Sink& sink, Notes& notes) {
+      s->out.clear();
+      if (!in.groups.empty() || mapping.continuity || mapping.positional) {
+        rest(mapping, *s, in, sink, notes);
+        return;
+      }
+      mapping.map(in.values, s->out, notes);  // one rotation: the common record
+      sink.emit(in, s->out);
     };
   };
   flow.record = make();

@@ -151,28 +151,7 @@ class CsvReader : public Reader {
     if (fatal_) return false;
     std::string_view text;
     if (!read_line(text)) return false;
-    if (!started_ && !spec_.header.empty()) {  // the chunk that has the header line itself
-      started_ = true;
-      if (text == spec_.header && !read_line(text)) return false;
-    } else if (!started_) {
-      started_ = true;
-      complete(text);
-      split(text, has_quotes_, d_, fields_);
-      if (is_header(fields_)) {
-        read_header(fields_, rec.line = line_);
-        if (!read_line(text)) return false;
-      } else if (!comment_.empty()) {
-        // A header written as a comment (EuRoC: "#timestamp [ns],p_RS_R_x [m],..."): the
-        // comment just before the first row, when it names as many fields.
-        std::vector<RawField> names;
-        split(comment_, comment_.find('"') != std::string::npos, d_, names);
-        if (names.size() == fields_.size() && names.size() > 1 && is_header(names)) {
-          read_header(names, comment_line_);
-          // The output header is a comment too, as the tools that write one read it.
-          if (!grouped_ && slot_of_field_[0] < 0) header_[0].insert(0, "#");
-        }
-      }
-    }
+    if (!started_ && !start(text, rec)) return false;
     rec.clear();
     rec.line = line_;
     read(text, rec);
@@ -187,6 +166,35 @@ class CsvReader : public Reader {
     return r;
   }
 
+ private:
+  // The first line: the header given (--header) skipped, or a header line (or a header
+  // written as the comment before it) read; false when no record follows. (Out of line:
+  // once per input.)
+  [[gnu::noinline]] bool start(std::string_view& text, Record& rec) {
+    started_ = true;
+    if (!spec_.header.empty()) {  // the chunk that has the header line itself
+      return text != spec_.header || read_line(text);
+    }
+    complete(text);
+    split(text, has_quotes_, d_, fields_);
+    if (is_header(fields_)) {
+      read_header(fields_, rec.line = line_);
+      if (!read_line(text)) return false;
+    } else if (!comment_.empty()) {
+      // A header written as a comment (EuRoC: "#timestamp [ns],p_RS_R_x [m],..."): the
+      // comment just before the first row, when it names as many fields.
+      std::vector<RawField> names;
+      split(comment_, comment_.find('"') != std::string::npos, d_, names);
+      if (names.size() == fields_.size() && names.size() > 1 && is_header(names)) {
+        read_header(names, comment_line_);
+        // The output header is a comment too, as the tools that write one read it.
+        if (!grouped_ && slot_of_field_[0] < 0) header_[0].insert(0, "#");
+      }
+    }
+    return true;
+  }
+
+ public:
   // As read_line() and complete() take lines: a record ends after a line without quotes
   // or with its quotes closed, after a malformed one, or after the line that closes a
   // quoted field spanning lines; a spanning field that turns out malformed or too long
@@ -238,6 +246,10 @@ class CsvReader : public Reader {
       return;
     }
     if (fast(text, rec)) return;
+    general(text, rec);
+  }
+  // read() of a record that is not all plain numbers: fields split as RFC 4180 has them.
+  [[gnu::noinline]] void general(std::string_view& text, Record& rec) {
     rec.clear();
     rec.line = line_;
     complete(text);
@@ -681,6 +693,14 @@ class CsvWriter : public Writer {
       out_->end_record();
       return;
     }
+    write_general(in, values);
+  }
+
+ private:
+  // write() of a record with names, pass-through fields or groups. (Out of line: the
+  // common record's call stays lean.)
+  [[gnu::noinline]] void write_general(const Record& in, std::span<const double> values) {
+    std::string& b = out_->buffer();
     if (!is_named(in)) {
       check_positional(in.passthrough.size() + values.size());
     } else if (shape_ == Shape::none) {  // a header exactly when the input named its fields
@@ -726,7 +746,6 @@ class CsvWriter : public Writer {
     out_->end_record();
   }
 
- private:
   enum class Shape { none, named, positional };
 
   static bool is_named(const Record& in) {
