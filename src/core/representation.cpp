@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <string>
 
@@ -515,13 +516,16 @@ Convention without_pose(const Convention& conv) {
 }
 
 // Precondition of decode: a count the representation takes, every value finite. (The hot
-// path: x - x is 0 for every finite x and NaN for an infinity or a NaN.)
+// path: one test a value, |x| <= the largest double, which a NaN fails too; a loop that
+// stops early, as GCC does not vectorise: for three or four values the vector loop's
+// set-up costs more than the loop.)
 inline void check_values(const RepInfo& r, std::span<const double> v, const Convention& conv) {
   bool count = false;
   for (std::size_t c : r.counts) count = count || c == v.size();
-  double finite = 0;
-  for (double x : v) finite += x - x;
-  if (!count || finite != 0) refuse_values(r, v, conv);
+  if (!count) refuse_values(r, v, conv);
+  for (double x : v) {
+    if (!(std::abs(x) <= std::numeric_limits<double>::max())) refuse_values(r, v, conv);
+  }
 }
 
 }  // namespace
