@@ -692,36 +692,62 @@ std::vector<double> canonical_values(Rep rep, std::span<const double> v, const C
   return c;
 }
 
-Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
-  const RepInfo& r = info(rep);
-  if (r.decode == nullptr) throw InvalidValue("'all' is written, not read: give the representation of the input");
-  check_values(r, v, conv);
+namespace {
+
+// decode() and encode() of values listed otherwise than the representation's own order, or
+// in a --frame; encode() of Rep::all. (Out of line: the common record's call then saves
+// fewer registers and keeps a small frame.)
+[[gnu::noinline]] Quat decode_other(const RepInfo& r, std::span<const double> v, const Convention& conv,
+                                    Notes& notes) {
   double c[kMaxListed];
-  const bool own = r.as_own(conv) && v.size() == r.canonical_count;  // (a 4x4 is listed otherwise)
+  const bool own = v.size() == r.canonical_count && r.as_own(conv);  // (a 4x4 is listed otherwise)
   if (!own) r.unlist(v, conv, c);
   const Quat q = r.decode(own ? v.data() : c, conv, notes);
   return conv.frame ? to_reference(*conv.frame, q) : q;
 }
-
-void encode(Rep rep, const Quat& in_reference, const Convention& conv, std::vector<double>& out,
-            Notes& notes) {
-  const Quat q = conv.frame ? from_reference(*conv.frame, in_reference) : in_reference;
-  if (rep == Rep::all) {
-    Convention in_frame = conv;  // q is in the output's frame already
-    in_frame.frame.reset();
-    for (Rep part : kAllParts) encode(part, q, in_frame, out, notes);
-    return;
-  }
+[[gnu::noinline]] void encode_listed(const RepInfo& r, const Quat& q, const Convention& conv, double* out,
+                                     Notes& notes) {
+  double c[kMaxListed];
+  r.encode(q, conv, c, notes);
+  r.list(c, conv, out);
+}
+// encode() of one representation, q in the output's frame (conv's frame is not looked at).
+inline void encode_one(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out, Notes& notes) {
   const RepInfo& r = info(rep);
   const std::size_t base = out.size();
   out.resize(base + output_count(rep, conv));
-  if (r.as_own(conv)) {  // listed as they are
+  if (r.as_own(conv)) {  // listed as they are: the common record
     r.encode(q, conv, out.data() + base, notes);
     return;
   }
-  double c[kMaxListed];
-  r.encode(q, conv, c, notes);
-  r.list(c, conv, out.data() + base);
+  encode_listed(r, q, conv, out.data() + base, notes);
+}
+[[gnu::noinline]] void encode_other(Rep rep, const Quat& in_reference, const Convention& conv,
+                                    std::vector<double>& out, Notes& notes) {
+  const Quat q = conv.frame ? from_reference(*conv.frame, in_reference) : in_reference;
+  if (rep != Rep::all) {
+    encode_one(rep, q, conv, out, notes);
+    return;
+  }
+  for (Rep part : kAllParts) encode_one(part, q, conv, out, notes);
+}
+
+}  // namespace
+
+Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+  const RepInfo& r = info(rep);
+  if (r.decode == nullptr) throw InvalidValue("'all' is written, not read: give the representation of the input");
+  check_values(r, v, conv);
+  if (conv.frame || v.size() != r.canonical_count || !r.as_own(conv)) return decode_other(r, v, conv, notes);
+  return r.decode(v.data(), conv, notes);  // the common record: values in the own order
+}
+
+void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out, Notes& notes) {
+  if (conv.frame || rep == Rep::all) {
+    encode_other(rep, q, conv, out, notes);
+    return;
+  }
+  encode_one(rep, q, conv, out, notes);
 }
 
 namespace {
