@@ -679,17 +679,11 @@ class CsvWriter : public Writer {
 
 
   void write(const Record& in, std::span<const double> values) override {
-    std::string& b = out_->buffer();
     if (in.layout == nullptr && in.passthrough.empty() && in.groups.empty() && values.size() <= 16) {
       check_positional(values.size());
-      char line[16 * (kMaxNumber + 1)];  // the common record, built here, appended once
-      char* p = line;
-      for (std::size_t n = 0; n < values.size(); ++n) {
-        if (n != 0) *p++ = d_;
-        p = write_number(p, values[n], precision_);
-      }
+      char* p = write_numbers(out_->room(16 * (kMaxNumber + 1)), values, d_, precision_);  // in place
       *p++ = '\n';
-      b.append(line, static_cast<std::size_t>(p - line));  // (pointer and length: no _M_replace)
+      out_->commit(p);
       out_->end_record();
       return;
     }

@@ -23,6 +23,16 @@ class JsonWriter : public Writer {
   }
 
   void write(const Record& in, std::span<const double> values) override {
+    if (!document_ && in.layout == nullptr && in.groups.empty() && in.passthrough.empty() && values.size() <= 16) {
+      char* p = out_->room(16 * (kMaxNumber + 1) + 2);  // the common line, [numbers], formatted in place
+      *p++ = '[';
+      p = write_numbers(p, values, ',', precision_);
+      *p++ = ']';
+      *p++ = '\n';
+      out_->commit(p);
+      out_->end_record();
+      return;
+    }
     check_text(in);
     std::string& b = out_->buffer();
     if (document_) b += count_++ == 0 ? "[\n" : ",\n";

@@ -34,6 +34,15 @@ inline char* write_number(char* p, double v, int precision = -1) {
   // -ffast-math, which orient is never built with, the compiler keeps it.)
   return chars::shortest(p, p + kMaxNumber, v + 0.0).ptr;
 }
+/// Every value written at `p`, `separator` between them (room for kMaxNumber + 1 bytes a
+/// value); returns the end. The flat record of every writer.
+inline char* write_numbers(char* p, std::span<const double> values, char separator, int precision = -1) {
+  for (std::size_t n = 0; n < values.size(); ++n) {
+    if (n != 0) *p++ = separator;
+    p = write_number(p, values[n], precision);
+  }
+  return p;
+}
 
 /// The decimal a computed value stands for, at `scale`: the nearest double to the decimal
 /// with no digit below 10^(floor(log10 scale) - kCleanDigits) that is within

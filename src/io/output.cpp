@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -16,20 +17,34 @@ Output::~Output() {
   }
 }
 
+void Output::settle() {
+  buf_.resize(used_);
+  formatted_ = false;
+}
+
+void Output::grow(std::size_t n) {
+  buf_.resize(used_ + std::max(n, kFlushAt / 16));  // (zeroed here, once for many records)
+}
+
 void Output::flush() {
   if (fd_ == kMemory) return;
   try {
-    write_all(buf_);
+    write_all(std::string_view(buf_.data(), size()));
   } catch (const IoError&) {
     buf_.clear();
+    formatted_ = false;
     throw;
   }
-  buf_.clear();
+  if (formatted_) {
+    used_ = 0;  // (the slack stays, zeroed already, for the next records)
+  } else {
+    buf_.clear();
+  }
 }
 
 void Output::append(std::string_view records) {
   if (fd_ == kMemory || records.size() < kFlushAt) {
-    buf_ += records;
+    buffer() += records;
     end_record();
     return;
   }

@@ -224,19 +224,9 @@ class TextWriter : public Writer {
       write_in_place(in, values);
       return;
     }
-    std::string& b = out_->buffer();
-    char line[16 * (kMaxNumber + 1)];  // the line is built here and appended once
-    char* p = line;
-    for (std::size_t n = 0; n < values.size(); ++n) {
-      if (p + kMaxNumber + 1 > line + sizeof line) {
-        b.append(line, static_cast<std::size_t>(p - line));
-        p = line;
-      }
-      if (n != 0) *p++ = ' ';
-      p = write_number(p, values[n], precision_);
-    }
-    b.append(line, static_cast<std::size_t>(p - line));
-    b += '\n';
+    char* p = write_numbers(out_->room(values.size() * (kMaxNumber + 1) + 1), values, ' ', precision_);
+    *p++ = '\n';
+    out_->commit(p);
     out_->end_record();
   }
 
