@@ -278,9 +278,11 @@ class CsvReader : public Reader {
     const bool named = layout_ != nullptr;
     std::vector<double>& values = named ? numbers_ : rec.values;
     std::vector<std::size_t>& columns = named ? starts_ : rec.columns;
-    values.clear();
-    columns.clear();
-    ends_.clear();
+    if (named) {  // (rec's were cleared by next())
+      values.clear();
+      columns.clear();
+      ends_.clear();
+    }
     const char d = d_;
     const char tab_pad = d == '\t' ? ' ' : '\t';  // a tab pads a field unless it delimits
     // Padding is rare: one test of a byte above ' ' (a digit, '-', the delimiter) skips the
