@@ -95,7 +95,7 @@ inline SinCos sincos(double angle, AngleUnit unit) {
   // Any nearby quadrant will do: the remainder stays exact and within 45 degrees (+ulps).
   // (Rounded by truncation: nearbyint is a library call on baseline x86-64.)
   const double scaled = r * (1.0 / 90.0);
-  const int quadrant = static_cast<int>(scaled + (scaled < 0 ? -0.5 : 0.5));
+  const int quadrant = static_cast<int>(scaled + std::copysign(0.5, scaled));
   const double rem_degrees = r - 90.0 * quadrant;
   double s, c;
   // 30 and 45 degrees, the homework angles, correctly rounded (sin of the rounded pi/4 is
