@@ -273,16 +273,28 @@ class CsvReader : public Reader {
   // through with from_chars. Anything else returns false for the general path, which
   // also makes the error messages.
   bool fast(std::string_view text, Record& rec) {
+    if (layout_ == nullptr) return fast_fields(text, rec.values, rec.columns, nullptr);  // (cleared by next())
+    numbers_.clear();
+    starts_.clear();
+    ends_.clear();
+    if (!fast_fields(text, numbers_, starts_, &ends_) || numbers_.size() != header_.size()) return false;
+    rec.layout = layout_;
+    for (std::size_t f : field_of_slot_) {
+      rec.values.push_back(numbers_[f]);
+      rec.columns.push_back(starts_[f]);
+    }
+    pass_through(rec, [&](std::size_t f) {
+      const std::size_t from = starts_[f] - 1;
+      return text.substr(from, ends_[f] - from);
+    });
+    return true;
+  }
+  // The values of `text`'s fields and their columns, and with `ends` where each field
+  // ends; false when a field is not a plain number. (Inline twice: with and without ends.)
+  [[gnu::always_inline]] bool fast_fields(std::string_view text, std::vector<double>& values,
+                                          std::vector<std::size_t>& columns, std::vector<std::size_t>* ends) const {
     const char* const begin = text.data();
     const char* const end = begin + text.size();
-    const bool named = layout_ != nullptr;
-    std::vector<double>& values = named ? numbers_ : rec.values;
-    std::vector<std::size_t>& columns = named ? starts_ : rec.columns;
-    if (named) {  // (rec's were cleared by next())
-      values.clear();
-      columns.clear();
-      ends_.clear();
-    }
     const char d = d_;
     const char tab_pad = d == '\t' ? ' ' : '\t';  // a tab pads a field unless it delimits
     // Padding is rare: one test of a byte above ' ' (a digit, '-', the delimiter) skips the
@@ -301,23 +313,11 @@ class CsvReader : public Reader {
       values.push_back(v);
       columns.push_back(static_cast<std::size_t>(p - begin) + 1);
       p = pad(q);
-      if (named) ends_.push_back(static_cast<std::size_t>(p - begin));
-      if (p == end) break;
+      if (ends != nullptr) ends->push_back(static_cast<std::size_t>(p - begin));
+      if (p == end) return true;
       if (*p != d) return false;
       ++p;
     }
-    if (!named) return true;
-    if (numbers_.size() != header_.size()) return false;
-    rec.layout = layout_;
-    for (std::size_t f : field_of_slot_) {
-      rec.values.push_back(numbers_[f]);
-      rec.columns.push_back(starts_[f]);
-    }
-    pass_through(rec, [&](std::size_t f) {
-      const std::size_t from = starts_[f] - 1;
-      return text.substr(from, ends_[f] - from);
-    });
-    return true;
   }
 
   // --columns: each group's fields are values, the others pass through, in every row.
