@@ -130,7 +130,7 @@ class RecordSink final : public Sink {
     // No NaN reaches a writer: decode() returns a finite unit quaternion or throws, and
     // every encoding of a unit quaternion is finite (the property tester and the fuzz
     // targets check every representation). A check here cost 1% of the CSV path.
-    if (cleaner_) {  // the default output: values near a short decimal written as it
+    if (cleaner_ && cleaner_->changes(values)) {  // the default output: values near a short decimal written as it
       cleaned_.resize(values.size());
       cleaner_->apply(values, cleaned_);
       values = cleaned_;

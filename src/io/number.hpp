@@ -73,6 +73,23 @@ class Cleaner {
   }
   void apply(std::span<double> values) const { apply(values, values); }
 
+  /// false when apply() would leave every value of `in` as it is: no value is near a grid
+  /// decimal (snap's division is not reached) or at a wrap. Conservative: true may still
+  /// change nothing. (Inline, without branches on the values: most computed values are far
+  /// from every short decimal, and their record is then written without a copy.)
+  bool changes(std::span<const double> in) const {
+    if (varying_ || in.size() != grids_.size()) return true;
+    bool near = false;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const Grid& g = grids_[i];
+      const double steps = in[i] * g.multiplier;
+      const double n = (steps + kRound) - kRound;
+      near |= (std::abs(steps) < 1e15) & (std::abs(steps - n) <= g.steps_tolerance + std::abs(steps) * 0x1p-51);
+      near |= in[i] == g.wrap;
+    }
+    return near;
+  }
+
   /// The grid of decimals at one scale, 10^k, computed once for fixed scales.
   struct Grid {
     double multiplier = 1;       // 10^-k: v * multiplier is v's count of grid steps
@@ -84,6 +101,11 @@ class Cleaner {
   };
 
   /// v at grid g: the grid decimal within g's tolerance of v, or v.
+  // The nearest integer: below 2^51, adding 1.5 * 2^52 (where doubles are integers) rounds
+  // to one, ties to even, and subtracting it again is exact. (std::rint does the same in
+  // four times the instructions; orient is never built with -ffast-math, which would fold it.)
+  static constexpr double kRound = 0x1.8p52;
+
   static double snap(double v, const Grid& g) {
     // The count of grid steps v / 10^k, within 2^-51 |steps| of the exact quotient (for a
     // coarse grid, 1/10^k is rounded too). When v is within the tolerance (far below half a
@@ -92,10 +114,7 @@ class Cleaner {
     // are exact.
     const double steps = v * g.multiplier;
     if (!(std::abs(steps) < 1e15)) return v;  // beyond 15 digits (or not finite)
-    // The nearest integer: below 2^51, adding 1.5 * 2^52 (where doubles are integers) rounds
-    // to one, ties to even, and subtracting it again is exact. (std::rint does the same in
-    // four times the instructions; orient is never built with -ffast-math, which would fold it.)
-    constexpr double kRound = 0x1.8p52;
+    // The nearest integer (kRound).
     const double n = (steps + kRound) - kRound;
     // Most values are far from every grid decimal: in steps, farther than the tolerance plus
     // the rounding of `steps`. Only the others pay the division and the exact test.

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "io/fields.hpp"
@@ -191,6 +193,51 @@ TEST_CASE("Cleaner: each value at its scale, repeated over groups") {
     Cleaner({unit, unit}).apply(v);
     CHECK(v == std::vector<double>(3, 0.49999999999999994));
   }
+}
+
+TEST_CASE("Cleaner::changes: true whenever apply changes a value, false far from every grid decimal") {
+  using K = orient::Scale::Kind;
+  const orient::Scale unit{K::fixed, 1}, angle{K::fixed, 180, true}, exact{};
+  const Cleaner quat({unit, unit, unit, unit}), euler({angle, angle, angle});
+  // Far from the grid (1e-10 at 1, 1e-8 at 180): nothing to clean, and changes() says so.
+  CHECK_FALSE(quat.changes(std::vector<double>{0.7316888688738209, 0.46112678128371586, -0.12345678901234567, 0.3141592653589793}));
+  CHECK_FALSE(euler.changes(std::vector<double>{12.345678912345, -179.1234567891234, 0.123456789123}));
+  // One value near a decimal, or at the wrap (-180 is written 180): true.
+  CHECK(quat.changes(std::vector<double>{0.7316888688738209, 0.49999999999999994, -0.12345678901234567, 0.3141592653589793}));
+  CHECK(quat.changes(std::vector<double>{2.220446049250313e-16, 0.46112678128371586, -0.12345678901234567, 0.3141592653589793}));
+  CHECK(euler.changes(std::vector<double>{12.345678912345, -180, 0.123456789123}));
+  // In radians -pi is not a grid decimal: the wrap alone makes it pi.
+  const Cleaner radians({orient::Scale{K::fixed, kPi, true}});
+  std::vector<double> minus_pi = {-kPi};
+  CHECK(radians.changes(minus_pi));
+  radians.apply(minus_pi);
+  CHECK(minus_pi == std::vector<double>{kPi});
+  // Exact scales have no grid: false. Groups (a count of another size): apply() decides, true.
+  CHECK_FALSE(Cleaner({exact, exact}).changes(std::vector<double>{0.1, 0.2}));
+  CHECK(quat.changes(std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}));
+  // The property the writers rely on: changes() false means apply() leaves every value as it is.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> noise(-60, 60), digits(0, 12);
+  int unchanged = 0, changed = 0;
+  for (int n = 0; n < 20000; ++n) {
+    std::vector<double> v(4), w(3);
+    for (double& x : v) x = n % 2 == 0 ? u(rng) : std::round(u(rng) * std::pow(10, digits(rng))) / std::pow(10, digits(rng)) + noise(rng) * 0x1p-52;
+    for (double& x : w) x = n % 2 == 0 ? 180 * u(rng) : std::round(180 * u(rng)) + noise(rng) * 0x1p-45;
+    for (auto [cleaner, values] : {std::pair{&quat, v}, std::pair{&euler, w}}) {
+      std::vector<double> out = values;
+      cleaner->apply(out);
+      if (!cleaner->changes(values)) {
+        ++unchanged;
+        INFO(values[0] << " " << values[1] << " " << values[2]);
+        CHECK(out == values);
+      } else if (out != values) {
+        ++changed;
+      }
+    }
+  }
+  CHECK(unchanged > 5000);  // both cases were exercised
+  CHECK(changed > 5000);
 }
 
 TEST_CASE("json_number_end: the longest prefix in RFC 8259's number grammar") {
