@@ -1,7 +1,9 @@
 // Quaternion algebra as in the lecture: q = (s, u) = w + xi + yj + zk.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/constants.hpp"
 #include "core/libm.hpp"
@@ -112,12 +114,15 @@ inline SinCos sincos(double angle, AngleUnit unit) {
     c = libm::cos_small(rem);
   }
   // By the quadrant (two's complement: -1 & 3 = 3): (s, c), (c, -s), (-s, -c), (-c, s).
-  // By tables, not a switch: random angles make a switch's branch a coin toss, which cost
-  // more than the sines. A product with +-1 is exact, and -1 * 0 is -0 as -0.0 is.
-  constexpr double kSinSign[4] = {1, 1, -1, -1}, kCosSign[4] = {1, -1, -1, 1};
-  const unsigned q = static_cast<unsigned>(quadrant) & 3;
-  const double both[2] = {s, c};
-  return {both[q & 1] * kSinSign[q], both[(q & 1) ^ 1] * kCosSign[q]};
+  // By bit masks, not a switch (random angles make its branch a coin toss, which cost more
+  // than the sines) nor tables (a store and a load on the path of every angle): an odd
+  // quadrant swaps s and c, quadrants 2 and 3 negate the sine, 1 and 2 the cosine. A sign
+  // flipped is a product with -1, exactly, -0 for 0 included.
+  const auto q = static_cast<std::uint64_t>(quadrant) & 3;
+  const std::uint64_t swap = 0 - (q & 1);  // all ones in an odd quadrant
+  const auto sb = std::bit_cast<std::uint64_t>(s), cb = std::bit_cast<std::uint64_t>(c);
+  const std::uint64_t first = (sb & ~swap) | (cb & swap), second = (cb & ~swap) | (sb & swap);
+  return {std::bit_cast<double>(first ^ ((q >> 1) << 63)), std::bit_cast<double>(second ^ (((q ^ (q >> 1)) & 1) << 63))};
 }
 
 }  // namespace orient
