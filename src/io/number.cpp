@@ -102,7 +102,10 @@ double clean(double v, double scale) {
 Cleaner::Cleaner(std::vector<Scale> scales) : scales_(std::move(scales)) {
   for (const Scale& s : scales_) {
     grids_.push_back(s.kind == Scale::Kind::fixed ? grid(s.size) : kNoGrid);
-    if (s.kind == Scale::Kind::fixed && s.half_open) grids_.back().wrap = -s.size;
+    if (s.kind == Scale::Kind::fixed && s.half_open) {
+      grids_.back().wrap = -s.size;
+      wraps_ = true;
+    }
     varying_ = varying_ || s.kind == Scale::Kind::vector || s.kind == Scale::Kind::own;
     vectors_ = vectors_ || s.kind == Scale::Kind::vector;
   }

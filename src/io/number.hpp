@@ -77,6 +77,8 @@ class Cleaner {
   /// decimal (snap's division is not reached) or at a wrap. Conservative: true may still
   /// change nothing. (Inline, without branches on the values: most computed values are far
   /// from every short decimal, and their record is then written without a copy.)
+  /// (snap's test of 15 digits is left out: beyond them `near` may be true, which is
+  /// conservative; an infinity or NaN compares false.)
   bool changes(std::span<const double> in) const {
     if (varying_ || in.size() != grids_.size()) return true;
     bool near = false;
@@ -84,8 +86,10 @@ class Cleaner {
       const Grid& g = grids_[i];
       const double steps = in[i] * g.multiplier;
       const double n = (steps + kRound) - kRound;
-      near |= (std::abs(steps) < 1e15) & (std::abs(steps - n) <= g.steps_tolerance + std::abs(steps) * 0x1p-51);
-      near |= in[i] == g.wrap;
+      near |= std::abs(steps - n) <= g.steps_tolerance + std::abs(steps) * 0x1p-51;
+    }
+    if (wraps_) {
+      for (std::size_t i = 0; i < in.size(); ++i) near |= in[i] == grids_[i].wrap;
     }
     return near;
   }
@@ -129,6 +133,7 @@ class Cleaner {
   std::vector<Grid> grids_;  // per scale: its grid when fixed
   bool vectors_ = false;     // whether any scale is a vector's length
   bool varying_ = false;     // ... or any is a vector's or a value's own
+  bool wraps_ = false;       // whether any fixed scale is half open
 };
 
 }  // namespace orient::io
