@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Measures orient against the floor (bench/floor.cpp) in one run, and prints the ratios:
 #   bash bench/run.sh [ROWS]        (default 1000000)
-# Each program runs 7 times on the same file; the best wall time counts. Peak RSS
-# (GNU time's %M) is measured for orient at 250k and 2M rows.
+# Each program runs 7 times on the same file; the best wall time counts. The programs
+# compared with each other run in turn (the floor, then orient, then the floor...), so
+# that a busy minute on a shared machine slows them alike. Peak RSS (GNU time's %M) is
+# measured for orient at 250k and 2M rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rows=${1:-1000000}
@@ -16,33 +18,36 @@ for kind in csv jsonl jsonl-objects csv-header; do
   "$build/orient_bench_gen" "$rows" "$kind" > "$data/$kind"
 done
 
-best() {  # best of 7 wall-clock seconds (bash's microsecond clock) of: $@ < input > /dev/null
-  local input=$1; shift
-  local b=999999
-  for _ in 1 2 3 4 5 6 7; do
-    local start=$EPOCHREALTIME
-    "$@" < "$input" > /dev/null
-    local t
-    t=$(awk -v s="$start" -v e="$EPOCHREALTIME" 'BEGIN { printf "%.4f", e - s }')
-    b=$(awk -v a="$t" -v b="$b" 'BEGIN { print (a < b) ? a : b }')
-  done
-  echo "$b"
-}
 rss() {  # peak resident set in KiB
   local input=$1; shift
   { /usr/bin/time -f "%M" "$@" < "$input" > /dev/null; } 2>&1 | tail -1
 }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 
+declare -A fastest
+measure() {  # once: NAME INPUT COMMAND...; fastest[NAME] keeps the best wall-clock seconds
+  local name=$1 input=$2
+  shift 2
+  local start=$EPOCHREALTIME
+  "$@" < "$input" > /dev/null
+  local t
+  t=$(awk -v s="$start" -v e="$EPOCHREALTIME" 'BEGIN { printf "%.4f", e - s }')
+  fastest[$name]=$(awk -v a="$t" -v b="${fastest[$name]:-999999}" 'BEGIN { print (a < b) ? a : b }')
+}
+
 orient="$build/orient"
-floor=$(best "$data/csv" "$build/orient_bench_floor")
-csv=$(best "$data/csv" "$orient" euler2quat)
-csv_exact=$(best "$data/csv" "$orient" euler2quat --exact)
-csv_header=$(best "$data/csv-header" "$orient" euler2quat)
-jsonl=$(best "$data/jsonl" "$orient" euler2quat)
-jsonl_objects=$(best "$data/jsonl-objects" "$orient" euler2quat)
-dom=$(best "$data/jsonl" "$build/orient_bench_json_designs" dom)
-sax=$(best "$data/jsonl" "$build/orient_bench_json_designs" sax)
+for _ in 1 2 3 4 5 6 7; do
+  measure floor "$data/csv" "$build/orient_bench_floor"
+  measure csv "$data/csv" "$orient" euler2quat
+  measure csv_exact "$data/csv" "$orient" euler2quat --exact
+  measure csv_header "$data/csv-header" "$orient" euler2quat
+  measure jsonl "$data/jsonl" "$orient" euler2quat
+  measure jsonl_objects "$data/jsonl-objects" "$orient" euler2quat
+  measure dom "$data/jsonl" "$build/orient_bench_json_designs" dom
+  measure sax "$data/jsonl" "$build/orient_bench_json_designs" sax
+done
+floor=${fastest[floor]} csv=${fastest[csv]} csv_exact=${fastest[csv_exact]} csv_header=${fastest[csv_header]}
+jsonl=${fastest[jsonl]} jsonl_objects=${fastest[jsonl_objects]} dom=${fastest[dom]} sax=${fastest[sax]}
 
 "$build/orient_bench_gen" 250000 csv > "$data/small"
 "$build/orient_bench_gen" 2000000 csv > "$data/large"
@@ -69,10 +74,14 @@ calls() {  # best of 7 wall-clock seconds of 300 calls of: $@
 }
 # --threads: two threads against one on the same rows, the outputs compared byte for byte;
 # the serial part (one thread reading and cutting the blocks) on its own.
-threads1_csv=$(best "$data/csv" "$orient" euler2quat --threads 1)
-threads2_csv=$(best "$data/csv" "$orient" euler2quat --threads 2)
-threads1_jsonl=$(best "$data/jsonl" "$orient" euler2quat --threads 1)
-threads2_jsonl=$(best "$data/jsonl" "$orient" euler2quat --threads 2)
+for _ in 1 2 3 4 5 6 7; do
+  measure threads1_csv "$data/csv" "$orient" euler2quat --threads 1
+  measure threads2_csv "$data/csv" "$orient" euler2quat --threads 2
+  measure threads1_jsonl "$data/jsonl" "$orient" euler2quat --threads 1
+  measure threads2_jsonl "$data/jsonl" "$orient" euler2quat --threads 2
+done
+threads1_csv=${fastest[threads1_csv]} threads2_csv=${fastest[threads2_csv]}
+threads1_jsonl=${fastest[threads1_jsonl]} threads2_jsonl=${fastest[threads2_jsonl]}
 identical=yes
 for kind in csv jsonl csv-header jsonl-objects; do
   cmp -s <("$orient" euler2quat < "$data/$kind") <("$orient" euler2quat --threads 2 < "$data/$kind") || identical=NO
