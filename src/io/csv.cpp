@@ -273,7 +273,14 @@ class CsvReader : public Reader {
   // through with from_chars. Anything else returns false for the general path, which
   // also makes the error messages.
   bool fast(std::string_view text, Record& rec) {
-    if (layout_ == nullptr) return fast_fields(text, rec.values, rec.columns, nullptr);  // (cleared by next())
+    // Positional, or every field a value in the layout's order (alpha,beta,gamma): the
+    // fields straight into rec (cleared by next()).
+    if (layout_ == nullptr || in_order_) {
+      if (!fast_fields(text, rec.values, rec.columns, nullptr)) return false;
+      if (layout_ == nullptr) return true;
+      rec.layout = layout_;
+      return rec.values.size() == header_.size();
+    }
     numbers_.clear();
     starts_.clear();
     ends_.clear();
@@ -598,6 +605,8 @@ class CsvReader : public Reader {
       slot_of_field_[f] = static_cast<int>(field_of_slot_.size());
       field_of_slot_.push_back(f);
     }
+    in_order_ = field_of_slot_.size() == header_.size();
+    for (std::size_t s = 0; s < field_of_slot_.size() && in_order_; ++s) in_order_ = field_of_slot_[s] == s;
   }
 
   double number(const RawField& f) const {
@@ -663,6 +672,7 @@ class CsvReader : public Reader {
   Layout matched_;                          // layout_, when a family's names matched
   std::vector<int> slot_of_field_;          // -1: pass-through
   std::vector<std::size_t> field_of_slot_;  // the field of each value, in the layout's order
+  bool in_order_ = false;                   // every field a value, in the layout's order
 };
 
 // Every row has the fields of the first, in the same order (RFC 4180): under a header,
@@ -681,8 +691,9 @@ class CsvWriter : public Writer {
 
 
   void write(const Record& in, std::span<const double> values) override {
-    if (in.layout == nullptr && in.passthrough.empty() && in.groups.empty() && values.size() <= 16) {
-      check_positional(values.size());
+    // The common records: positional, or named with the header's names (compared).
+    if (in.passthrough.empty() && in.groups.empty() && values.size() <= 16 &&
+        (in.layout == nullptr ? (check_positional(values.size()), true) : header_names(*in.layout, values.size()))) {
       char* p = write_numbers(out_->room(16 * (kMaxNumber + 1)), values, d_, precision_);  // in place
       *p++ = '\n';
       out_->commit(p);
@@ -774,6 +785,14 @@ class CsvWriter : public Writer {
       throw RecordRejected("a record of " + std::to_string(count) + " fields cannot follow CSV rows of " +
                            std::to_string(count_));
     }
+  }
+
+  // Whether a record of `count` values named by `l` alone (no pass-through fields, no
+  // groups) has the header's names: names() of such a record, compared in place.
+  // (Out of line: inline, its loop cost the positional record's call 60 instructions.)
+  [[gnu::noinline]] bool header_names(const Layout& l, std::size_t count) const {
+    const std::size_t n = std::min(count, l.out.size());
+    return shape_ == Shape::named && header_.size() == n && std::equal(header_.begin(), header_.end(), l.out.begin());
   }
 
   void check_named(const Record& in, std::size_t count) {
