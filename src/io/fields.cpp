@@ -326,11 +326,7 @@ std::string csv_unquote(std::string_view raw) {
 }
 
 void append_json_string(std::string& out, std::string_view text) {
-  bool plain = true;
-  for (char c : text) {
-    plain = plain && c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
-  }
-  if (plain) {
+  if (is_plain_json_string(text)) {
     out += '"';
     out.append(text);
     out += '"';

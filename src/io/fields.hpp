@@ -134,6 +134,13 @@ std::string csv_unquote(std::string_view raw);
 
 /// A JSON string literal of `text` (escaped as needed).
 void append_json_string(std::string& out, std::string_view text);
+/// Whether append_json_string writes `text` as it is between quotes: no '"', no '\\', no
+/// control character.
+inline bool is_plain_json_string(std::string_view text) {
+  bool plain = true;
+  for (char c : text) plain = plain && c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
+  return plain;
+}
 
 /// Whether `text` is a JSON number as it stands (so it can be written unquoted).
 bool is_json_number(std::string_view text);

@@ -34,6 +34,10 @@ class JsonWriter : public Writer {
       return;
     }
     check_text(in);
+    if (!document_ && in.layout != nullptr && in.groups.empty() && in.passthrough.empty() && in.values_at == 0 &&
+        flat_object(*in.layout, values)) {
+      return;
+    }
     std::string& b = out_->buffer();
     if (document_) b += count_++ == 0 ? "[\n" : ",\n";
     const bool named = in.layout != nullptr || (!in.groups.empty() && in.groups.front().layout != nullptr);
@@ -81,6 +85,34 @@ class JsonWriter : public Writer {
                              shown(f.text));
       }
     }
+  }
+
+  // object() of a record named by a flat layout alone, {"w":..,"x":..}, formatted in
+  // place when its names need no escapes (the field names of every tool); false, with
+  // nothing written, for any other record.
+  bool flat_object(const Layout& l, std::span<const double> values) {
+    if ((!l.parts.empty() && !l.flat_out) || (l.nested && !l.flat_out)) return false;
+    const std::size_t keys = std::min(values.size(), l.out.size());
+    std::size_t bytes = 3;  // {}\n
+    for (std::size_t n = 0; n < keys; ++n) {
+      if (!detail::is_plain_json_string(l.out[n])) return false;
+      bytes += l.out[n].size() + 4 + kMaxNumber;  // ,"name":number
+    }
+    char* p = out_->room(bytes);
+    *p++ = '{';
+    for (std::size_t n = 0; n < keys; ++n) {
+      if (n != 0) *p++ = ',';
+      *p++ = '"';
+      p = std::copy(l.out[n].begin(), l.out[n].end(), p);
+      *p++ = '"';
+      *p++ = ':';
+      p = write_number(p, values[n], precision_);
+    }
+    *p++ = '}';
+    *p++ = '\n';
+    out_->commit(p);
+    out_->end_record();
+    return true;
   }
 
   // A number JSON readers read as the number it says: 1e400 is JSON's grammar but no
