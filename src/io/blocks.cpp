@@ -91,6 +91,21 @@ class Pool {
 
 constexpr std::size_t kRead = 1 << 16;
 
+// The newlines of `bytes`: in runs of 255 bytes counted in one byte each, which GCC
+// vectorises to a compare and a subtraction per 16 bytes. (std::count widens every
+// byte's count to 64 bits: 3 instructions a byte, the serial part's largest cost.)
+std::size_t count_newlines(std::string_view bytes) {
+  std::size_t total = 0;
+  for (std::size_t at = 0; at < bytes.size();) {
+    const std::size_t n = std::min<std::size_t>(bytes.size() - at, 255);
+    unsigned char run = 0;
+    for (std::size_t i = 0; i < n; ++i) run = static_cast<unsigned char>(run + (bytes[at + i] == '\n'));
+    total += run;
+    at += n;
+  }
+  return total;
+}
+
 }  // namespace
 
 unsigned thread_count(unsigned requested) {
@@ -170,7 +185,7 @@ BlockRest run_blocks(ByteSource& src, std::string buffered, std::size_t first_li
     auto job = std::make_unique<Job>();
     job->block.bytes.assign(pending, from, cut);
     job->block.first_line = line;
-    line += static_cast<std::size_t>(std::count(job->block.bytes.begin(), job->block.bytes.end(), '\n'));
+    line += count_newlines(job->block.bytes);
     from += cut;
     if (from >= pending.size() - from) {  // (the bytes cut off dropped, in amortised O(1))
       pending.erase(0, from);
