@@ -714,13 +714,14 @@ namespace {
 // encode() of one representation, q in the output's frame (conv's frame is not looked at).
 inline void encode_one(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out, Notes& notes) {
   const RepInfo& r = info(rep);
-  const std::size_t base = out.size();
-  out.resize(base + output_count(rep, conv));
+  const std::size_t n = output_count(rep, conv);
+  double c[kMaxListed];
   if (r.as_own(conv)) {  // listed as they are: the common record
-    r.encode(q, conv, out.data() + base, notes);
-    return;
+    r.encode(q, conv, c, notes);
+  } else {
+    encode_listed(r, q, conv, c, notes);
   }
-  encode_listed(r, q, conv, out.data() + base, notes);
+  for (std::size_t k = 0; k < n; ++k) out.push_back(c[k]);
 }
 [[gnu::noinline]] void encode_other(Rep rep, const Quat& in_reference, const Convention& conv,
                                     std::vector<double>& out, Notes& notes) {
