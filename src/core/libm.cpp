@@ -15,17 +15,6 @@ namespace orient::libm {
 
 namespace {
 
-// std::bit_cast, which emscripten's libc++ (3.1.6) does not have.
-std::uint64_t bits(double x) {
-  std::uint64_t u;
-  std::memcpy(&u, &x, sizeof u);
-  return u;
-}
-double from_bits(std::uint64_t u) {
-  double x;
-  std::memcpy(&x, &u, sizeof x);
-  return x;
-}
 std::uint32_t high_word(double x) { return static_cast<std::uint32_t>(bits(x) >> 32); }
 std::uint32_t low_word(double x) { return static_cast<std::uint32_t>(bits(x)); }
 

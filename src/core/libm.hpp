@@ -21,7 +21,23 @@
 // project), or the splittings and the kernels' evaluation order change.
 #pragma once
 
+#include <cstdint>
+#include <cstring>
+
 namespace orient::libm {
+
+/// The bits of a double and back: std::bit_cast, which emscripten's libc++ (3.1.6) does
+/// not have (a memcpy of 8 bytes, which compilers turn into a register move).
+inline std::uint64_t bits(double x) {
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+inline double from_bits(std::uint64_t u) {
+  double x;
+  std::memcpy(&x, &u, sizeof x);
+  return x;
+}
 
 /// musl's __sin(x, y, iy) and __cos(x, y), fdlibm's kernels (k_sin.c, k_cos.c): sin and
 /// cos of x + y on ~[-pi/4, pi/4], y the tail of a reduced argument (has_tail false: y is

@@ -1,7 +1,6 @@
 // Quaternion algebra as in the lecture: q = (s, u) = w + xi + yj + zk.
 #pragma once
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -120,9 +119,9 @@ inline SinCos sincos(double angle, AngleUnit unit) {
   // flipped is a product with -1, exactly, -0 for 0 included.
   const auto q = static_cast<std::uint64_t>(quadrant) & 3;
   const std::uint64_t swap = 0 - (q & 1);  // all ones in an odd quadrant
-  const auto sb = std::bit_cast<std::uint64_t>(s), cb = std::bit_cast<std::uint64_t>(c);
+  const std::uint64_t sb = libm::bits(s), cb = libm::bits(c);
   const std::uint64_t first = (sb & ~swap) | (cb & swap), second = (cb & ~swap) | (sb & swap);
-  return {std::bit_cast<double>(first ^ ((q >> 1) << 63)), std::bit_cast<double>(second ^ (((q ^ (q >> 1)) & 1) << 63))};
+  return {libm::from_bits(first ^ ((q >> 1) << 63)), libm::from_bits(second ^ (((q ^ (q >> 1)) & 1) << 63))};
 }
 
 }  // namespace orient
