@@ -54,6 +54,7 @@ add_executable(orient_cli_tests
   cli/test_threads.cpp
   cli/test_chunks.cpp
   cli/test_operations.cpp
+  cli/test_tables.cpp
   lecture/test_lecture_cli.cpp)
 target_include_directories(orient_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BINARY="$<TARGET_FILE:orient>")

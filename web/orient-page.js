@@ -9,7 +9,6 @@
   let reps = [];  // the representations, as orient --help names them
   const FLAGS = [['--radians', 'radians'], ['--scalar-last', 'x y z w'], ['--row-vectors', 'row vectors'],
     ['--column-major', 'column major'], ['--4x4', '4x4'], ['--canonical', 'w ≥ 0'], ['--exact', 'exact doubles']];
-  const ORDERS = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
   // Options of the output side, and those that take a value: left out of the picture's runs.
   const OUTPUT_VALUED = ['--to', '--to-preset', '--to-order', '--to-frame', '--to-columns', '--output-format',
     '--precision', '--output'];
@@ -224,12 +223,18 @@
 
   async function start() {
     await OrientWeb.load(location.pathname.replace(/\/[^/]*$/, '') || '.');
-    const help = await OrientWeb.run(['--help'], '');
-    reps = (/for A and B of ([a-z ]+):/.exec(help.stdout) || ['', 'euler quat mat axis rotvec'])[1].split(' ');
+    // The values of --from and --order as orient's own help lists them (from its tables).
+    const help = (await OrientWeb.run(['convert', '--help'], '')).stdout;
+    const values = (flag, type) => {
+      const m = new RegExp('^\\s+' + flag + ' ' + type + ' .*: ([A-Za-z ]+?)(?: \\(default [^)]*\\))?$', 'm').exec(help);
+      if (!m) throw new Error('orient convert --help lists no values of ' + flag);
+      return m[1].split(' ');
+    };
+    reps = values('--from', 'REP');
     for (const id of ['from', 'to']) reps.forEach((r) => option($(id), r));
     option($('to'), 'all');
     $('to').value = 'quat';
-    ORDERS.forEach((o) => { option($('orders'), o); option($('orders'), o.toUpperCase()); });
+    values('--order', 'SEQ').forEach((o) => option($('orders'), o));
     for (const [flag, label] of FLAGS) {
       const l = document.createElement('label');
       const box = document.createElement('input');

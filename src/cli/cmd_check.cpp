@@ -346,7 +346,7 @@ void setup_check(CLI::App& app, Context& ctx) {
       "check", "Is an answer the expected rotation? If not, which convention mix-up explains it");
   cmd->allow_extras();
   CLI::Option* given = add_given(*cmd, *opts);
-  add_options(*cmd, opts->common, kConventions | kPose | kRecordsIn | kRecordsOut | kErrors | kTextOut);
+  add_options(*cmd, opts->common, kConventions | kPose | kRecordsIn | kRecordsOut | kErrors | kStrict | kTextOut);
   cmd->footer(
       "Values: the expected rotation (as --from), then the answer (as --given). Status 0 when\n"
       "they are the same rotation within --tolerance degrees (default 0.15: answers rounded\n"

@@ -1,6 +1,7 @@
 // completions bash|zsh|fish: shell completion scripts, generated from the parser's own
-// definitions (every command and option as CLI11 holds them; Euler sequences, presets and
-// representations from the core's tables), so that they cannot drift from the program.
+// definitions (every command and option as CLI11 holds them; the values an option takes from
+// its type name's kind, cli/options.hpp), so that they cannot drift from the program.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -9,9 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/errors.hpp"
 #include "cli/files.hpp"
-#include "core/euler.hpp"
-#include "core/preset.hpp"
-#include "core/representation.hpp"
+#include "cli/options.hpp"
 
 namespace orient::cli {
 
@@ -43,25 +42,36 @@ std::string join(const std::vector<std::string>& words) {
   return s;
 }
 
-// The values an option takes, when they are a list.
+// The values an option takes, when they are a list: its type name's kind (options.hpp),
+// the names of the table that defines them. Flags that take one kind share a line.
 struct Values {
   std::vector<std::string> flags;
   std::vector<std::string> words;  // empty: files
 };
 
-std::vector<Values> value_lists() {
-  std::vector<std::string> orders, names;
-  for (const EulerOrder& o : all_euler_orders()) orders.push_back(o.name());
-  for (const Preset& p : presets()) names.emplace_back(p.name);
-  std::vector<std::string> reps;
-  for (const RepInfo& r : orient::reps()) reps.emplace_back(r.name);
-  return {{{"--order", "--to-order"}, orders},
-          {{"--preset", "--to-preset"}, names},
-          {{"--from", "--to", "--given"}, reps},
-          {{"--format", "--output-format"}, {"csv", "jsonl", "json", "text"}},
-          {{"--method"}, {"slerp", "nlerp", "euler", "squad", "step"}},
-          {{"--frame", "--to-frame"}, {"RFU", "RUF", "RUB", "RDF", "FLU", "FRD", "FRU", "LUF", "ENU", "NED"}},
-          {{"--input", "--output"}, {}}};
+std::vector<Values> value_lists(CLI::App& app) {
+  std::vector<Values> out;
+  std::vector<const ValueKind*> kinds;
+  std::vector<std::string> seen;
+  for (CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) {
+    for (const CLI::Option* o : c->get_options()) {
+      const ValueKind* kind = value_kind(o->get_type_name());
+      if (kind == nullptr) continue;
+      for (const std::string& l : o->get_lnames()) {
+        const std::string flag = "--" + l;
+        if (std::find(seen.begin(), seen.end(), flag) != seen.end()) continue;
+        seen.push_back(flag);
+        const auto k = std::find(kinds.begin(), kinds.end(), kind);
+        if (k == kinds.end()) {
+          kinds.push_back(kind);
+          out.push_back({{flag}, kind->values != nullptr ? kind->values() : std::vector<std::string>{}});
+        } else {
+          out[static_cast<std::size_t>(k - kinds.begin())].flags.push_back(flag);
+        }
+      }
+    }
+  }
+  return out;
 }
 
 std::string bash(CLI::App& app) {
@@ -76,7 +86,7 @@ std::string bash(CLI::App& app) {
                   "    return\n"
                   "  fi\n"
                   "  case \"$prev\" in\n";
-  for (const Values& v : value_lists()) {
+  for (const Values& v : value_lists(app)) {
     std::string flags;
     for (const std::string& f : v.flags) flags.append(flags.empty() ? "" : "|").append(f);
     s += "    " + flags + ") COMPREPLY=($(compgen " + (v.words.empty() ? "-f" : "-W \"" + join(v.words) + "\"") +
@@ -103,10 +113,11 @@ std::string fish(CLI::App& app) {
   for (const Command& c : cmds) names.push_back(c.name);
   std::string s = "# fish completion for orient, made by 'orient completions fish'\n"
                   "complete -c orient -f -n '__fish_use_subcommand' -a '" + join(names) + "'\n";
+  const std::vector<Values> lists = value_lists(app);
   for (const Command& c : cmds) {
     for (const std::string& o : c.options) {
       std::string values;
-      for (const Values& v : value_lists()) {
+      for (const Values& v : lists) {
         for (const std::string& f : v.flags) {
           if (f == o) values = v.words.empty() ? " -r -F" : " -x -a '" + join(v.words) + "'";
         }

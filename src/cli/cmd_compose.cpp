@@ -114,7 +114,7 @@ void setup_compose(CLI::App& app, Context& ctx) {
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the factors (default quat)");
   CLI::Option* to = add_rep_option(*cmd, "--to", opts->to,
-                                   "Representation written, or all (default: the --from)", true);
+                                   "Representation written (default: the --from)", true);
   cmd->add_option("--left", opts->left, "A factor applied last, on the left of every product")->type_name("VALUES");
   cmd->add_option("--right", opts->right, "A factor applied first, on the right of every product")
       ->type_name("VALUES");

@@ -76,9 +76,9 @@ void setup_convert(CLI::App& app, Context& ctx) {
     cmd->allow_extras();
     if (choose_reps) {
       add_rep_option(*cmd, "--from", opts->from,
-                     "Representation read: euler quat mat axis rotvec (default quat)");
+                     "Representation read (default quat)");
       add_rep_option(*cmd, "--to", opts->to,
-                     "Representation written: euler quat mat axis rotvec, or all (default quat)",
+                     "Representation written (default quat)",
                      true);
     }
     add_options(*cmd, opts->common, kRotationStream);

@@ -32,8 +32,6 @@ struct DeltaOptions {
   std::string to;            // a representation, angle or angular-velocity (default: the --from)
   std::string reference;     // empty: the previous record; "first"; or a rotation's values
   bool global = false;       // R_i+1 R_i^-1 (world frame) instead of R_i^-1 R_i+1 (body frame)
-  std::string time_unit = "s";
-  std::string time_column;
 };
 
 enum class Output { rotation, angle, velocity };
@@ -50,13 +48,15 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
   } else if (!o.to.empty()) {
     const std::optional<Rep> r = parse_rep(o.to);
     if (!r) {
-      throw UsageError("--to " + o.to + ": give a representation (euler quat mat axis rotvec all), angle or angular-velocity");
+      throw UsageError("--to " + o.to + ": give a representation (" + rep_list(true) + "), angle or angular-velocity");
     }
     to = *r;
   }
   if (what != Output::rotation && out_conv.pose && !conv.pose) throw UsageError("--pose: give it for the input");
-  const std::optional<TimeUnit> unit = parse_time_unit(o.time_unit);
-  if (!unit || *unit == TimeUnit::frames) throw UsageError("--time-unit " + o.time_unit + ": give s, ms, us or ns");
+  const std::optional<TimeUnit> unit = parse_time_unit(o.common.time_unit);
+  if (!unit || *unit == TimeUnit::frames) {
+    throw UsageError("--time-unit " + o.common.time_unit + ": delta takes s, ms, us or ns (frames need interp's --fps)");
+  }
   const Rational per_second = orient::per_second(*unit, {});
   const bool timed = what == Output::velocity;  // (a time is read only where it is needed)
   std::optional<Pose> fixed;  // --reference VALUES
@@ -200,14 +200,12 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
   // output in the rotation's place.
   io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}, {"frame"}}, io::Family::Role::time, false};
   std::size_t time_position = 0;
-  if (!o.time_column.empty()) {
+  if (!o.common.time_column.empty()) {
     if (!timed) throw UsageError("--time-column: the times are read for --to angular-velocity only");
-    if (o.time_column.find_first_not_of("0123456789") == std::string::npos) {
-      time_position = std::stoul(o.time_column);
-      if (time_position == 0) throw UsageError("--time-column 0: positions count from 1");
-    } else {
-      refuse_rotation_field("--time-column", o.time_column, o.from, conv);
-      time = io::Family::named(o.time_column, io::Family::Role::time);
+    time_position = time_column_of(o.common.time_column).value_or(0);  // (checked when parsed)
+    if (time_position == 0) {
+      refuse_rotation_field("--time-column", o.common.time_column, o.from, conv);
+      time = io::Family::named(o.common.time_column, io::Family::Role::time);
     }
     time.position = time_position;
   }
@@ -228,7 +226,7 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
   }
   flow.hints = rotation_hints(o.from, conv);
   flow.lead = time_position;
-  flow.lead_flag = "--time-column " + o.time_column;
+  flow.lead_flag = "--time-column " + o.common.time_column;
   if (what == Output::rotation) {
     flow.scales = value_scales(to, out_conv);
   } else {
@@ -253,12 +251,7 @@ void setup_delta(CLI::App& app, Context& ctx) {
       ->type_name("first|VALUES");
   cmd->add_flag("--global", opts->global,
                 "R_i+1 R_i^-1, in the world frame (default R_i^-1 R_i+1, in the body frame of record i)");
-  cmd->add_option("--time-unit", opts->time_unit, "What the time field counts: s (default), ms, us or ns")
-      ->type_name("UNIT");
-  cmd->add_option("--time-column", opts->time_column,
-                  "The time's field: a name, or a 1-based position (default: t, time, timestamp; the first value)")
-      ->type_name("NAME|N");
-  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors);
+  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors | kStrict | kTime);
   cmd->footer(
       "Values: a stream of rotations (or poses), one a record; each record after the first\n"
       "gets the motion from the one before it: R_i^-1 R_i+1 (T_i^-1 T_i+1 with --pose), as\n"

@@ -74,7 +74,7 @@ void setup_distance(CLI::App& app, Context& ctx) {
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the rotations (default quat)");
   cmd->add_option("--to-reference", opts->reference, "Measure every record from this rotation")->type_name("VALUES");
-  add_options(*cmd, opts->common, kConventions | kRecordsIn | kRecordsOut | kErrors);
+  add_options(*cmd, opts->common, kConventions | kRecordsIn | kRecordsOut | kErrors | kStrict);
   cmd->footer(
       "Values: two rotations (or, with --to-reference, one), as --from says. The angle of\n"
       "the rotation from one to the other, 2 atan2(|v|, |w|) of q1^-1 q2, in [0, 180].\n\n"

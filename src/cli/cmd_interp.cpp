@@ -38,10 +38,8 @@ struct InterpOptions {
   Rep to = Rep::quat;  // default: the --from
   std::string at;
   std::string dt, fps;        // --dt, --fps: decimals or fractions p/q
-  std::string time_unit = "s";  // --time-unit: what the time field counts
   std::string to_fps;         // --to-fps: with --time-unit frames, the rate sampled at
   std::string start, end;     // --start, --end: the grid's (default: the keyframes')
-  std::string time_column;    // --time-column: the time's name or 1-based position
   std::vector<std::string> lerp;  // --lerp: other fields interpolated with the rotation
   int steps = 0;
   bool steps_given = false;  // (--steps 0 is an error of its own, not "no --steps")
@@ -412,8 +410,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   const Convention out_conv = o.common.output_convention();
   // What the time field counts: seconds, ms, us, ns, or frames at --fps.
   TimeUnits units;
-  const std::optional<TimeUnit> unit = parse_time_unit(o.time_unit);
-  if (!unit) throw UsageError("--time-unit " + o.time_unit + ": give s, ms, us, ns or frames");
+  const std::optional<TimeUnit> unit = parse_time_unit(o.common.time_unit).value();  // (checked when parsed)
   units.unit = *unit;
   const bool frames = units.unit == TimeUnit::frames;
   if (frames) {
@@ -468,15 +465,9 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   // --time-column N: in positional records, the time is value N, the rotation the rest.
   std::size_t time_position = 0;
   std::optional<std::string> time_name;
-  if (!o.time_column.empty()) {
-    std::size_t n = 0;
-    const auto [end, ec] = std::from_chars(o.time_column.data(), o.time_column.data() + o.time_column.size(), n);
-    if (ec == std::errc() && end == o.time_column.data() + o.time_column.size()) {
-      if (n == 0) throw UsageError("--time-column 0: positions count from 1");
-      time_position = n;
-    } else {
-      time_name = o.time_column;
-    }
+  if (!o.common.time_column.empty()) {
+    time_position = time_column_of(o.common.time_column).value_or(0);  // (checked when parsed)
+    if (time_position == 0) time_name = o.common.time_column;
   }
   // --columns listing the time first, by name: that name is the time's.
   if (!time_name && time_position == 0 && !o.common.columns.empty()) {
@@ -510,8 +501,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   };
   flow.end = [&](Sink& out) { interp.finish(out); };
   flow.explain = [&](std::span<const double> v) {
-    static const char* const kMethods[] = {"slerp", "nlerp", "euler", "squad", "step"};
-    const std::string method = kMethods[static_cast<int>(o.method)];
+    const std::string method(method_names()[static_cast<std::size_t>(o.method)]);
     if (o.at.empty() || o.at.find_first_of(", ") != std::string::npos || o.method == Method::squad) {
       throw UsageError("explain interp shows one time between two rotations: give --at T (slerp, nlerp, euler, step)");
     }
@@ -546,7 +536,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   }
   for (io::Hint& h : rotation_hints(o.from, conv)) flow.hints.push_back(std::move(h));
   flow.lead = time_position;
-  flow.lead_flag = "--time-column " + o.time_column;
+  flow.lead_flag = "--time-column " + o.common.time_column;
   flow.keep_time = true;
   for (const std::vector<std::string>& names : time.forms) {
     if (time.position != 0) break;  // (a nested record names its time)
@@ -571,7 +561,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   if (!common.columns.empty()) {
     std::string& g = common.columns.front();
     const std::string first = g.substr(0, g.find(','));
-    if (!o.time_column.empty() && first != o.time_column) g.insert(0, o.time_column + ",");
+    if (!o.common.time_column.empty() && first != o.common.time_column) g.insert(0, o.common.time_column + ",");
     for (const std::string& f : o.lerp) {
       if (("," + g + ",").find("," + f + ",") == std::string::npos) g.append(",").append(f);
     }
@@ -588,7 +578,7 @@ void setup_interp(CLI::App& app, Context& ctx) {
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the keyframes (default quat)");
   CLI::Option* to =
-      add_rep_option(*cmd, "--to", opts->to, "Representation written, or all (default: the --from)", true);
+      add_rep_option(*cmd, "--to", opts->to, "Representation written (default: the --from)", true);
   const std::string sampling = "Sampling (give one)";
   cmd->add_option("--at", opts->at,
                   "Sample at these times, in this order (T,T,...; decimals or fractions; between A "
@@ -619,26 +609,22 @@ void setup_interp(CLI::App& app, Context& ctx) {
                   "N equal steps per segment: (K-1)N+1 samples, each keyframe once")
       ->type_name("N")
       ->group(sampling);
-  const std::map<std::string, Method> methods = {{"slerp", Method::slerp},
-                                                 {"nlerp", Method::nlerp},
-                                                 {"euler", Method::euler},
-                                                 {"squad", Method::squad},
-                                                 {"step", Method::step}};
+  std::vector<std::string> names;
+  for (std::string_view m : method_names()) names.emplace_back(m);
   cmd->add_option("--method", opts->method,
                   "slerp (default: constant angular velocity, shorter arc), nlerp, euler (each "
                   "angle linearly, in --order), squad (a spline, smooth in time), step (each keyframe held "
                   "until the next: glTF STEP)")
       ->type_name("METHOD")
       ->transform(CLI::Validator(
-          [methods](std::string& v) -> std::string {
-            const auto m = methods.find(v);
-            if (m != methods.end()) {
-              v = std::to_string(static_cast<int>(m->second));
+          [names](std::string& v) -> std::string {
+            if (const std::optional<Method> m = parse_method(v)) {
+              v = std::to_string(static_cast<int>(*m));
               return {};
             }
-            std::vector<std::string> names;
-            for (const auto& [name, method] : methods) names.push_back(name);
-            return "unknown method '" + v + "'; one of slerp, nlerp, euler, squad, step" + did_you_mean(v, names);
+            std::string list;
+            for (const std::string& n : names) list.append(list.empty() ? "" : ", ").append(n);
+            return "unknown method '" + v + "'; one of " + list + did_you_mean(v, names);
           },
           "", ""));
   cmd->add_option("--lerp", opts->lerp,
@@ -646,14 +632,6 @@ void setup_interp(CLI::App& app, Context& ctx) {
                   "linearly, or on squad's C1 cubic; others are not written into samples")
       ->delimiter(',')
       ->type_name("NAME,...");
-  cmd->add_option("--time-unit", opts->time_unit,
-                  "What the time field counts: s (default), ms, us, ns, or frames (at --fps); --dt, --start, "
-                  "--end and --at are in seconds unless they carry a unit (10ms) or the field counts frames")
-      ->type_name("UNIT");
-  cmd->add_option("--time-column", opts->time_column,
-                  "The time's field: a name, or a 1-based position (default: t, time or timestamp; "
-                  "the first value)")
-      ->type_name("NAME|N");
   cmd->add_flag("--extrapolate", opts->extrapolate,
                 "Allow times outside the keyframes: the first or last segment's curve continues");
   add_options(*cmd, opts->common, kRotationStream | kTime);

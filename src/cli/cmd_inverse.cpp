@@ -47,8 +47,8 @@ void setup_inverse(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<InverseOptions>();
   CLI::App* cmd = app.add_subcommand("inverse", "Invert rotations (R^T) or, with --pose, rigid motions");
   cmd->allow_extras();
-  add_rep_option(*cmd, "--from", opts->from, "Representation read: euler quat mat axis rotvec (default quat)");
-  CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation written, or all (default: the --from)", true);
+  add_rep_option(*cmd, "--from", opts->from, "Representation read (default quat)");
+  CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation written (default: the --from)", true);
   add_options(*cmd, opts->common, kRotationStream);
   cmd->footer(
       "Values: one rotation (or pose) as --from says. The inverse of a pose p' = R p + t is\n"

@@ -70,7 +70,7 @@ void setup_lookat(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<LookAtOptions>();
   CLI::App* cmd = app.add_subcommand("lookat", "The rotation that points forward along a direction, up as near UP as it can");
   cmd->allow_extras();
-  add_rep_option(*cmd, "--to", opts->to, "Representation written, or all (default quat)", true);
+  add_rep_option(*cmd, "--to", opts->to, "Representation written (default quat)", true);
   cmd->add_option("--forward-axis", opts->forward_axis,
                   "The object's axis to point along the direction: +x -x +y -y +z -z (default: the frame's "
                   "forward, +y without one)")

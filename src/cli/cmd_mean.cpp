@@ -110,7 +110,7 @@ void setup_mean(CLI::App& app, Context& ctx) {
   CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation written (default: the --from)");
   cmd->add_option("--weights", opts->weights, "The field holding each record's weight: a name, or a 1-based position")
       ->type_name("NAME|N");
-  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors);
+  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors | kStrict);
   cmd->footer(
       "Values: rotations, one a record (or several on the command line). The mean is the\n"
       "rotation whose quaternion maximises sum w (q . q_i)^2: the largest eigenvector of\n"

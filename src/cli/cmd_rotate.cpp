@@ -78,7 +78,7 @@ void setup_rotate(CLI::App& app, Context& ctx) {
   cmd->allow_extras();
   add_rep_option(*cmd, "--from", opts->from, "Representation of the rotation (default quat)");
   cmd->add_option("--by", opts->by, "A rotation fixed for every record; records are points")->type_name("VALUES");
-  add_options(*cmd, opts->common, kConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors);
+  add_options(*cmd, opts->common, kConventions | kOutputFrame | kPose | kRecordsIn | kRecordsOut | kErrors | kStrict);
   cmd->footer(
       "Values: the rotation's values, then the point's x y z.\n\n"
       "Example (90 degrees about z takes x to y):\n"

@@ -93,14 +93,14 @@ void setup_swing_twist(CLI::App& app, Context& ctx) {
   auto opts = std::make_shared<SwingTwistOptions>();
   CLI::App* cmd = app.add_subcommand("swing-twist", "Split rotations into a swing and a twist about an axis");
   cmd->allow_extras();
-  add_rep_option(*cmd, "--from", opts->from, "Representation read: euler quat mat axis rotvec mrp (default quat)");
+  add_rep_option(*cmd, "--from", opts->from, "Representation read (default quat)");
   CLI::Option* to = add_rep_option(*cmd, "--to", opts->to, "Representation of the swing and the twist (default: the --from)");
   cmd->add_option("--axis", opts->axis, "The twist axis: x, y, z (-x ...) or three numbers (\"0 0 1\", 0,0,1)")
       ->type_name("AXIS")
       ->required();
   cmd->add_flag("--to-twist-angle", opts->twist_angle,
                 "Write only the twist's signed angle about the axis, in [-180, 180] (degrees; --radians)");
-  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kRecordsIn | kRecordsOut | kErrors);
+  add_options(*cmd, opts->common, kConventions | kOutputConventions | kOutputFrame | kRecordsIn | kRecordsOut | kErrors | kStrict);
   cmd->footer(
       "Values: one rotation as --from says. R = swing twist: the twist turns about the axis,\n"
       "then the swing about an axis perpendicular to it. With q taken as w >= 0 the twist\n"

@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <type_traits>
+#include <variant>
 
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
+#include "core/keyframes.hpp"
 #include "core/preset.hpp"
+#include "core/times.hpp"
 #include "io/format.hpp"
 
 namespace orient::cli {
@@ -73,17 +78,6 @@ std::string listing_source(const CommonOptions& o, bool output) {
 
 }  // namespace
 
-const char* CommonOptions::stream_option() const {
-  if (!input.empty()) return "--input";
-  if (!format.empty()) return "--format";
-  if (!delimiter.empty()) return "--delimiter";
-  if (!header.empty()) return "--header";
-  if (!columns.empty()) return "--columns";
-  if (threads != 1) return "--threads";
-  if (block_size != CommonOptions{}.block_size) return "--block-size";
-  return nullptr;
-}
-
 std::unique_ptr<io::Writer> CommonOptions::writer(io::Output& out, io::Format fallback, char csv_delimiter) const {
   const io::Format f = output_format.empty() ? fallback : *io::parse_format(output_format);
   if (headerless_output && f != io::Format::csv) {
@@ -149,53 +143,268 @@ Convention CommonOptions::output_convention() const {
 
 namespace {
 
-// Each shared option's capability, and why a command without it does not take it.
-struct Taken {
-  const char* flag;
-  Capability capability;
-};
-constexpr Taken kTaken[] = {
-    {"--preset", kConventions}, {"--order", kConventions}, {"--radians", kConventions},
-    {"--scalar-last", kConventions}, {"--scalar-first", kConventions}, {"--row-vectors", kConventions},
-    {"--column-vectors", kConventions}, {"--column-major", kConventions}, {"--row-major", kConventions},
-    {"--4x4", kConventions}, {"--canonical", kConventions}, {"--xyz-angles", kConventions},
-    {"--frame", kConventions}, {"--to-preset", kOutputConventions}, {"--to-order", kOutputConventions},
-    {"--to-radians", kOutputConventions}, {"--to-degrees", kOutputConventions},
-    {"--to-scalar-last", kOutputConventions}, {"--to-scalar-first", kOutputConventions},
-    {"--to-row-vectors", kOutputConventions}, {"--to-column-vectors", kOutputConventions},
-    {"--to-column-major", kOutputConventions}, {"--to-row-major", kOutputConventions},
-    {"--to-frame", kOutputFrame}, {"--pose", kPose}, {"--input", kRecordsIn}, {"--format", kRecordsIn},
-    {"--delimiter", kRecordsIn}, {"--header", kRecordsIn}, {"--columns", kRecordsIn},
-    {"--threads", kRecordsIn}, {"--block-size", kRecordsIn}, {"--output", kRecordsOut},
-    {"--output-format", kRecordsOut}, {"--to-columns", kRecordsOut},
-    {"--headerless-output", kRecordsOut}, {"--unbuffered", kRecordsOut},
-    {"--precision", kRecordsOut}, {"--exact", kRecordsOut}, {"--keep-going", kErrors}, {"--strict", kErrors},
-    {"--continuous", kContinuity}, {"--time-column", kTime},
+// ---- The values options take: each kind's names, from the table that defines them ----
+
+template <class Range, class Name>
+std::vector<std::string> names_of(const Range& range, Name name) {
+  std::vector<std::string> v;
+  for (const auto& item : range) v.emplace_back(name(item));
+  return v;
+}
+const auto as_is = [](auto n) { return n; };
+
+std::vector<std::string> order_names() {
+  return names_of(all_euler_orders(), [](const EulerOrder& o) { return o.name(); });
+}
+std::vector<std::string> preset_list() {
+  return names_of(presets(), [](const Preset& p) { return p.name; });
+}
+std::vector<std::string> rep_names() {
+  return names_of(reps(), [](const RepInfo& r) { return r.name; });
+}
+std::vector<std::string> format_list() { return names_of(io::format_names(), as_is); }
+std::vector<std::string> frame_list() { return names_of(named_frames(), as_is); }
+std::vector<std::string> time_unit_list() { return names_of(time_unit_names(), as_is); }
+std::vector<std::string> method_list() { return names_of(method_names(), as_is); }
+
+constexpr ValueKind kValueKinds[] = {
+    {"SEQ", order_names},  {"PRESET", preset_list},   {"REP", rep_names},       {"FORMAT", format_list},
+    {"FRAME", frame_list}, {"UNIT", time_unit_list}, {"METHOD", method_list}, {"FILE", nullptr},
 };
 
-const char* reason(Capability c) {
-  switch (c) {
-    case kConventions: return "it reads and writes no rotations";
-    case kOutputConventions: return "it writes no rotations";
-    case kOutputFrame: return "it writes nothing in a frame";
-    case kPose: return "it takes rotations only, not poses";
-    case kRecordsIn: return "it reads no records (its values are given on the command line)";
-    case kRecordsOut:
-    case kTextOut: return "it writes no records";
-    case kErrors: return "it reads no stream of records";
-    case kContinuity: return "it writes no stream of rotations to keep continuous";
-    case kTime: return "its records have no times";
-  }
+std::string join(const std::vector<std::string>& words, const char* between) {
+  std::string s;
+  for (const std::string& w : words) s.append(s.empty() ? "" : between).append(w);
+  return s;
+}
+
+// ---- The shared options: one row each ----
+
+using Field = std::variant<bool CommonOptions::*, std::string CommonOptions::*, int CommonOptions::*,
+                           unsigned CommonOptions::*, std::size_t CommonOptions::*,
+                           std::vector<std::string> CommonOptions::*>;
+
+struct OptionRow {
+  const char* name;   // "--radians"
+  unsigned groups;    // taken by a command with any of these capabilities
+  const char* type;   // the value's kind (kValueKinds) or "N", "LIST" ...; nullptr: a flag
+  const char* doc;    // the line of --help (a value kind's names are appended)
+  Field field;
+  std::string (*check)(const std::string& value) = nullptr;  // "": good, else the message
+};
+
+bool whole_number_in(const std::string& v, unsigned long long lo, unsigned long long hi) {
+  unsigned long long n = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  return !v.empty() && ec == std::errc() && end == v.data() + v.size() && n >= lo && n <= hi;
+}
+
+std::string check_precision(const std::string& v) {
+  return whole_number_in(v, 0, 17) ? "" : "give 0 to 17 digits, not '" + v + "'";
+}
+std::string check_threads(const std::string& v) {
+  return whole_number_in(v, 0, 1024) ? ""
+                                     : "give a number of threads from 1 to 1024, or 0 for every core, not '" + v + "'";
+}
+std::string check_block_size(const std::string& v) {
+  return whole_number_in(v, 1, 1ULL << 30) ? "" : "give a number of bytes from 1 to 1073741824, not '" + v + "'";
+}
+std::string check_delimiter(const std::string& d) {
+  return io::parse_delimiter(d) ? "" : "give one character, tab or space, not '" + d + "'";
+}
+std::string check_header(const std::string& v) {
+  return v.find_first_not_of(" \t") != std::string::npos && v.find_first_of("\r\n") == std::string::npos
+             ? ""
+             : "give the header line, field names and delimiters, on one line";
+}
+std::string check_format(const std::string& v) {
+  if (io::parse_format(v)) return "";
+  return "unknown format '" + v + "'; one of " + join(format_list(), ", ") + did_you_mean(v, format_list());
+}
+std::string check_time_unit(const std::string& v) {
+  if (parse_time_unit(v)) return "";
+  return "unknown time unit '" + v + "'; one of " + join(time_unit_list(), ", ") + did_you_mean(v, time_unit_list());
+}
+std::string check_time_column(const std::string& v) {
+  return time_column_of(v) ? "" : "give a field's name or its 1-based position, not '" + v + "'";
+}
+
+using O = CommonOptions;
+const OptionRow kOptions[] = {
+    {"--preset", kConventions, "PRESET", "A tool's conventions (orient presets); the flags below override it", &O::preset},
+    {"--order", kConventions, "SEQ",
+     "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; lower case extrinsic (fixed axes), "
+     "upper case intrinsic (moving axes)",
+     &O::order},
+    {"--radians", kConventions, nullptr, "Angles in radians (default degrees); a rotation vector is always radians",
+     &O::radians},
+    {"--scalar-last", kConventions, nullptr, "Quaternions as x y z w (default w x y z)", &O::scalar_last},
+    {"--scalar-first", kConventions, nullptr, "Quaternions as w x y z (the default)", &O::scalar_first},
+    {"--row-vectors", kConventions, nullptr, "Matrices act on row vectors, P' = P M: read and write the transpose",
+     &O::row_vectors},
+    {"--column-vectors", kConventions, nullptr, "Matrices act on column vectors, P' = M P (the default)",
+     &O::column_vectors},
+    {"--column-major", kConventions, nullptr, "Matrix entries listed column by column (OpenGL memory order)",
+     &O::column_major},
+    {"--row-major", kConventions, nullptr, "Matrix entries listed row by row (the default)", &O::row_major},
+    {"--xyz-angles", kConventions, nullptr,
+     "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, Godot), not in sequence order",
+     &O::xyz_angles},
+    {"--frame", kConventions, "FRAME",
+     "Coordinate frame of the values: where +x +y +z point, a letter each of R/L U/D F/B or E/W N/S U/D; common ones",
+     &O::frame},
+    {"--pose", kPose, nullptr,
+     "Each rotation with a translation: tx ty tz then the rotation, or a 3x4 [R|t] (KITTI) or 4x4 matrix", &O::pose},
+    {"--4x4", kOutputConventions, nullptr, "Write matrices as 4x4 homogeneous (16 values; 9 or 16 are read)",
+     &O::homogeneous},
+    {"--canonical", kOutputConventions, nullptr, "Write quaternions with w >= 0", &O::canonical},
+    {"--to-preset", kOutputConventions, "PRESET", "The output's tool conventions (orient presets)", &O::to_preset},
+    {"--to-order", kOutputConventions, "SEQ", "Euler sequence of the output", &O::to_order},
+    {"--to-radians", kOutputConventions, nullptr, "Output angles in radians", &O::to_radians},
+    {"--to-degrees", kOutputConventions, nullptr, "Output angles in degrees", &O::to_degrees},
+    {"--to-scalar-last", kOutputConventions, nullptr, "Output quaternions as x y z w", &O::to_scalar_last},
+    {"--to-scalar-first", kOutputConventions, nullptr, "Output quaternions as w x y z", &O::to_scalar_first},
+    {"--to-row-vectors", kOutputConventions, nullptr, "Output matrices for row vectors (the transpose)",
+     &O::to_row_vectors},
+    {"--to-column-vectors", kOutputConventions, nullptr, "Output matrices for column vectors", &O::to_column_vectors},
+    {"--to-column-major", kOutputConventions, nullptr, "Output matrix entries column by column", &O::to_column_major},
+    {"--to-row-major", kOutputConventions, nullptr, "Output matrix entries row by row", &O::to_row_major},
+    {"--to-frame", kOutputFrame, "FRAME", "The output's coordinate frame (needs --frame); common ones", &O::to_frame},
+    {"--time-column", kTime, "NAME|N",
+     "The time's field: a name, or a 1-based position (default: t, time or timestamp; the first value)",
+     &O::time_column, check_time_column},
+    {"--time-unit", kTime, "UNIT",
+     "What the time field counts (default s; frames at --fps); times given as options are in seconds unless "
+     "they carry a unit (10ms) or the field counts frames",
+     &O::time_unit, check_time_unit},
+    {"--to-columns", kRecordsOut, "LIST",
+     "Output field names (CSV header, JSON members) of the output values, in order", &O::to_columns},
+    {"--precision", kRecordsOut, "N", "Digits after the point, rounded once from the double computed", &O::precision,
+     check_precision},
+    {"--exact", kRecordsOut, nullptr,
+     "Write each double as computed, shortest round trip (default: a result within 7.1e-15 of its scale of a "
+     "short decimal is written as it: 30, not 29.999999999999993)",
+     &O::exact},
+    {"--input", kRecordsIn, "FILE", "Read records from FILE (default standard input)", &O::input},
+    {"--output", kRecordsOut | kTextOut, "FILE", "Write to FILE (default standard output)", &O::output},
+    {"--format", kRecordsIn, "FORMAT", "Input format (default: detected)", &O::format, check_format},
+    {"--output-format", kRecordsOut, "FORMAT", "Output format (default: the input's)", &O::output_format,
+     check_format},
+    {"--delimiter", kRecordsIn, "CHAR",
+     "CSV field delimiter: a character, tab, or space for whitespace-separated text (default: detected among , "
+     "tab ; and spaces)",
+     &O::delimiter, check_delimiter},
+    {"--header", kRecordsIn, "LINE",
+     "The header line of a CSV input that has none (a chunk of a file), as the file writes it; a first line "
+     "equal to it is that header",
+     &O::header, check_header},
+    {"--columns", kRecordsIn, "LIST",
+     "Input fields holding a rotation's values: names (qx,qy,qz,qw, read by name when they are a rotation's), "
+     "1-based positions or ranges (5-8) in order; once per rotation of a record",
+     &O::columns},
+    {"--threads", kRecordsIn, "N",
+     "Convert a stream on N threads, 0 for every core (default 1); the output is the same, in order; a command "
+     "whose records depend on those before runs on one",
+     &O::threads, check_threads},
+    {"--block-size", kRecordsIn, "BYTES",
+     "--threads: the bytes of input a thread takes at a time, in whole records (default 262144)", &O::block_size,
+     check_block_size},
+    {"--continuous", kContinuity, nullptr,
+     "Keep written streams continuous: each quaternion the sign, each Euler triple the angles (whole turns, "
+     "second solution) nearest the previous record's",
+     &O::continuous},
+    {"--headerless-output", kRecordsOut, nullptr,
+     "Write CSV without its header row, so that chunks' outputs concatenate", &O::headerless_output},
+    {"--unbuffered", kRecordsOut, nullptr, "Write each record as soon as it is converted (always so on a terminal)",
+     &O::unbuffered},
+    {"--keep-going", kErrors, nullptr, "Report each invalid record, skip it and go on (exit status still 3)",
+     &O::keep_going},
+    {"--strict", kStrict, nullptr, "Reject quaternions and matrices that need more than rounding to be a rotation",
+     &O::strict},
+};
+
+// The --help heading of an option of these groups.
+const char* heading(unsigned groups) {
+  if ((groups & (kConventions | kPose)) != 0) return "Conventions";
+  if ((groups & (kOutputConventions | kOutputFrame)) != 0) return "Conventions of the output (default: as the input's)";
+  if ((groups & kTime) != 0) return "Times";
+  return "Input and output";
+}
+
+// Why a command without these groups does not take the option.
+const char* reason(unsigned groups) {
+  if ((groups & kConventions) != 0) return "it reads and writes no rotations";
+  if ((groups & kOutputConventions) != 0) return "it writes no rotations";
+  if ((groups & kOutputFrame) != 0) return "it writes nothing in a frame";
+  if ((groups & kPose) != 0) return "it takes rotations only, not poses";
+  if ((groups & kRecordsIn) != 0) return "it reads no records (its values are given on the command line)";
+  if ((groups & (kRecordsOut | kTextOut)) != 0) return "it writes no records";
+  if ((groups & kErrors) != 0) return "it reads no stream of records";
+  if ((groups & kStrict) != 0) return "it reads no quaternions or matrices, which could need more than rounding";
+  if ((groups & kContinuity) != 0) return "it writes no stream of rotations to keep continuous";
+  if ((groups & kTime) != 0) return "its records have no times";
   return "";
+}
+
+// Whether the option's field holds other than its default (for stream_option).
+bool given(const OptionRow& row, const CommonOptions& o) {
+  static const CommonOptions defaults;
+  return std::visit([&](auto field) { return !(o.*field == defaults.*field); }, row.field);
 }
 
 }  // namespace
 
+const ValueKind* value_kind(std::string_view type) {
+  for (const ValueKind& k : kValueKinds) {
+    if (type == k.type) return &k;
+  }
+  return nullptr;
+}
+
+std::optional<std::size_t> time_column_of(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return std::size_t{0};
+  std::size_t n = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (ec != std::errc() || end != text.data() + text.size() || n == 0) return std::nullopt;
+  return n;
+}
+
+const char* CommonOptions::stream_option() const {
+  for (const OptionRow& row : kOptions) {
+    if (row.groups == kRecordsIn && given(row, *this)) return row.name;
+  }
+  return nullptr;
+}
+
 std::string not_taken(const std::string& flag) {
-  for (const Taken& t : kTaken) {
-    if (flag == t.flag) return reason(t.capability);
+  for (const OptionRow& row : kOptions) {
+    if (flag == row.name) return reason(row.groups);
   }
   return {};
+}
+
+void add_options(CLI::App& cmd, CommonOptions& o, unsigned caps) {
+  for (const OptionRow& row : kOptions) {
+    if ((row.groups & caps) == 0) continue;
+    std::string doc = row.doc;
+    const ValueKind* kind = row.type != nullptr ? value_kind(row.type) : nullptr;
+    if (kind != nullptr && kind->values != nullptr) doc += ": " + join(kind->values(), " ");
+    CLI::Option* opt = std::visit(
+        [&](auto field) -> CLI::Option* {
+          if constexpr (std::is_same_v<decltype(field), bool CommonOptions::*>) {
+            return cmd.add_flag(row.name, o.*field, doc);
+          } else {
+            return cmd.add_option(row.name, o.*field, doc);
+          }
+        },
+        row.field);
+    opt->group(heading(row.groups));
+    if (row.type != nullptr) opt->type_name(row.type);
+    if (row.check != nullptr) {
+      opt->check(CLI::Validator([check = row.check](std::string& v) { return check(v); }, "", ""));
+    }
+    if (std::holds_alternative<std::vector<std::string> CommonOptions::*>(row.field)) opt->allow_extra_args(false);
+  }
 }
 
 std::vector<std::string> command_values(CLI::App& cmd) {
@@ -204,207 +413,6 @@ std::vector<std::string> command_values(CLI::App& cmd) {
     if (looks_like_option(v)) throw UsageError("unknown option " + v);
   }
   return values;
-}
-
-void add_options(CLI::App& cmd, CommonOptions& o, unsigned caps) {
-  const auto has = [caps](unsigned c) { return (caps & c) != 0; };
-  const std::string conventions = "Conventions";
-  if (has(kConventions)) {
-    cmd.add_option("--preset", o.preset,
-                   "A tool's conventions:" + preset_names() + " (orient presets); the flags below override it")
-        ->type_name("NAME")
-        ->group(conventions);
-    cmd.add_option("--order", o.order,
-                   "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; "
-                   "lower case extrinsic (fixed axes), upper case intrinsic (moving axes)")
-        ->type_name("SEQ")
-        ->group(conventions);
-    cmd.add_flag("--radians", o.radians,
-                 "Angles in radians (default degrees); a rotation vector is always radians")
-        ->group(conventions);
-    cmd.add_flag("--scalar-last", o.scalar_last, "Quaternions as x y z w (default w x y z)")
-        ->group(conventions);
-    cmd.add_flag("--scalar-first", o.scalar_first, "Quaternions as w x y z (the default)")
-        ->group(conventions);
-    cmd.add_flag("--row-vectors", o.row_vectors,
-                 "Matrices act on row vectors, P' = P M: read and write the transpose")
-        ->group(conventions);
-    cmd.add_flag("--column-vectors", o.column_vectors, "Matrices act on column vectors, P' = M P (the default)")
-        ->group(conventions);
-    cmd.add_flag("--column-major", o.column_major,
-                 "Matrix entries listed column by column (OpenGL memory order)")
-        ->group(conventions);
-    cmd.add_flag("--row-major", o.row_major, "Matrix entries listed row by row (the default)")
-        ->group(conventions);
-    cmd.add_flag("--4x4", o.homogeneous, "Write matrices as 4x4 homogeneous (16 values)")
-        ->group(conventions);
-    cmd.add_flag("--canonical", o.canonical, "Write quaternions with w >= 0")->group(conventions);
-    cmd.add_flag("--xyz-angles", o.xyz_angles,
-                 "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, "
-                 "Godot), not in sequence order")
-        ->group(conventions);
-    cmd.add_option("--frame", o.frame,
-                   "Coordinate frame of the values: where +x +y +z point (FLU, RUF, RDF, ENU, NED)")
-        ->type_name("CODE")
-        ->group(conventions);
-  }
-  if (has(kPose)) {
-    cmd.add_flag("--pose", o.pose,
-                 "Each rotation with a translation: tx ty tz then the rotation, or a 3x4 [R|t] "
-                 "(KITTI) or 4x4 matrix")
-        ->group(conventions);
-  }
-
-  const std::string output_side = "Conventions of the output (default: as the input's)";
-  if (has(kOutputConventions)) {
-    cmd.add_option("--to-preset", o.to_preset, "The output's tool conventions (orient presets)")
-        ->type_name("NAME")
-        ->group(output_side);
-    cmd.add_option("--to-order", o.to_order, "Euler sequence of the output")
-        ->type_name("SEQ")
-        ->group(output_side);
-    cmd.add_flag("--to-radians", o.to_radians, "Output angles in radians")->group(output_side);
-    cmd.add_flag("--to-degrees", o.to_degrees, "Output angles in degrees")->group(output_side);
-    cmd.add_flag("--to-scalar-last", o.to_scalar_last, "Output quaternions as x y z w")->group(output_side);
-    cmd.add_flag("--to-scalar-first", o.to_scalar_first, "Output quaternions as w x y z")->group(output_side);
-    cmd.add_flag("--to-row-vectors", o.to_row_vectors, "Output matrices for row vectors (the transpose)")
-        ->group(output_side);
-    cmd.add_flag("--to-column-vectors", o.to_column_vectors, "Output matrices for column vectors")
-        ->group(output_side);
-    cmd.add_flag("--to-column-major", o.to_column_major, "Output matrix entries column by column")
-        ->group(output_side);
-    cmd.add_flag("--to-row-major", o.to_row_major, "Output matrix entries row by row")->group(output_side);
-  }
-  if (has(kOutputFrame)) {
-    cmd.add_option("--to-frame", o.to_frame, "The output's coordinate frame (needs --frame)")
-        ->type_name("CODE")
-        ->group(output_side);
-  }
-
-  const std::string output = "Input and output";
-  if (has(kRecordsOut)) {
-    cmd.add_option("--to-columns", o.to_columns,
-                   "Output field names (CSV header, JSON members) of the output values, in order")
-        ->type_name("LIST")
-        ->group(output);
-    cmd.add_option("--precision", o.precision,
-                   "Digits after the point, rounded once from the double computed")
-        ->type_name("N")
-        ->check(CLI::Validator(
-            [](std::string& v) -> std::string {
-              return v.size() <= 2 && v.find_first_not_of("0123456789") == std::string::npos && !v.empty() &&
-                             std::stoi(v) <= 17
-                         ? std::string()
-                         : "give 0 to 17 digits, not '" + v + "'";
-            },
-            "", ""))
-        ->group(output);
-    cmd.add_flag("--exact", o.exact,
-                 "Write each double as computed, shortest round trip (default: a result within "
-                 "7.1e-15 of its scale of a short decimal is written as it: 30, not 29.999999999999993)")
-        ->group(output);
-  }
-  if (has(kRecordsIn)) {
-    cmd.add_option("--input", o.input, "Read records from FILE (default standard input)")
-        ->type_name("FILE")
-        ->group(output);
-  }
-  if (has(kRecordsOut) || has(kTextOut)) {
-    cmd.add_option("--output", o.output,
-                   has(kRecordsOut) ? "Write records to FILE (default standard output)"
-                                    : "Write to FILE (default standard output)")
-        ->type_name("FILE")
-        ->group(output);
-  }
-  const std::vector<std::string> formats = {"csv", "jsonl", "json", "text"};
-  auto format_check = CLI::Validator(
-      [formats](std::string& v) -> std::string {
-        if (std::find(formats.begin(), formats.end(), v) != formats.end()) return {};
-        return "unknown format '" + v + "'; one of csv, jsonl, json, text" + did_you_mean(v, formats);
-      },
-      "", "");
-  if (has(kRecordsIn)) {
-    cmd.add_option("--format", o.format, "Input format: csv jsonl json text (default: detected)")
-        ->type_name("FORMAT")
-        ->check(format_check)
-        ->group(output);
-  }
-  if (has(kRecordsOut)) {
-    cmd.add_option("--output-format", o.output_format,
-                   "Output format: csv jsonl json text (default: the input's)")
-        ->type_name("FORMAT")
-        ->check(format_check)
-        ->group(output);
-  }
-  if (has(kRecordsIn)) {
-    cmd.add_option("--delimiter", o.delimiter,
-                   "CSV field delimiter: a character, tab, or space for whitespace-separated "
-                   "text (default: detected among , tab ; and spaces)")
-        ->type_name("CHAR")
-        ->check([](const std::string& d) {
-          return io::parse_delimiter(d) ? std::string()
-                                        : "--delimiter " + d + ": give one character, tab or space";
-        })
-        ->group(output);
-    cmd.add_option("--header", o.header,
-                   "The header line of a CSV input that has none (a chunk of a file), as the file "
-                   "writes it; a first line equal to it is that header")
-        ->type_name("LINE")
-        ->check(CLI::Validator([](std::string& v) {
-          return v.find_first_not_of(" \t") != std::string::npos && v.find_first_of("\r\n") == std::string::npos
-                     ? std::string()
-                     : "--header: give the header line, field names and delimiters, on one line";
-        }, ""))
-        ->group(output);
-    cmd.add_option("--columns", o.columns,
-                   "Input fields holding a rotation's values: names (qx,qy,qz,qw, read by name "
-                   "when they are a rotation's), 1-based positions or ranges (5-8) in order; once per rotation of a record")
-        ->allow_extra_args(false)
-        ->type_name("LIST")
-        ->group(output);
-    cmd.add_option("--threads", o.threads,
-                   "Convert a stream on N threads, 0 for every core (default 1); the output is "
-                   "the same, in order; a command whose records depend on those before runs on one")
-        ->type_name("N")
-        ->check(CLI::Validator([](std::string& v) {
-          return v.size() <= 4 && v.find_first_not_of("0123456789") == std::string::npos && std::stoul(v) <= 1024
-                     ? std::string()
-                     : "--threads " + v + ": give a number of threads from 1 to 1024, or 0 for every core";
-        }, ""))
-        ->group(output);
-    cmd.add_option("--block-size", o.block_size,
-                   "--threads: the bytes of input a thread takes at a time, in whole records (default 262144)")
-        ->type_name("BYTES")
-        ->check(CLI::Validator([](std::string& v) {
-          return !v.empty() && v.size() <= 10 && v.find_first_not_of("0123456789") == std::string::npos &&
-                         std::stoull(v) >= 1 && std::stoull(v) <= (1ULL << 30)
-                     ? std::string()
-                     : "--block-size " + v + ": give a number of bytes from 1 to 1073741824";
-        }, ""))
-        ->group(output);
-  }
-  if (has(kContinuity)) {
-    cmd.add_flag("--continuous", o.continuous,
-                 "Keep written streams continuous: each quaternion the sign, each Euler triple "
-                 "the angles (whole turns, second solution) nearest the previous record's")
-        ->group(output);
-  }
-  if (has(kRecordsOut)) {
-    cmd.add_flag("--headerless-output", o.headerless_output,
-                 "Write CSV without its header row, so that chunks' outputs concatenate")
-        ->group(output);
-    cmd.add_flag("--unbuffered", o.unbuffered,
-                 "Write each record as soon as it is converted (always so on a terminal)")
-        ->group(output);
-  }
-  if (has(kErrors)) {
-    cmd.add_flag("--keep-going", o.keep_going,
-                 "Report each invalid record, skip it and go on (exit status still 3)")
-        ->group(output);
-    cmd.add_flag("--strict", o.strict,
-                 "Reject quaternions and matrices that need more than rounding to be a rotation")
-        ->group(output);
-  }
 }
 
 std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& columns) {
@@ -437,12 +445,22 @@ std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& colum
   return groups;
 }
 
+std::string rep_list(bool written) {
+  std::string list;
+  for (const RepInfo& r : written ? reps() : readable_reps()) list.append(list.empty() ? "" : " ").append(r.name);
+  return list;
+}
+
 CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help,
                             bool written) {
   std::vector<std::string> names;
   for (const RepInfo& r : written ? reps() : readable_reps()) names.emplace_back(r.name);
+  // The help's list from the table: "Representation read: euler quat ... (default quat)".
+  const std::size_t paren = help.find(" (");
+  const std::string text = help.substr(0, paren) + ": " + rep_list(written) +
+                           (paren == std::string::npos ? "" : help.substr(paren));
   // Names only (never the enum's numbers), and a message of orient's own.
-  return cmd.add_option(flag, rep, help)
+  return cmd.add_option(flag, rep, text)
       ->type_name("REP")
       ->transform(CLI::Validator(
           [names](std::string& value) -> std::string {

@@ -1,4 +1,6 @@
-// The options every command shares: conventions, output, error policy. Defined once.
+// The options every command shares: conventions, output, error policy, times. Each is one
+// row of the table in options.cpp (name, capability group, value kind, help, field, check),
+// from which the parser, --help, the reason a command refuses it, and the completions come.
 #pragma once
 
 #include <memory>
@@ -53,6 +55,9 @@ struct CommonOptions {
   unsigned threads = 1;       // --threads: 0 every core (cli/blocks.hpp)
   std::size_t block_size = 1 << 18;  // --block-size: the bytes of a block of --threads
   bool explain = false;       // orient explain COMMAND: the worked steps, then the output
+  // Times (interp, delta).
+  std::string time_column;     // --time-column: a name, or a 1-based position (time_column_of)
+  std::string time_unit = "s";  // --time-unit: what the time field counts (parse_time_unit)
 
   /// The input's Convention: the --preset's, then the flags. Throws UsageError for a bad
   /// --order, --preset or --frame, or for two flags that contradict each other.
@@ -82,9 +87,10 @@ enum Capability : unsigned {
   /// How rotations are written, both sides (SPEC: every command that reads or writes
   /// rotations takes them, so one set serves a pipeline): --preset --order --radians
   /// --scalar-last/--scalar-first --row-vectors/--column-vectors --column-major/--row-major
-  /// --xyz-angles --frame --4x4 --canonical.
+  /// --xyz-angles --frame (the matrix flags as values are read: --4x4 is an output's).
   kConventions = 1U << 0,
-  /// The output's own (--to-preset --to-order --to-radians ... --to-row-major).
+  /// The output's own (--to-preset --to-order --to-radians ... --to-row-major), and --4x4
+  /// and --canonical, which say how rotations are written only: a command writing rotations.
   kOutputConventions = 1U << 1,
   /// --to-frame: the frame the output is written in (rotations, or rotate's points).
   kOutputFrame = 1U << 2,
@@ -95,20 +101,36 @@ enum Capability : unsigned {
   /// Records written: --output --output-format --to-columns --headerless-output --unbuffered
   /// --precision --exact.
   kRecordsOut = 1U << 5,
-  /// A stream's errors: --keep-going; --strict for what needs more than rounding.
+  /// A stream's errors: --keep-going.
   kErrors = 1U << 6,
   /// --continuous: a written stream kept continuous.
   kContinuity = 1U << 7,
-  /// --time-column: the time of each record.
+  /// --time-column, --time-unit: the time of each record.
   kTime = 1U << 8,
   /// --output alone, for a command that writes text of its own (check's verdict, identify).
   kTextOut = 1U << 9,
+  /// --strict: a command that reads quaternions or matrices, which may need more than rounding.
+  kStrict = 1U << 10,
 };
 
 /// The groups of a command that maps a stream of rotations to rotations (convert, inverse,
 /// compose).
 inline constexpr unsigned kRotationStream = kConventions | kOutputConventions | kOutputFrame | kPose |
-                                            kRecordsIn | kRecordsOut | kErrors | kContinuity;
+                                            kRecordsIn | kRecordsOut | kErrors | kStrict | kContinuity;
+
+/// A kind of value options take (their type name in --help: SEQ, PRESET, REP, FORMAT,
+/// FRAME, UNIT, METHOD, FILE) and its names, from the table that defines them (nullptr:
+/// file names). --help lists them, completions offer them.
+struct ValueKind {
+  const char* type;
+  std::vector<std::string> (*values)();
+};
+/// The kind named `type`, or nullptr (a number, a list of fields: nothing to offer).
+const ValueKind* value_kind(std::string_view type);
+
+/// --time-column's value: its 1-based position (all digits), 0 for a name, nullopt for a
+/// position that is 0 or too large.
+std::optional<std::size_t> time_column_of(const std::string& text);
 
 /// Adds the shared options of `capabilities` to a command; `opts` must outlive the parse.
 void add_options(CLI::App& cmd, CommonOptions& opts, unsigned capabilities);
@@ -125,8 +147,13 @@ std::vector<std::string> command_values(CLI::App& cmd);
 /// a field.
 std::vector<io::ColumnGroup> column_groups(const std::vector<std::string>& columns);
 
+/// "euler quat mat axis rotvec mrp" (and "all" when `written`): the table's names, in order.
+std::string rep_list(bool written);
+
 /// Adds a --from / --to style option taking a representation name; `written` (an
-/// output's) also offers `all`.
+/// output's) also offers `all`. The help is `help` with the table's names after its
+/// first part ("Representation read (default quat)" -> "Representation read: euler ...
+/// (default quat)").
 CLI::Option* add_rep_option(CLI::App& cmd, const std::string& flag, Rep& rep, const std::string& help,
                             bool written = false);
 

@@ -24,6 +24,11 @@ const std::array<Direction, 10> kDirections = {{
 
 }  // namespace
 
+std::span<const std::string_view> named_frames() {
+  static constexpr std::string_view kNamed[] = {"RFU", "RUF", "RUB", "RDF", "FLU", "FRD", "FRU", "LUF", "ENU", "NED"};
+  return kNamed;
+}
+
 std::optional<Frame> parse_frame(std::string_view code) {
   if (code.size() != 3) return std::nullopt;
   Frame f;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -23,6 +24,10 @@ struct Frame {
 /// "FLU", "ned", ...: the frame, or nullopt when the code is not three letters of one
 /// family naming three different axes.
 std::optional<Frame> parse_frame(std::string_view code);
+
+/// The frames of the tools orient knows (RFU Blender, RUF Unity, RUB OpenGL, RDF OpenCV, FLU
+/// ROS, FRD and NED aircraft, ENU ROS's world...): what completions and help offer.
+std::span<const std::string_view> named_frames();
 
 /// Rotation q, given in this frame, in the reference frame: M R M^T, which for the
 /// quaternion (w, v) is (w, P v), exact (P permutes and negates).

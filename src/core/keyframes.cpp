@@ -4,6 +4,21 @@
 
 namespace orient {
 
+namespace {
+constexpr std::string_view kMethodNames[] = {"slerp", "nlerp", "euler", "squad", "step"};  // InterpMethod's order
+}
+
+std::span<const std::string_view> method_names() {
+  return kMethodNames;
+}
+
+std::optional<InterpMethod> parse_method(std::string_view name) {
+  for (std::size_t k = 0; k < std::size(kMethodNames); ++k) {
+    if (name == kMethodNames[k]) return static_cast<InterpMethod>(k);
+  }
+  return std::nullopt;
+}
+
 Segment::Segment(std::span<const Keyframe> window, std::size_t i, InterpMethod method, const EulerOrder& order,
                  AngleUnit unit)
     : w_(window), i_(i), method_(method), order_(order), unit_(unit) {

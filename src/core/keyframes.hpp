@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "core/euler.hpp"
@@ -14,6 +15,9 @@
 namespace orient {
 
 enum class InterpMethod { slerp, nlerp, euler, squad, step };
+/// "slerp", "nlerp", "euler", "squad", "step": every method's name, in the enum's order.
+std::span<const std::string_view> method_names();
+std::optional<InterpMethod> parse_method(std::string_view name);
 
 struct Keyframe {
   double t = 0;  // (relative to the track's first keyframe: differences of them are accurate)

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "core/axis_angle.hpp"
@@ -452,39 +453,119 @@ double no_rounding(double, const Convention&) {
 constexpr std::size_t kThree[] = {3};
 constexpr std::size_t kFour[] = {4};
 constexpr std::size_t kMatrix[] = {9, 16};
-constexpr std::size_t kAll[] = {26, 33};  // every part: the matrix 3x3 or 4x4
 
-// The table. Its order is the order of help and of the <a>2<b> commands.
-const RepInfo kReps[] = {
-    {Rep::euler, "euler", "Euler angles", kThree, 3, false, Equivalence::turns, Constraint::none, euler_unlist, euler_list, euler_as_own,
-     euler_decode, euler_encode, euler_names, euler_families, euler_describe, euler_label, euler_scales,
-     true, true, false, euler_misreadings, euler_rounding, "0 0 90"},
-    {Rep::quat, "quat", "unit quaternions", kFour, 4, false, Equivalence::sign, Constraint::unit_norm, quat_unlist, quat_list, quat_as_own,
-     quat_decode, quat_encode, quat_names, quat_families, quat_describe, quat_label, quat_scales,
-     false, false, true, quat_misreadings, quat_rounding, "0.7071067811865476 0 0 0.7071067811865476"},
-    {Rep::mat, "mat", "rotation matrices", kMatrix, 9, true, Equivalence::none, Constraint::orthogonal, mat_unlist, mat_list, mat_as_own,
-     mat_decode, mat_encode, mat_names, no_families, mat_describe, mat_label, mat_scales,
-     false, false, false, mat_misreadings, mat_rounding, "0 -1 0  1 0 0  0 0 1"},
-    {Rep::axis, "axis", "axis-angle", kFour, 4, false, Equivalence::axis_turns, Constraint::none, copy_unlist, axis_list, always_own,
-     axis_decode, axis_encode, axis_names, no_families, axis_describe, axis_label, axis_scales,
-     false, true, false, axis_misreadings, axis_rounding, "0 0 1 90"},
-    {Rep::rotvec, "rotvec", "rotation vectors", kThree, 3, false, Equivalence::reversed_vector, Constraint::none, copy_unlist, rotvec_list, always_own,
-     rotvec_decode, rotvec_encode, rotvec_names, rotvec_families, rotvec_describe, rotvec_label, rotvec_scales,
-     false, false, false, no_misreadings, rotvec_rounding, "0 0 1.5707963267948966"},
-    {Rep::mrp, "mrp", "modified Rodrigues parameters", kThree, 3, false, Equivalence::shadow, Constraint::none, copy_unlist, rotvec_list, always_own,
-     mrp_decode, mrp_encode, mrp_names, mrp_families, mrp_describe, mrp_label, mrp_scales,
-     false, false, false, no_misreadings, mrp_rounding, "0 0 0.41421356237309503"},
-    {Rep::all, "all", "every representation", kAll, 0, false, Equivalence::none, Constraint::none, nullptr, nullptr, nullptr,
-     nullptr, nullptr, all_names, no_families, all_describe, all_label, all_scales,
-     false, false, false, no_misreadings, no_rounding, ""},
+// The table of the representations read, one row per Rep in the enum's order (checked
+// below). Its order is the order of help and of the <a>2<b> commands. Every count that
+// follows from a row (all's, a pose's) is computed from the rows, never typed.
+constexpr RepInfo kRead[] = {
+    {.rep = Rep::euler, .name = "euler", .title = "Euler angles", .counts = kThree, .canonical_count = 3,
+     .matrix = false, .equivalence = Equivalence::turns, .constraint = Constraint::none,
+     .unlist = euler_unlist, .list = euler_list, .as_own = euler_as_own, .decode = euler_decode,
+     .encode = euler_encode, .names = euler_names, .families = euler_families, .describe = euler_describe,
+     .label = euler_label, .scales = euler_scales, .uses_order = true, .uses_unit = true,
+     .uses_scalar_order = false, .misreadings = euler_misreadings, .rounding_radians = euler_rounding,
+     .example = "0 0 90"},
+    {.rep = Rep::quat, .name = "quat", .title = "unit quaternions", .counts = kFour, .canonical_count = 4,
+     .matrix = false, .equivalence = Equivalence::sign, .constraint = Constraint::unit_norm,
+     .unlist = quat_unlist, .list = quat_list, .as_own = quat_as_own, .decode = quat_decode,
+     .encode = quat_encode, .names = quat_names, .families = quat_families, .describe = quat_describe,
+     .label = quat_label, .scales = quat_scales, .uses_order = false, .uses_unit = false,
+     .uses_scalar_order = true, .misreadings = quat_misreadings, .rounding_radians = quat_rounding,
+     .example = "0.7071067811865476 0 0 0.7071067811865476"},
+    {.rep = Rep::mat, .name = "mat", .title = "rotation matrices", .counts = kMatrix, .canonical_count = 9,
+     .matrix = true, .equivalence = Equivalence::none, .constraint = Constraint::orthogonal,
+     .unlist = mat_unlist, .list = mat_list, .as_own = mat_as_own, .decode = mat_decode,
+     .encode = mat_encode, .names = mat_names, .families = no_families, .describe = mat_describe,
+     .label = mat_label, .scales = mat_scales, .uses_order = false, .uses_unit = false,
+     .uses_scalar_order = false, .misreadings = mat_misreadings, .rounding_radians = mat_rounding,
+     .example = "0 -1 0  1 0 0  0 0 1"},
+    {.rep = Rep::axis, .name = "axis", .title = "axis-angle", .counts = kFour, .canonical_count = 4,
+     .matrix = false, .equivalence = Equivalence::axis_turns, .constraint = Constraint::none,
+     .unlist = copy_unlist, .list = axis_list, .as_own = always_own, .decode = axis_decode,
+     .encode = axis_encode, .names = axis_names, .families = no_families, .describe = axis_describe,
+     .label = axis_label, .scales = axis_scales, .uses_order = false, .uses_unit = true,
+     .uses_scalar_order = false, .misreadings = axis_misreadings, .rounding_radians = axis_rounding,
+     .example = "0 0 1 90"},
+    {.rep = Rep::rotvec, .name = "rotvec", .title = "rotation vectors", .counts = kThree, .canonical_count = 3,
+     .matrix = false, .equivalence = Equivalence::reversed_vector, .constraint = Constraint::none,
+     .unlist = copy_unlist, .list = rotvec_list, .as_own = always_own, .decode = rotvec_decode,
+     .encode = rotvec_encode, .names = rotvec_names, .families = rotvec_families, .describe = rotvec_describe,
+     .label = rotvec_label, .scales = rotvec_scales, .uses_order = false, .uses_unit = false,
+     .uses_scalar_order = false, .misreadings = no_misreadings, .rounding_radians = rotvec_rounding,
+     .example = "0 0 1.5707963267948966"},
+    {.rep = Rep::mrp, .name = "mrp", .title = "modified Rodrigues parameters", .counts = kThree,
+     .canonical_count = 3, .matrix = false, .equivalence = Equivalence::shadow, .constraint = Constraint::none,
+     .unlist = copy_unlist, .list = rotvec_list, .as_own = always_own, .decode = mrp_decode,
+     .encode = mrp_encode, .names = mrp_names, .families = mrp_families, .describe = mrp_describe,
+     .label = mrp_label, .scales = mrp_scales, .uses_order = false, .uses_unit = false,
+     .uses_scalar_order = false, .misreadings = no_misreadings, .rounding_radians = mrp_rounding,
+     .example = "0 0 0.41421356237309503"},
 };
-constexpr std::size_t kReadable = std::size(kReps) - 1;
+
+// all's counts: its parts' counts added up, each part 3x3 or, with --4x4, as it writes that.
+constexpr std::array<std::size_t, 2> all_counts() {
+  std::array<std::size_t, 2> n{};
+  for (Rep part : kAllParts) {
+    const std::span<const std::size_t> c = kRead[static_cast<std::size_t>(part)].counts;
+    n[0] += c.front();
+    n[1] += c.back();
+  }
+  return n;
+}
+constexpr std::array<std::size_t, 2> kAll = all_counts();
+
+constexpr std::size_t kReadable = std::size(kRead);
+constexpr std::size_t kRepCount = static_cast<std::size_t>(Rep::all) + 1;
+static_assert(kReadable + 1 == kRepCount, "one row per representation read, then all");
+
+constexpr std::array<RepInfo, kRepCount> make_table() {
+  std::array<RepInfo, kRepCount> t{};
+  for (std::size_t k = 0; k < kReadable; ++k) t[k] = kRead[k];
+  t[kReadable] = RepInfo{
+      .rep = Rep::all, .name = "all", .title = "every representation", .counts = kAll, .canonical_count = 0,
+      .matrix = false, .equivalence = Equivalence::none, .constraint = Constraint::none, .unlist = nullptr,
+      .list = nullptr, .as_own = nullptr, .decode = nullptr, .encode = nullptr, .names = all_names,
+      .families = no_families, .describe = all_describe, .label = all_label, .scales = all_scales,
+      .uses_order = false, .uses_unit = false, .uses_scalar_order = false, .misreadings = no_misreadings,
+      .rounding_radians = no_rounding, .example = ""};
+  return t;
+}
+constexpr std::array<RepInfo, kRepCount> kReps = make_table();
+
+constexpr bool rows_in_enum_order() {
+  for (std::size_t k = 0; k < kRepCount; ++k) {
+    if (kReps[k].rep != static_cast<Rep>(k)) return false;
+  }
+  return true;
+}
+static_assert(rows_in_enum_order(), "info(rep) indexes the table by the enum: the rows in its order");
+
+// A pose's counts, from each row's: the translation's three values, then the rotation's;
+// a matrix's [R|t] is its 3x3 and a column (12), and its 4x4 holds the translation already.
+struct PoseCounts {
+  std::array<std::size_t, 2> n{};
+  std::size_t size = 0;
+};
+constexpr std::array<PoseCounts, kRepCount> pose_counts() {
+  std::array<PoseCounts, kRepCount> p{};
+  for (std::size_t k = 0; k < kRepCount; ++k) {
+    const RepInfo& r = kReps[k];
+    p[k].size = r.counts.size();
+    for (std::size_t j = 0; j < r.counts.size(); ++j) {
+      p[k].n[j] = r.matrix && r.counts[j] == 16 ? 16 : r.counts[j] + 3;
+    }
+  }
+  return p;
+}
+constexpr std::array<PoseCounts, kRepCount> kPoseCounts = pose_counts();
+static_assert(kPoseCounts[static_cast<std::size_t>(Rep::mat)].n[0] == 12, "[R|t]: 3x4");
 
 std::vector<std::string> all_names(const Convention& conv, std::size_t count) {
   // Each part's names; Euler's x y z renamed apart from the quaternion's.
   std::vector<std::string> names;
   for (Rep part : kAllParts) {
-    const std::size_t n = part == Rep::mat ? (count == kAll[1] ? 16 : 9) : value_counts(part)[0];
+    const std::span<const std::size_t> c = value_counts(part);
+    const std::size_t n = count == kAll[1] ? c.back() : c.front();
     for (std::string name : info(part).names(conv, n)) {
       names.push_back(part == Rep::euler && conv.xyz_angles ? "euler_" + name : name);
     }
@@ -535,11 +616,13 @@ std::span<const RepInfo> reps() {
 }
 
 std::span<const RepInfo> readable_reps() {
-  return std::span<const RepInfo>(kReps, kReadable);
+  return std::span<const RepInfo>(kReps.data(), kReadable);
 }
 
 const RepInfo& info(Rep rep) {
-  return kReps[static_cast<std::size_t>(rep)];
+  const auto k = static_cast<std::size_t>(rep);
+  if (k >= kRepCount) [[unlikely]] throw std::out_of_range("orient::info: not a representation");
+  return kReps[k];
 }
 
 std::optional<Rep> parse_rep(std::string_view name) {
@@ -564,10 +647,8 @@ bool takes_count(Rep rep, std::size_t n) {
 
 std::span<const std::size_t> value_counts(Rep rep, const Convention& conv) {
   if (!conv.pose) return value_counts(rep);
-  static constexpr std::size_t six[] = {6}, seven[] = {7}, mat[] = {12, 16}, all[] = {26, 33};
-  if (rep == Rep::all) return all;  // the translation, then every representation of the rotation
-  if (info(rep).matrix) return mat;
-  return value_counts(rep)[0] == 3 ? std::span<const std::size_t>(six) : std::span<const std::size_t>(seven);
+  const PoseCounts& p = kPoseCounts[static_cast<std::size_t>(info(rep).rep)];
+  return std::span<const std::size_t>(p.n.data(), p.size);
 }
 
 bool takes_count(Rep rep, std::size_t n, const Convention& conv) {

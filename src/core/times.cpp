@@ -146,24 +146,24 @@ std::optional<Rational> quotient(const Rational& a, const Rational& b) {
   return product(a, Rational{b.num < 0 ? -b.den : b.den, magnitude(b.num)});
 }
 
+namespace {
+constexpr std::string_view kTimeUnitNames[] = {"s", "ms", "us", "ns", "frames"};  // TimeUnit's order
+}
+
+std::span<const std::string_view> time_unit_names() {
+  return kTimeUnitNames;
+}
+
 std::optional<TimeUnit> parse_time_unit(std::string_view name) {
-  if (name == "s") return TimeUnit::s;
-  if (name == "ms") return TimeUnit::ms;
-  if (name == "us" || name == "\xC2\xB5s") return TimeUnit::us;
-  if (name == "ns") return TimeUnit::ns;
-  if (name == "frames") return TimeUnit::frames;
+  if (name == "\xC2\xB5s") return TimeUnit::us;
+  for (std::size_t k = 0; k < std::size(kTimeUnitNames); ++k) {
+    if (name == kTimeUnitNames[k]) return static_cast<TimeUnit>(k);
+  }
   return std::nullopt;
 }
 
 std::string_view time_unit_name(TimeUnit u) {
-  switch (u) {
-    case TimeUnit::s: return "s";
-    case TimeUnit::ms: return "ms";
-    case TimeUnit::us: return "us";
-    case TimeUnit::ns: return "ns";
-    case TimeUnit::frames: return "frames";
-  }
-  return "s";
+  return kTimeUnitNames[static_cast<std::size_t>(u)];
 }
 
 std::optional<Quantity> parse_quantity(std::string_view text) {

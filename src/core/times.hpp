@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -34,6 +35,8 @@ std::optional<Rational> quotient(const Rational& a, const Rational& b);
 enum class TimeUnit { s, ms, us, ns, frames };
 std::optional<TimeUnit> parse_time_unit(std::string_view name);
 std::string_view time_unit_name(TimeUnit u);
+/// Every unit's name, in the enum's order ("us" is also read as "\u00b5s").
+std::span<const std::string_view> time_unit_names();
 
 /// A time option's value (--dt, --start, --end, --at): a decimal or a fraction p/q, and
 /// the unit it carries when it ends in one (10ms, 0.5s, 1000000ns); `decimals`: the digits

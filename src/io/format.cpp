@@ -25,6 +25,10 @@ std::optional<Format> parse_format(std::string_view name) {
   return std::nullopt;
 }
 
+std::span<const std::string_view> format_names() {
+  return kNames;
+}
+
 std::string_view format_name(Format f) {
   return kNames[static_cast<std::size_t>(f)];
 }

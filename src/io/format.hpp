@@ -21,6 +21,8 @@ enum class Format { csv, jsonl, json, text };
 /// "csv", "jsonl", "json", "text"; nullopt otherwise.
 std::optional<Format> parse_format(std::string_view name);
 std::string_view format_name(Format f);
+/// Every format's name, in the enum's order.
+std::span<const std::string_view> format_names();
 
 /// Detection (SPEC.md): JSON when the first significant byte is '{' or '[' (json when it
 /// is '[' followed by '[' or '{', an array of records; jsonl otherwise), csv when the

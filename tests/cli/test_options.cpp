@@ -36,18 +36,18 @@ const std::vector<std::pair<std::string, std::string>> kShared = {
     {"--columns", "1-4"},      {"--output", "FILE"},     {"--output-format", "jsonl"}, {"--to-columns", "a,b,c,d"},
     {"--unbuffered", ""},      {"--precision", "3"},     {"--exact", ""},            {"--keep-going", ""},
     {"--strict", ""},          {"--continuous", ""},     {"--time-column", "1"},    {"--header", "qw,qx,qy,qz"},
-    {"--headerless-output", ""}, {"--threads", "2"},     {"--block-size", "4096"},
+    {"--headerless-output", ""}, {"--threads", "2"},     {"--block-size", "4096"},     {"--time-unit", "ms"},
 };
 
 enum Group : unsigned {
   conventions = 1, to = 2, to_frame = 4, pose = 8, records_in = 16, records_out = 32, errors = 64, continuity = 128,
-  time = 256, text_out = 512,
+  time = 256, text_out = 512, strict = 1024,
 };
 const std::map<std::string, unsigned> kGroupOf = {
     {"--preset", conventions},     {"--order", conventions},       {"--radians", conventions},
     {"--scalar-last", conventions}, {"--scalar-first", conventions}, {"--row-vectors", conventions},
     {"--column-vectors", conventions}, {"--column-major", conventions}, {"--row-major", conventions},
-    {"--4x4", conventions},        {"--canonical", conventions},   {"--xyz-angles", conventions},
+    {"--4x4", to},                 {"--canonical", to},   {"--xyz-angles", conventions},
     {"--frame", conventions},      {"--pose", pose},               {"--to-preset", to},
     {"--to-order", to},            {"--to-radians", to},           {"--to-degrees", to},
     {"--to-scalar-last", to},      {"--to-scalar-first", to},      {"--to-row-vectors", to},
@@ -56,7 +56,7 @@ const std::map<std::string, unsigned> kGroupOf = {
     {"--delimiter", records_in},   {"--columns", records_in},      {"--output", records_out | text_out},
     {"--output-format", records_out}, {"--to-columns", records_out}, {"--unbuffered", records_out},
     {"--precision", records_out},  {"--exact", records_out},       {"--keep-going", errors},
-    {"--strict", errors},          {"--continuous", continuity},   {"--time-column", time},
+    {"--strict", strict},          {"--continuous", continuity},   {"--time-column", time},        {"--time-unit", time},
     {"--header", records_in},      {"--headerless-output", records_out}, {"--threads", records_in},
     {"--block-size", records_in},
 };
@@ -73,26 +73,31 @@ struct Command {
 // stream of rotations to rotations; rotate writes points (in a frame); check and identify
 // judge answers (identify tries every convention itself); mean and align write one
 // rotation of a stream; distance writes angles; random writes rotations it reads none of;
-// delta writes the motion between rotations (its --time-column is its own option).
-const unsigned kStream = conventions | to | to_frame | pose | records_in | records_out | errors | continuity;
+// delta writes the motion between rotations, over their times. --4x4 and --canonical say
+// how rotations are written, so a command writing none refuses them; --strict judges
+// quaternions and matrices read, so a command reading none (align and lookat read
+// directions, random reads nothing) refuses it.
+const unsigned kStream = conventions | to | to_frame | pose | records_in | records_out | errors | strict | continuity;
 const std::vector<Command> kCommandsTaking = {
     {"euler2quat", kStream, "0 0 90", "0,0,90\n", "0,0,90\nx,0,0\n0,0,45\n"},
     {"convert", kStream, "1 0 0 0", "1,0,0,0\n", "1,0,0,0\n0,0,0,0\n0,0,0,1\n"},
     {"inverse", kStream, "1 0 0 0", "1,0,0,0\n", "1,0,0,0\n0,0,0,0\n0,0,0,1\n"},
     {"compose", kStream, "1 0 0 0 0 0 0 1", "1,0,0,0,0,0,0,1\n", "1,0,0,0,0,0,0,1\n0,0,0,0,1,0,0,0\n1,0,0,0,1,0,0,0\n"},
-    {"rotate", conventions | to_frame | pose | records_in | records_out | errors, "1 0 0 0 1 2 3", "1,0,0,0,1,2,3\n",
+    {"rotate", conventions | to_frame | pose | records_in | records_out | errors | strict, "1 0 0 0 1 2 3", "1,0,0,0,1,2,3\n",
      "1,0,0,0,1,2,3\n0,0,0,0,1,2,3\n1,0,0,0,3,2,1\n"},
     {"interp", kStream | time, "1 0 0 0 0 0 0 1 --at 0.5", "0,1,0,0,0\n1,0,0,0,1\n", ""},
-    {"check", conventions | pose | records_in | records_out | errors | text_out, "1 0 0 0 1 0 0 0", "1,0,0,0,1,0,0,0\n",
+    {"check", conventions | pose | records_in | records_out | errors | strict | text_out, "1 0 0 0 1 0 0 0", "1,0,0,0,1,0,0,0\n",
      "1,0,0,0,1,0,0,0\n0,0,0,0,1,0,0,0\n1,0,0,0,0,0,0,1\n"},
     {"identify", pose | text_out, "1 0 0 0 1 0 0 0", "", ""},
-    {"mean", conventions | to | to_frame | pose | records_in | records_out | errors, "1 0 0 0", "1,0,0,0\n", ""},
+    {"mean", conventions | to | to_frame | pose | records_in | records_out | errors | strict, "1 0 0 0", "1,0,0,0\n", ""},
     {"align", conventions | to | to_frame | records_in | records_out | errors, "1 0 0 0 1 0  0 1 0 -1 0 0",
      "1,0,0,0,1,0\n0,1,0,-1,0,0\n", ""},
-    {"distance", conventions | records_in | records_out | errors, "1 0 0 0 1 0 0 0", "1,0,0,0,1,0,0,0\n",
+    {"distance", conventions | records_in | records_out | errors | strict, "1 0 0 0 1 0 0 0", "1,0,0,0,1,0,0,0\n",
      "1,0,0,0,1,0,0,0\n0,0,0,0,1,0,0,0\n1,0,0,0,0,0,0,1\n"},
     {"random", conventions | to | to_frame | records_out, "", "", ""},
-    {"delta", conventions | to | to_frame | pose | records_in | records_out | errors | time, "1 0 0 0 0 0 0 1",
+    {"lookat", conventions | to | to_frame | records_in | records_out | errors | continuity, "0 1 0", "0,1,0\n",
+     "0,1,0\nx,0,0\n1,0,0\n"},
+    {"delta", conventions | to | to_frame | pose | records_in | records_out | errors | strict | time, "1 0 0 0 0 0 0 1",
      "1,0,0,0\n0,0,0,1\n", "1,0,0,0\n0,0,0,1\n0,0,0,0\n1,0,0,0\n"},
 };
 

@@ -69,7 +69,8 @@ TEST_CASE("properties: every representation round-trips through the quaternion a
   const int variant = GENERATE(range(0, 32));
   const Convention conv = convention_variant(order, variant);
   for (const Case& c : cases(order)) {
-    for (Rep rep : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
+    for (const RepInfo& row : readable_reps()) {
+      const Rep rep = row.rep;
       std::vector<double> values;
       Notes notes;
       encode(rep, c.q, conv, values, notes);
@@ -131,7 +132,9 @@ TEST_CASE("properties: q and -q decode and encode as the same rotation") {
   Convention conv;
   conv.order = order;
   for (const Case& c : cases(order)) {
-    for (Rep rep : {Rep::euler, Rep::mat, Rep::axis, Rep::rotvec}) {
+    for (const RepInfo& row : readable_reps()) {
+      if (row.equivalence == Equivalence::sign) continue;  // (q and -q are written apart)
+      const Rep rep = row.rep;
       std::vector<double> plus, minus;
       Notes notes;
       encode(rep, c.q, conv, plus, notes);

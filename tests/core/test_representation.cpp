@@ -137,9 +137,15 @@ TEST_CASE("encode euler: gimbal lock is noted") {
   CHECK(out[2] == 0);
 }
 
-TEST_CASE("parse_rep and rep_name: the five fixed names") {
+TEST_CASE("parse_rep and rep_name: SPEC's fixed names, and every row of the table") {
   for (const char* n : {"euler", "quat", "mat", "axis", "rotvec"}) CHECK(rep_name(*parse_rep(n)) == n);
   CHECK(!parse_rep("matrix"));
+  for (const RepInfo& r : reps()) {
+    CHECK(parse_rep(r.name) == r.rep);
+    CHECK(&info(r.rep) == &r);
+  }
+  CHECK(readable_reps().size() + 1 == reps().size());
+  CHECK(reps().back().rep == Rep::all);
 }
 
 TEST_CASE("value_scales: angles at a half turn, unit values at 1, a translation where encode_pose writes it") {
@@ -169,7 +175,8 @@ TEST_CASE("value_scales: angles at a half turn, unit values at 1, a translation 
   CHECK(sizes(value_scales(Rep::euler, c, Scale{})) == std::vector<double>{0, 0, 0, kPi, kPi, kPi});
 
   // Every layout: the translation's scales are where encode_pose writes t.
-  for (Rep rep : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec, Rep::all}) {
+  for (const RepInfo& row : reps()) {
+    const Rep rep = row.rep;
     for (int flags = 0; flags < 32; ++flags) {
       Convention k;
       k.pose = (flags & 1) != 0;

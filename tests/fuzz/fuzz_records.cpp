@@ -42,7 +42,11 @@ using namespace orient;
 io::InputSpec make_spec(std::vector<Rep>& rep_of_layout) {
   io::InputSpec spec;
   const Convention conv;
-  for (Rep rep : {Rep::quat, Rep::mat, Rep::euler, Rep::axis, Rep::rotvec}) {
+  // Every representation read, in all's order (a quaternion's layout before Euler angles,
+  // whose x y z family a position's names also fit: the reader takes the first layout that
+  // matches).
+  static_assert(std::size(kAllParts) + 1 == static_cast<std::size_t>(Rep::all) + 1, "all writes every representation");
+  for (const Rep rep : kAllParts) {
     const std::vector<std::string> names = field_names(rep, conv, value_counts(rep)[0]);
     std::vector<std::vector<std::string>> forms = {names};
     for (std::vector<std::string>& f : field_families(rep, conv)) forms.push_back(std::move(f));
@@ -142,7 +146,8 @@ Stop pump(io::Reader& reader, Lane& lane, std::string& errors, const io::InputSp
         break;
       }
       if (!(std::abs(norm(q) - 1) < 1e-12)) broken("decode gave a quaternion that is not unit", std::string(data));
-      for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
+      for (const RepInfo& row : readable_reps()) {
+        const Rep r = row.rep;
         other.clear();
         encode(r, q, conv, other, notes);
         for (double v : other) {
@@ -155,7 +160,8 @@ Stop pump(io::Reader& reader, Lane& lane, std::string& errors, const io::InputSp
       Convention pose = conv;
       pose.pose = true;
       const std::span<const double> pv = std::span<const double>(rec.values).subspan(first, count);
-      for (Rep r : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec}) {
+      for (const RepInfo& row : readable_reps()) {
+        const Rep r = row.rep;
         if (!takes_count(r, count, pose)) continue;
         Pose p;
         try {
@@ -166,7 +172,8 @@ Stop pump(io::Reader& reader, Lane& lane, std::string& errors, const io::InputSp
         if (!(std::abs(norm(p.q) - 1) < 1e-12) || !std::isfinite(p.t.x) || !std::isfinite(p.t.y) || !std::isfinite(p.t.z)) {
           broken("decode_pose gave a pose that is not a unit rotation and a finite translation", std::string(data));
         }
-        for (Rep w : {Rep::euler, Rep::quat, Rep::mat, Rep::axis, Rep::rotvec, Rep::all}) {
+        for (const RepInfo& written : reps()) {
+          const Rep w = written.rep;
           other.clear();
           encode_pose(w, p, pose, other, notes);
           for (double v : other) {
