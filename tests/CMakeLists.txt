@@ -127,6 +127,8 @@ endforeach()
 # The README's console examples print what they show.
 add_test(NAME "docs: README examples print what they show"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.sh ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:orient>)
+add_test(NAME "docs: README lists exactly orient's commands"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_commands.sh ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:orient>)
 
 # The fuzz targets as plain programs, replaying the seed corpus and every crash ever found
 # (tests/fuzz/README.md); libFuzzer campaigns are run by tests/fuzz/run.sh.

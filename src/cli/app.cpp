@@ -22,16 +22,22 @@ namespace orient::cli {
 
 namespace {
 
-constexpr const char* kDescription =
-    "orient: convert, compose, apply, interpolate and check 3D rotations.\n"
-    "Euler angles (12 sequences, intrinsic and extrinsic), unit quaternions, rotation\n"
-    "matrices, axis-angle and rotation vectors; values on the command line or records\n"
-    "on standard input.";
+// The program's description: what it does, and the representations from their table.
+std::string description() {
+  std::string titles;
+  const std::span<const RepInfo> read = readable_reps();
+  for (std::size_t k = 0; k < read.size(); ++k) {
+    titles.append(k == 0 ? "" : k + 1 == read.size() ? " and " : ", ").append(read[k].title);
+  }
+  return "orient: convert, compose, apply, interpolate and check 3D rotations:\n" + titles +
+         " (Euler angles in 12 sequences, intrinsic and extrinsic); values on the command line or "
+         "records on standard input.";
+}
 
 constexpr const char* kFooter =
     "Conventions: quaternions w x y z; matrices row-major acting on column vectors\n"
     "(p' = M p); Euler --order xyz means R = Rz Ry Rx with angles given x y z; degrees\n"
-    "unless --radians. Every command takes the same convention flags.\n\n"
+    "unless --radians. Every command that reads rotations takes the same convention flags.\n\n"
     "Examples:\n"
     "  orient euler2quat 45 45 45\n"
     "  orient quat2mat --4x4 0.9238795325112867 0.3826834323650898 0 0\n"
@@ -148,7 +154,7 @@ int run(int argc, char** argv) {
   // A closed pipe shows up as EPIPE from write, handled quietly (orient ... | head -1).
   std::signal(SIGPIPE, SIG_IGN);
 
-  CLI::App app(kDescription, "orient");
+  CLI::App app(description(), "orient");
   app.footer(footer);
   std::string version = std::string("orient ") + ORIENT_VERSION;
   if (std::string_view(ORIENT_COMMIT).size() != 0) version.append(" (commit ").append(ORIENT_COMMIT).append(")");

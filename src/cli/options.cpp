@@ -20,8 +20,11 @@ namespace {
 EulerOrder euler_order(const std::string& flag, const std::string& text) {
   const std::optional<EulerOrder> o = parse_euler_order(text);
   if (!o) {
-    throw UsageError(flag + " " + text +
-                     ": expected one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz "
+    std::string extrinsic;  // the table's sequences, lower case (the intrinsic ones are upper case)
+    for (const EulerOrder& e : all_euler_orders()) {
+      if (!e.intrinsic) extrinsic.append(e.name()).append(" ");
+    }
+    throw UsageError(flag + " " + text + ": expected one of " + extrinsic +
                      "(lower case extrinsic, upper case intrinsic), or transforms3d's sxyz ... rzyz "
                      "(s static, r rotating)");
   }
@@ -274,7 +277,7 @@ const OptionRow kOptions[] = {
      "The time's field: a name, or a 1-based position (default: t, time or timestamp; the first value)",
      &O::time_column, check_time_column},
     {"--time-unit", kTime, "UNIT",
-     "What the time field counts (default s; frames at --fps); times given as options are in seconds unless "
+     "What the time field counts (default s; frames: interp at its --fps); times given as options are in seconds unless "
      "they carry a unit (10ms) or the field counts frames",
      &O::time_unit, check_time_unit},
     {"--to-columns", kRecordsOut, "LIST",

@@ -32,6 +32,17 @@ expect orient convert --output-format j -- jsonl json
 for c in $("$orient" --help | sed -n '/^Subcommands:/,/^$/p' | awk '/^  [a-z]/ {print $1}'); do
   case " $(ask orient "") " in *" $c "*) ;; *) echo "command $c is not completed"; exit 1 ;; esac
 done
+# Every option each command's --help defines is offered for it, and the value kinds are.
+for c in $("$orient" --help | sed -n '/^Subcommands:/,/^$/p' | awk '/^  [a-z]/ {print $1}'); do
+  offered=" $(ask orient "$c" --) "
+  for o in $("$orient" "$c" --help | grep -oE '^ +(-[a-z],)?--[a-z0-9-]+( |$)' | sed 's/.*,//; s/^ *//; s/ $//'); do
+    case "$offered" in *" $o "*) ;; *) echo "orient $c: $o is not completed"; exit 1 ;; esac
+  done
+done
+expect orient convert --frame FR -- FRD FRU
+expect orient interp --time-unit m -- ms
+expect orient delta --time-unit n -- ns
+expect orient mean --from m -- mat mrp
 "$orient" completions zsh | head -1 | grep -q '#compdef orient'
 "$orient" completions fish | grep -q "complete -c orient -n '__fish_seen_subcommand_from interp' -l method -x -a 'slerp"
 echo "bash completes commands, options and their values; zsh and fish scripts are made"
