@@ -76,18 +76,14 @@ if(ORIENT_BUILD_TESTS)
 endif()
 
 # Two packages' worth of files (cpack -G DEB makes one .deb each): "runtime" is the binary
-# with its man page (gzipped, as Debian keeps them), completions and copyright; "dev" the
+# with its man page (made and gzipped in src/, as Debian keeps them), completions and copyright; "dev" the
 # core library as a CMake package: find_package(orient) gives orient::core, its headers
 # under include/orient (#include "core/quaternion.hpp"), GLM found for it.
 install(TARGETS orient RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
-add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/orient.1.gz
-  COMMAND gzip -9nc ${PROJECT_SOURCE_DIR}/man/orient.1 > ${PROJECT_BINARY_DIR}/orient.1.gz
-  DEPENDS ${PROJECT_SOURCE_DIR}/man/orient.1 COMMENT "orient.1.gz")
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/changelog.gz
   COMMAND gzip -9nc ${PROJECT_SOURCE_DIR}/cmake/changelog > ${PROJECT_BINARY_DIR}/changelog.gz
   DEPENDS ${PROJECT_SOURCE_DIR}/cmake/changelog COMMENT "changelog.gz")
-add_custom_target(orient_man ALL DEPENDS ${PROJECT_BINARY_DIR}/orient.1.gz ${PROJECT_BINARY_DIR}/changelog.gz)
-install(FILES ${PROJECT_BINARY_DIR}/orient.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
+add_custom_target(orient_changelog ALL DEPENDS ${PROJECT_BINARY_DIR}/changelog.gz)
 install(FILES cmake/copyright ${PROJECT_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/orient
         COMPONENT runtime)
 install(FILES cmake/copyright ${PROJECT_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/liborient-dev

@@ -101,6 +101,19 @@ add_custom_command(
   COMMENT "Shell completions from orient's own definitions"
   VERBATIM)
 add_custom_target(orient_completions ALL DEPENDS ${orient_completions}/orient)
+
+# The man page: the template man/orient.1.in with the option table's entries put in by the
+# binary (orient completions man), so that the page installed is the one the binary makes.
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/orient.1 ${PROJECT_BINARY_DIR}/orient.1.gz
+  COMMAND sh -c "\"$0\" completions man < \"$1\" > \"$2\"" $<TARGET_FILE:orient> ${PROJECT_SOURCE_DIR}/man/orient.1.in
+          ${PROJECT_BINARY_DIR}/orient.1
+  COMMAND sh -c "gzip -9nc \"$0\" > \"$1\"" ${PROJECT_BINARY_DIR}/orient.1 ${PROJECT_BINARY_DIR}/orient.1.gz
+  DEPENDS orient ${PROJECT_SOURCE_DIR}/man/orient.1.in
+  COMMENT "orient.1 from man/orient.1.in and the option table"
+  VERBATIM)
+add_custom_target(orient_man ALL DEPENDS ${PROJECT_BINARY_DIR}/orient.1.gz)
+install(FILES ${PROJECT_BINARY_DIR}/orient.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
 install(FILES ${orient_completions}/orient DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         COMPONENT runtime)
 install(FILES ${orient_completions}/_orient DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions

@@ -64,7 +64,7 @@ catch_discover_tests(orient_cli_tests TEST_PREFIX "cli: " EXTRA_ARGS --warn NoTe
 
 # The man page renders without a warning and names every command.
 add_test(NAME "docs: man page renders cleanly and names every command"
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_SOURCE_DIR}/man/orient.1 $<TARGET_FILE:orient>)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_man.sh ${PROJECT_BINARY_DIR}/orient.1 $<TARGET_FILE:orient> ${PROJECT_SOURCE_DIR}/man/orient.1.in)
 
 # No sin, cos, atan2, hypot or pow of the C library in src/ (the web page's bits, src/core/libm.hpp).
 add_test(NAME "docs: every elementary function is orient's own, as the web page's"

@@ -128,6 +128,27 @@ std::string fish(CLI::App& app) {
   return s;
 }
 
+// The man page: the template (man/orient.1.in) read from standard input, each line
+// `.\" orient: options SECTION` replaced by the table's entries of that section.
+std::string man_page() {
+  std::string page, line;
+  const std::string marker = ".\\\" orient: options ";
+  for (int c; (c = std::getchar()) != EOF;) {
+    line += static_cast<char>(c);
+    if (c != '\n') continue;
+    if (line.starts_with(marker)) {
+      const std::string section = line.substr(marker.size(), line.size() - marker.size() - 1);
+      const std::string entries = man_entries(section);
+      if (entries.empty()) throw UsageError("completions man: no options are documented in section '" + section + "'");
+      page += entries;
+    } else {
+      page += line;
+    }
+    line.clear();
+  }
+  return page + line;
+}
+
 }  // namespace
 
 void setup_completions(CLI::App& app, Context& ctx) {
@@ -143,6 +164,8 @@ void setup_completions(CLI::App& app, Context& ctx) {
       script = zsh(app);
     } else if (*shell == "fish") {
       script = fish(app);
+    } else if (*shell == "man") {  // (the build's: man/orient.1.in on standard input)
+      script = man_page();
     } else {
       throw UsageError("completions " + *shell + ": give bash, zsh or fish" + did_you_mean(*shell, {"bash", "zsh", "fish"}));
     }

@@ -194,6 +194,9 @@ struct OptionRow {
   const char* doc;    // the line of --help (a value kind's names are appended)
   Field field;
   std::string (*check)(const std::string& value) = nullptr;  // "": good, else the message
+  const char* section = nullptr;  // the man page's section: conventions, options, records, times
+  const char* man = nullptr;      // its entry there (roff; @values@: the kind's names), or
+                                  // nullptr: documented with the option before it
 };
 
 bool whole_number_in(const std::string& v, unsigned long long lo, unsigned long long hi) {
@@ -234,96 +237,497 @@ std::string check_time_column(const std::string& v) {
 
 using O = CommonOptions;
 const OptionRow kOptions[] = {
-    {"--preset", kConventions, "PRESET", "A tool's conventions (orient presets); the flags below override it", &O::preset},
-    {"--order", kConventions, "SEQ",
-     "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; lower case extrinsic (fixed axes), "
-     "upper case intrinsic (moving axes)",
-     &O::order},
-    {"--radians", kConventions, nullptr, "Angles in radians (default degrees); a rotation vector is always radians",
-     &O::radians},
-    {"--scalar-last", kConventions, nullptr, "Quaternions as x y z w (default w x y z)", &O::scalar_last},
-    {"--scalar-first", kConventions, nullptr, "Quaternions as w x y z (the default)", &O::scalar_first},
-    {"--row-vectors", kConventions, nullptr, "Matrices act on row vectors, P' = P M: read and write the transpose",
-     &O::row_vectors},
-    {"--column-vectors", kConventions, nullptr, "Matrices act on column vectors, P' = M P (the default)",
-     &O::column_vectors},
-    {"--column-major", kConventions, nullptr, "Matrix entries listed column by column (OpenGL memory order)",
-     &O::column_major},
-    {"--row-major", kConventions, nullptr, "Matrix entries listed row by row (the default)", &O::row_major},
-    {"--xyz-angles", kConventions, nullptr,
-     "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, Godot), not in sequence order",
-     &O::xyz_angles},
-    {"--frame", kConventions, "FRAME",
-     "Coordinate frame of the values: where +x +y +z point, a letter each of R/L U/D F/B or E/W N/S U/D; common ones",
-     &O::frame},
-    {"--pose", kPose, nullptr,
-     "Each rotation with a translation: tx ty tz then the rotation, or a 3x4 [R|t] (KITTI) or 4x4 matrix", &O::pose},
-    {"--4x4", kOutputConventions, nullptr, "Write matrices as 4x4 homogeneous (16 values; 9 or 16 are read)",
-     &O::homogeneous},
-    {"--canonical", kOutputConventions, nullptr, "Write quaternions with w >= 0", &O::canonical},
-    {"--to-preset", kOutputConventions, "PRESET", "The output's tool conventions (orient presets)", &O::to_preset},
-    {"--to-order", kOutputConventions, "SEQ", "Euler sequence of the output", &O::to_order},
-    {"--to-radians", kOutputConventions, nullptr, "Output angles in radians", &O::to_radians},
-    {"--to-degrees", kOutputConventions, nullptr, "Output angles in degrees", &O::to_degrees},
-    {"--to-scalar-last", kOutputConventions, nullptr, "Output quaternions as x y z w", &O::to_scalar_last},
-    {"--to-scalar-first", kOutputConventions, nullptr, "Output quaternions as w x y z", &O::to_scalar_first},
-    {"--to-row-vectors", kOutputConventions, nullptr, "Output matrices for row vectors (the transpose)",
-     &O::to_row_vectors},
-    {"--to-column-vectors", kOutputConventions, nullptr, "Output matrices for column vectors", &O::to_column_vectors},
-    {"--to-column-major", kOutputConventions, nullptr, "Output matrix entries column by column", &O::to_column_major},
-    {"--to-row-major", kOutputConventions, nullptr, "Output matrix entries row by row", &O::to_row_major},
-    {"--to-frame", kOutputFrame, "FRAME", "The output's coordinate frame (needs --frame); common ones", &O::to_frame},
-    {"--time-column", kTime, "NAME|N",
-     "The time's field: a name, or a 1-based position (default: t, time or timestamp; the first value)",
-     &O::time_column, check_time_column},
-    {"--time-unit", kTime, "UNIT",
-     "What the time field counts (default s; frames: interp at its --fps); times given as options are in seconds unless "
-     "they carry a unit (10ms) or the field counts frames",
-     &O::time_unit, check_time_unit},
-    {"--to-columns", kRecordsOut, "LIST",
-     "Output field names (CSV header, JSON members) of the output values, in order", &O::to_columns},
-    {"--precision", kRecordsOut, "N", "Digits after the point, rounded once from the double computed", &O::precision,
-     check_precision},
-    {"--exact", kRecordsOut, nullptr,
-     "Write each double as computed, shortest round trip (default: a result within 7.1e-15 of its scale of a "
-     "short decimal is written as it: 30, not 29.999999999999993)",
-     &O::exact},
-    {"--input", kRecordsIn, "FILE", "Read records from FILE (default standard input)", &O::input},
-    {"--output", kRecordsOut | kTextOut, "FILE", "Write to FILE (default standard output)", &O::output},
-    {"--format", kRecordsIn, "FORMAT", "Input format (default: detected)", &O::format, check_format},
-    {"--output-format", kRecordsOut, "FORMAT", "Output format (default: the input's)", &O::output_format,
-     check_format},
-    {"--delimiter", kRecordsIn, "CHAR",
-     "CSV field delimiter: a character, tab, or space for whitespace-separated text (default: detected among , "
-     "tab ; and spaces)",
-     &O::delimiter, check_delimiter},
-    {"--header", kRecordsIn, "LINE",
-     "The header line of a CSV input that has none (a chunk of a file), as the file writes it; a first line "
-     "equal to it is that header",
-     &O::header, check_header},
-    {"--columns", kRecordsIn, "LIST",
-     "Input fields holding a rotation's values: names (qx,qy,qz,qw, read by name when they are a rotation's), "
-     "1-based positions or ranges (5-8) in order; once per rotation of a record",
-     &O::columns},
-    {"--threads", kRecordsIn, "N",
-     "Convert a stream on N threads, 0 for every core (default 1); the output is the same, in order; a command "
-     "whose records depend on those before runs on one",
-     &O::threads, check_threads},
-    {"--block-size", kRecordsIn, "BYTES",
-     "--threads: the bytes of input a thread takes at a time, in whole records (default 262144)", &O::block_size,
-     check_block_size},
-    {"--continuous", kContinuity, nullptr,
-     "Keep written streams continuous: each quaternion the sign, each Euler triple the angles (whole turns, "
-     "second solution) nearest the previous record's",
-     &O::continuous},
-    {"--headerless-output", kRecordsOut, nullptr,
-     "Write CSV without its header row, so that chunks' outputs concatenate", &O::headerless_output},
-    {"--unbuffered", kRecordsOut, nullptr, "Write each record as soon as it is converted (always so on a terminal)",
-     &O::unbuffered},
-    {"--keep-going", kErrors, nullptr, "Report each invalid record, skip it and go on (exit status still 3)",
-     &O::keep_going},
-    {"--strict", kStrict, nullptr, "Reject quaternions and matrices that need more than rounding to be a rotation",
-     &O::strict},
+    {.name = "--preset", .groups = kConventions, .type = "PRESET",
+     .doc = "A tool's conventions (orient presets); the flags below override it",
+     .field = &O::preset, .section = "conventions",
+     .man = R"man(The conventions of one tool (see
+.B Presets
+below and
+.BR "orient presets" ):
+the Euler sequence and how its angles are listed and named, the quaternion order, the
+matrix layout and the coordinate frame. Every convention flag given with it overrides
+what it sets, wherever it stands on the line.)man"},
+    {.name = "--order", .groups = kConventions, .type = "SEQ",
+     .doc = "Euler sequence: xyz (default: R = Rz Ry Rx, angles x y z) ... zyz; lower case extrinsic (fixed axes), upper case intrinsic (moving axes)",
+     .field = &O::order, .section = "conventions",
+     .man = R"man(One of @values@.
+Lower case is extrinsic (rotations about the fixed axes), upper case intrinsic (about
+the moving axes), exactly as scipy's Rotation.from_euler.
+The default
+.B xyz
+is the lecture's R(\(*hx, \(*hy, \(*hz) = Rz(\(*hz) Ry(\(*hy) Rx(\(*hx), angles given
+\(*hx \(*hy \(*hz.
+Intrinsic
+.B XYZ
+(a, b, c) is Rx(a) Ry(b) Rz(c), OpenGL's glRotatef(a,1,0,0) glRotatef(b,0,1,0)
+glRotatef(c,0,0,1).
+The axes names of transforms3d and ROS's tf.transformations are accepted as well, so that
+a script ported from
+.B euler_from_quaternion(q, axes='sxyz')
+works unchanged: s (static frame) and the axes are orient's lower case sequence, r
+(rotating frame) and the axes its upper case one, the angles in the same order
+(transforms3d's euler2mat(ai, aj, ak, axes) takes ai about the first axis named):
+.B sxyz
+is
+.BR xyz ,
+.B szyx
+is
+.BR zyx ,
+.B rzyx
+is
+.B ZYX
+(yaw, pitch, roll),
+.B rxyz
+is
+.BR XYZ ,
+.B szxz
+is
+.BR zxz ,
+and so for all 24 (tests/oracles against transforms3d itself). Angles read are the same
+rotation; angles written are transforms3d's, but for two choices: for xzx, yxy and zyz
+(either frame) transforms3d writes the middle angle in [\-180, 0] and orient in [0, 180],
+the other solution (a \(+- 180, \-b, c \(+- 180); and at gimbal lock transforms3d sets the
+angle of the last rotation of a static name, but the first listed of a rotating one, to 0,
+where orient always writes the third listed as 0.
+Output shows orient's own name.
+Angles written: Tait\-Bryan first and third in (\-180, 180], middle in [\-90, 90];
+proper Euler middle in [0, 180].
+At gimbal lock (middle angle \(+-90 or 0 and 180) only the sum or difference of the
+first and third angles is defined: the third is written as 0, with a warning.)man"},
+    {.name = "--radians", .groups = kConventions, .type = nullptr,
+     .doc = "Angles in radians (default degrees); a rotation vector is always radians",
+     .field = &O::radians, .section = "conventions",
+     .man = R"man(Euler angles and the axis\-angle angle in radians (default degrees).)man"},
+    {.name = "--scalar-last", .groups = kConventions, .type = nullptr,
+     .doc = "Quaternions as x y z w (default w x y z)",
+     .field = &O::scalar_last, .section = "conventions",
+     .man = R"man(Quaternions as x y z w, or as w x y z (the default; the flag undoes a preset's).)man"},
+    {.name = "--scalar-first", .groups = kConventions, .type = nullptr,
+     .doc = "Quaternions as w x y z (the default)",
+     .field = &O::scalar_first, .section = "conventions",
+     .man = nullptr},  // (with the option before it)
+    {.name = "--row-vectors", .groups = kConventions, .type = nullptr,
+     .doc = "Matrices act on row vectors, P' = P M: read and write the transpose",
+     .field = &O::row_vectors, .section = "conventions",
+     .man = R"man(Matrices act on row vectors, P\(aq = P M: read and write the transpose. The lecture's
+printed R(\(*hx, \(*hy, \(*hz) is
+.BR "orient euler2mat \-\-row\-vectors" .
+.B \-\-column\-vectors
+is the default, P\(aq = M P.)man"},
+    {.name = "--column-vectors", .groups = kConventions, .type = nullptr,
+     .doc = "Matrices act on column vectors, P' = M P (the default)",
+     .field = &O::column_vectors, .section = "conventions",
+     .man = nullptr},  // (with the option before it)
+    {.name = "--column-major", .groups = kConventions, .type = nullptr,
+     .doc = "Matrix entries listed column by column (OpenGL memory order)",
+     .field = &O::column_major, .section = "conventions",
+     .man = R"man(Matrix entries listed column by column (OpenGL's memory order), or row by row (the
+default).)man"},
+    {.name = "--row-major", .groups = kConventions, .type = nullptr,
+     .doc = "Matrix entries listed row by row (the default)",
+     .field = &O::row_major, .section = "conventions",
+     .man = nullptr},  // (with the option before it)
+    {.name = "--xyz-angles", .groups = kConventions, .type = nullptr,
+     .doc = "Euler angles listed x y z whatever the sequence (Blender, Unity, three.js, Godot), not in sequence order",
+     .field = &O::xyz_angles, .section = "conventions",
+     .man = R"man(Euler angles listed x, y, z whatever the sequence, as Blender, Unity, three.js and Godot
+store them, instead of in the order of the sequence letters: with
+.BR "\-\-order zxy" ,
+the values 30 45 60 are the angles about x, y and z, that is zxy's (60, 30, 45). For
+Tait\-Bryan sequences only (a proper Euler sequence turns twice about one axis); named
+fields are then x y z.)man"},
+    {.name = "--frame", .groups = kConventions, .type = "FRAME",
+     .doc = "Coordinate frame of the values: where +x +y +z point, a letter each of R/L U/D F/B or E/W N/S U/D; common ones",
+     .field = &O::frame, .section = "conventions",
+     .man = R"man(The coordinate frame the values are given in, named by where +x, +y and +z point, one
+letter each of R/L (right, left), U/D (up, down), F/B (forward, back):
+.B RUB
+OpenGL's camera,
+.B RDF
+OpenCV's,
+.B FLU
+a ROS body,
+.B FRD
+an aircraft's body,
+.B RUF
+Unity's,
+.B RFU
+Blender's; or of E/W, N/S, U/D for world frames
+.RB ( ENU ,
+.BR NED ),
+read as a viewer facing north sees them (east is right, north ahead), so that ENU is
+RFU. With
+.BR \-\-to\-frame ,
+rotations are re\-expressed in the output's frame, handedness included: R\(aq = B R B\(haT
+for the signed permutation B between the frames (exact: only signs and places of
+values change), and for
+.BR rotate ,
+points too: p\(aq = B p. A turn of +90 degrees about Unity's up is a turn of +90 about
+Blender's \-z: the same turn, clockwise seen from above, in a left\-handed and a
+right\-handed frame. Euler angles go through the rotation, in either handedness. A code
+that is not three different axes of one family is a usage error.)man"},
+    {.name = "--pose", .groups = kPose, .type = nullptr,
+     .doc = "Each rotation with a translation: tx ty tz then the rotation, or a 3x4 [R|t] (KITTI) or 4x4 matrix",
+     .field = &O::pose, .section = "conventions",
+     .man = R"man(Each rotation travels with a translation, p\(aq = R p + t, as KITTI, TUM, evo and scipy's
+RigidTransform write them. A matrix is 12 values, the 3x4 [R|t] row by row (KITTI), or
+16, the 4x4 with the translation in the last column and the last row 0 0 0 1 (checked);
+output is 12 values, or 16 with
+.BR \-\-4x4 .
+.B \-\-row\-vectors
+and
+.B \-\-column\-major
+move the translation with the layout (for row vectors the 4x3 [R; t], translation last).
+Every other representation is tx ty tz, then the rotation's values (TUM's order is
+.BR "\-\-pose \-\-scalar\-last" :
+tx ty tz qx qy qz qw). Named fields: m11 ... m34 (m11 ... m44), or tx ty tz and the
+rotation's names. A translation that a command does not change is copied, so it comes
+out as the same double; with
+.B \-\-frame
+it is permuted and its signs changed, as points are.
+.BR convert ,
+every
+.IR a 2 b ,
+.B inverse
+(T\(ha\-1 = (R\(haT, \-R\(haT t)),
+.B compose
+(T1 T2 = (R1 R2, R1 t2 + t1)) and
+.B rotate
+(p\(aq = R p + t) take it, and so does
+.BR interp :
+the translation moves with the rotation at the same times, linearly for slerp, nlerp and
+euler, and for squad along a cubic through the keyframes whose tangent at each keyframe
+is the slope of the parabola through it and its neighbours (C1; uneven spacing allowed;
+the chord's slope at the two ends).
+.B check \-\-pose
+compares the rotations in degrees and the translations by their distance, within
+.BI \-\-distance\-tolerance " D"
+(default 0.002, the translations rounded to 3 decimals), and names an answer that is the
+whole inverse pose (world\-to\-camera for camera\-to\-world); in a stream each result
+record is degrees, distance, same.
+With
+.BR "\-\-to all" ,
+the translation comes first (a labelled line in text, a member
+.B translation
+in JSON, tx ty tz in CSV).
+.B identify \-\-pose
+reads both sides' translations under each interpretation (a transposed listing moves
+the translation too) and names the inverse pose.
+.B explain \-\-pose
+says where the translation goes and explains the rotation's conversion, and for
+.B compose
+and
+.B rotate
+the product t = R1 t2 + t1 and R p + t. A 3x3 part with a uniform scale is an error that names the scale;
+without
+.BR \-\-pose ,
+a 4x4 with a translation is an error that suggests it.)man"},
+    {.name = "--4x4", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Write matrices as 4x4 homogeneous (16 values; 9 or 16 are read)",
+     .field = &O::homogeneous, .section = "conventions",
+     .man = R"man(Write matrices as 4x4 homogeneous, 16 values (9 or 16 are read either way).)man"},
+    {.name = "--canonical", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Write quaternions with w >= 0",
+     .field = &O::canonical, .section = "conventions",
+     .man = R"man(Write quaternions with w \(>= 0 (and when w = 0, the first non\-zero component
+positive). Without it the sign is whatever the mathematics gives.)man"},
+    {.name = "--to-preset", .groups = kOutputConventions, .type = "PRESET",
+     .doc = "The output's tool conventions (orient presets)",
+     .field = &O::to_preset, .section = "conventions",
+     .man = R"man(The output's tool conventions: the output starts from
+.BR \-\-preset
+and the flags, takes what this preset sets, and the
+.B \-\-to\-
+flags override it.
+.B "orient convert \-\-from euler \-\-to euler \-\-preset blender \-\-to\-preset three"
+moves Blender keyframes to three.js, axes included. A preset's frame changes the axes
+only when the input has a frame too (its preset's or
+.BR \-\-frame );
+.B \-\-preset scipy \-\-to\-preset unity
+changes the listing, not the axes.)man"},
+    {.name = "--to-order", .groups = kOutputConventions, .type = "SEQ",
+     .doc = "Euler sequence of the output",
+     .field = &O::to_order, .section = "conventions",
+     .man = R"man(The output's Euler sequence. With
+.BR "interp \-\-method euler" ,
+the angles are interpolated in the input's sequence and the rotation written in the
+output's.)man"},
+    {.name = "--to-radians", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output angles in radians",
+     .field = &O::to_radians, .section = "conventions",
+     .man = R"man(The output's angle unit.)man"},
+    {.name = "--to-degrees", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output angles in degrees",
+     .field = &O::to_degrees, .section = "conventions",
+     .man = nullptr},  // (with the option before it)
+    {.name = "--to-scalar-last", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output quaternions as x y z w",
+     .field = &O::to_scalar_last, .section = "conventions",
+     .man = R"man(The output's quaternion order.)man"},
+    {.name = "--to-scalar-first", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output quaternions as w x y z",
+     .field = &O::to_scalar_first, .section = "conventions",
+     .man = nullptr},  // (with the option before it)
+    {.name = "--to-row-vectors", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output matrices for row vectors (the transpose)",
+     .field = &O::to_row_vectors, .section = "conventions",
+     .man = R"man(The output's matrix convention.)man"},
+    {.name = "--to-column-vectors", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output matrices for column vectors",
+     .field = &O::to_column_vectors, .section = "conventions",
+     .man = nullptr},  // (with the option before it)
+    {.name = "--to-column-major", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output matrix entries column by column",
+     .field = &O::to_column_major, .section = "conventions",
+     .man = R"man(The output's matrix memory order.)man"},
+    {.name = "--to-row-major", .groups = kOutputConventions, .type = nullptr,
+     .doc = "Output matrix entries row by row",
+     .field = &O::to_row_major, .section = "conventions",
+     .man = nullptr},  // (with the option before it)
+    {.name = "--to-frame", .groups = kOutputFrame, .type = "FRAME",
+     .doc = "The output's coordinate frame (needs --frame); common ones",
+     .field = &O::to_frame, .section = "conventions",
+     .man = R"man(The output's coordinate frame; needs the input's, from
+.B \-\-frame
+or a
+.BR \-\-preset .)man"},
+    {.name = "--time-column", .groups = kTime, .type = "NAME|N",
+     .doc = "The time's field: a name, or a 1-based position (default: t, time or timestamp; the first value)",
+     .field = &O::time_column, .check = check_time_column, .section = "times",
+     .man = R"man(The field holding each record's time: its name, or its 1\-based position among the
+values. Without it, a field named t, time or timestamp is the time, and a positional
+record gives it first.)man"},
+    {.name = "--time-unit", .groups = kTime, .type = "UNIT",
+     .doc = "What the time field counts (default s; frames: interp at its --fps); times given as options are in seconds unless they carry a unit (10ms) or the field counts frames",
+     .field = &O::time_unit, .check = check_time_unit, .section = "times",
+     .man = R"man(Says what the time field counts:
+.B s
+(the default),
+.BR ms ,
+.BR us ,
+.B ns
+or
+.B frames
+(at the rate
+.B \-\-fps
+gives). The options
+.BR \-\-dt ,
+.BR \-\-start ,
+.B \-\-end
+and
+.B \-\-at
+are read in seconds and turned into the field's unit, unless they carry a unit of their
+own
+.RB ( 10ms ,
+.BR 0.5s ,
+.BR 1000000ns ,
+.BR 1/12s )
+or the field counts frames (then they are frames).
+.B "\-\-time\-unit ns \-\-fps 100"
+samples a nanosecond log every 10^7 ns;
+.B "\-\-time\-unit frames \-\-fps 24 \-\-to\-fps 12"
+samples frames 1, 3, 5, ... of a 24 fps animation starting at frame 1 (the times stay
+its frame numbers).)man"},
+    {.name = "--to-columns", .groups = kRecordsOut, .type = "LIST",
+     .doc = "Output field names (CSV header, JSON members) of the output values, in order",
+     .field = &O::to_columns, .section = "conventions",
+     .man = R"man(The names of the output values in named records (CSV header, JSON members), in order;
+a nested JSON rotation is then written flat under them. Two flags of a pair at once
+(\-\-to\-radians \-\-to\-degrees) are a usage error.)man"},
+    {.name = "--precision", .groups = kRecordsOut, .type = "N",
+     .doc = "Digits after the point, rounded once from the double computed",
+     .field = &O::precision, .check = check_precision, .section = "options",
+     .man = R"man(Write N digits after the point (0 to 17), rounded once from the computed double. The
+default is described under NUMBERS below. \-0 is never written.)man"},
+    {.name = "--exact", .groups = kRecordsOut, .type = nullptr,
+     .doc = "Write each double as computed, shortest round trip (default: a result within 7.1e-15 of its scale of a short decimal is written as it: 30, not 29.999999999999993)",
+     .field = &O::exact, .section = "options",
+     .man = R"man(Write every number as the shortest text that reads back to the very double computed
+(29.999999999999993, 2.220446049250313e\-16), not the decimal it stands for (NUMBERS
+below). Contradicts
+.BR \-\-precision .)man"},
+    {.name = "--input", .groups = kRecordsIn, .type = "FILE",
+     .doc = "Read records from FILE (default standard input)",
+     .field = &O::input, .section = "options",
+     .man = R"man(Read records from FILE instead of standard input.
+Values given on the command line are the record, and nothing is read: with them,
+.BR \-\-input ,
+.BR \-\-format ,
+.BR \-\-delimiter ,
+.BR \-\-header ,
+.BR \-\-columns ,
+.B \-\-threads
+and
+.B \-\-block\-size
+are a usage error (status 2), not ignored.)man"},
+    {.name = "--output", .groups = kRecordsOut | kTextOut, .type = "FILE",
+     .doc = "Write to FILE (default standard output)",
+     .field = &O::output, .section = "options",
+     .man = R"man(Write records to FILE instead of standard output.)man"},
+    {.name = "--format", .groups = kRecordsIn, .type = "FORMAT",
+     .doc = "Input format (default: detected)",
+     .field = &O::format, .check = check_format, .section = "records",
+     .man = R"man(Read FORMAT (@values@) instead of detecting it.)man"},
+    {.name = "--output-format", .groups = kRecordsOut, .type = "FORMAT",
+     .doc = "Output format (default: the input's)",
+     .field = &O::output_format, .check = check_format, .section = "records",
+     .man = R"man(Write FORMAT. From a named record to text, the pass\-through fields are dropped.)man"},
+    {.name = "--delimiter", .groups = kRecordsIn, .type = "CHAR",
+     .doc = "CSV field delimiter: a character, tab, or space for whitespace-separated text (default: detected among , tab ; and spaces)",
+     .field = &O::delimiter, .check = check_delimiter, .section = "records",
+     .man = R"man(The CSV field delimiter:
+.BR , ,
+.B tab
+or
+.BR ; ,
+or any one character;
+.B space
+reads whitespace\-separated text. Detected by default from the first data line: a tab or
+.B ;
+outside quotes when it has one (neither is ever part of a number, and
+.B ;
+is what spreadsheets that write decimal commas use), else a comma; runs of spaces are text.
+The output keeps the input's delimiter unless
+.B \-\-output\-format
+changes the format. Decimal commas are never guessed: a field such as 0,966 is not a
+number, and the message says that a decimal comma may be why.)man"},
+    {.name = "--header", .groups = kRecordsIn, .type = "LINE",
+     .doc = "The header line of a CSV input that has none (a chunk of a file), as the file writes it; a first line equal to it is that header",
+     .field = &O::header, .check = check_header, .section = "records",
+     .man = R"man(The header line of a CSV input that has none, as the file writes it (its names, its
+delimiter, its quotes): a chunk of a file cut by Spark, GNU parallel or
+.BR split ,
+told the file's first line. The input is read as CSV, its delimiter taken from LINE
+unless
+.B \-\-delimiter
+is given, and its records are named by LINE as a first line would name them (a pass\-through
+field, a family's names, what
+.B \-\-columns
+names). A first line equal to LINE is that header itself, so the chunk that holds it
+needs nothing else; any other first line is a record. Names that read no rotation are a
+usage error (status 2), before any record is read. Line numbers in messages are the
+chunk's own. With
+.BR \-\-headerless\-output ,
+the outputs of the chunks, the first with its header and the rest without, concatenate
+to the output of one process on the whole file (examples/spark_pipe.py,
+examples/parallel.sh). A chunk of no records writes nothing, as a file of only a header
+does.)man"},
+    {.name = "--columns", .groups = kRecordsIn, .type = "LIST",
+     .doc = "Input fields holding a rotation's values: names (qx,qy,qz,qw, read by name when they are a rotation's), 1-based positions or ranges (5-8) in order; once per rotation of a record",
+     .field = &O::columns, .section = "records",
+     .man = R"man(The input fields holding one rotation's values, in the order the command takes them:
+names (a CSV header's, a JSON object's members:
+.BR "\-\-columns qx,qy,qz,qw" ),
+or 1\-based positions and ranges in any format
+.RB ( "\-\-columns 5\-8" ,
+.BR "\-\-columns 2,3,4" ;
+a range may run backwards, 8\-5), not both in one group. The other fields pass through in
+place, in every format, text included:
+.B orient quat2euler \-\-scalar\-last \-\-columns 5\-8 < traj.tum
+writes timestamp tx ty tz and the three angles on each line. Given more than once, each
+group is one rotation converted in place (every joint of a BVH frame line), checked and
+reported on its own; groups may not share a field. The output fields of a group under a
+header keep its names' common prefix and suffix
+.RB ( field.orientation.x ...
+becomes
+.BR field.orientation.alpha ...;
+.B w1 x1 y1 z1
+becomes
+.BR "alpha1 beta1 gamma1" ).
+One JSON member holding an array of numbers is a group by itself, written back nested in
+its place: glTF's
+.B \-\-scalar\-last \-\-columns rotation .
+It may also stand among numbers, its values in its place
+.RB ( "interp \-\-columns time,orientation,fov"
+for
+.BR {"time":0,"orientation":[1,0,0,0],"fov":40} ):
+written back, the numbers before and after it are members again and the output values
+between them are nested in it. One group holds one such member at most.
+In JSON, names may be member paths into objects
+.RB ( "\-\-columns pose.orientation.x,pose.orientation.y,pose.orientation.z,pose.orientation.w" ,
+.BR "\-\-columns pose.q" ):
+the output is written inside the same object, in the place of the rotation's members,
+and every other member stays as it was. Written to CSV, a nested rotation's fields are
+named by their path
+.RB ( pose.orientation.alpha ...),
+and what else the member held follows as one JSON field under the member's name.
+Without
+.BR \-\-columns ,
+a positional record with more values than the command takes is invalid, and the message
+suggests the positions that would fit.)man"},
+    {.name = "--threads", .groups = kRecordsIn, .type = "N",
+     .doc = "Convert a stream on N threads, 0 for every core (default 1); the output is the same, in order; a command whose records depend on those before runs on one",
+     .field = &O::threads, .check = check_threads, .section = "records",
+     .man = R"man(Convert a stream on N threads (0: one a core; default 1). One thread reads the input
+until the first record is written (a CSV header read, the output's shape set), then cuts
+the rest into blocks of whole records (a quoted CSV field or a bracketed matrix spanning
+lines stays in one block); N threads convert the blocks, each as one thread would, and
+the first writes their output in input order, at most 2N blocks in flight, so memory
+stays flat. The output, the messages and the exit status are those of one thread, byte
+for byte, with
+.B \-\-keep\-going
+or without (a bad record stops the output after every record before it; the blocks after
+it are dropped); a closed pipe ends the run at once. A read that would wait (a slow pipe)
+cuts a block at once, so the output keeps up with its input. Commands whose records
+depend on the records before them run on one thread, and say so on standard error:
+interp, mean, align, delta without
+.BR \-\-reference ,
+and every command under
+.B \-\-continuous
+or
+.BR \-\-unbuffered ;
+so is a JSON document read (JSON Lines, CSV and text are cut). A record longer than a
+block and 2 MiB (a line without end) has the rest of the input read on one thread.)man"},
+    {.name = "--block-size", .groups = kRecordsIn, .type = "BYTES",
+     .doc = "--threads: the bytes of input a thread takes at a time, in whole records (default 262144)",
+     .field = &O::block_size, .check = check_block_size, .section = "records",
+     .man = R"man(With
+.BR \-\-threads ,
+the bytes of input a block holds, in whole records (default 262144: some thousands of
+records, a millisecond or two of work, and within a core's cache; larger blocks were
+slower, bench/README.md).)man"},
+    {.name = "--continuous", .groups = kContinuity, .type = nullptr,
+     .doc = "Keep written streams continuous: each quaternion the sign, each Euler triple the angles (whole turns, second solution) nearest the previous record's",
+     .field = &O::continuous, .section = "options",
+     .man = R"man(Keep a written stream of rotations continuous, record after record (per
+.B \-\-columns
+group): each quaternion is the sign, q or \-q, nearest the previous record's, so that
+per\-component curves never flip; each Euler triple is, of all that give the rotation
+(each angle plus or minus whole turns, and the sequence's second solution, (a + 180,
+180 \- b, c + 180) for Tait\-Bryan and (a + 180, \-b, c + 180) for proper Euler), the one
+nearest the previous: each angle is moved by whole turns to within a half turn of the
+previous one, then of the two solutions the one with the smaller sum of differences is
+written. That is what Blender's
+.B Quaternion.to_euler(order, compatible)
+does (source/blender/blenlib/intern/math_rotation.c, compatible_eul and
+mat3_normalized_to_compatible_eulO); the oracle tests compare the two on long random
+walks and through gimbal lock. Angles may then leave the ranges given under
+.BR \-\-order .
+The first record is written as it would be without the flag. Matrices are continuous
+already; axis\-angle and rotation vectors are written as computed. With
+.B \-\-to all
+the quaternion and Euler parts are kept continuous. Contradicts
+.BR \-\-canonical .)man"},
+    {.name = "--headerless-output", .groups = kRecordsOut, .type = nullptr,
+     .doc = "Write CSV without its header row, so that chunks' outputs concatenate",
+     .field = &O::headerless_output, .section = "records",
+     .man = R"man(Write CSV without its header row (the rows are the same, and checked against the names
+they would have had). A usage error for any output other than CSV, which has no header
+row to leave out.)man"},
+    {.name = "--unbuffered", .groups = kRecordsOut, .type = nullptr,
+     .doc = "Write each record as soon as it is converted (always so on a terminal)",
+     .field = &O::unbuffered, .section = "records",
+     .man = R"man(Write each record's output as soon as it is converted.)man"},
+    {.name = "--keep-going", .groups = kErrors, .type = nullptr,
+     .doc = "Report each invalid record, skip it and go on (exit status still 3)",
+     .field = &O::keep_going, .section = "options",
+     .man = R"man(Report each invalid record, skip it, go on; the exit status is still 3.)man"},
+    {.name = "--strict", .groups = kStrict, .type = nullptr,
+     .doc = "Reject quaternions and matrices that need more than rounding to be a rotation",
+     .field = &O::strict, .section = "options",
+     .man = R"man(Reject a quaternion whose norm, or a matrix whose orthogonality, is off by more than
+rounding (1e\-3) instead of normalising it with a warning. Taken by the commands that
+read quaternions or matrices; align and lookat (which read directions) and random refuse it.)man"},
 };
 
 // The --help heading of an option of these groups.
@@ -356,6 +760,35 @@ bool given(const OptionRow& row, const CommonOptions& o) {
 }
 
 }  // namespace
+
+std::string man_entries(std::string_view section) {
+  const auto roff = [](std::string_view flag) {
+    std::string r;
+    for (char c : flag) (c == '-' ? r += "\\-" : r += c);
+    return r;
+  };
+  std::string out;
+  const std::size_t n = std::size(kOptions);
+  for (std::size_t k = 0; k < n; ++k) {
+    const OptionRow& row = kOptions[k];
+    if (row.man == nullptr || section != row.section) continue;
+    out += ".TP\n";
+    if (k + 1 < n && kOptions[k + 1].man == nullptr) {  // a pair: --scalar-last, --scalar-first
+      out += ".BR " + roff(row.name) + " \", \" " + roff(kOptions[k + 1].name) + "\n";
+    } else if (row.type != nullptr) {
+      out += ".BI " + roff(row.name) + " \" " + row.type + "\"\n";
+    } else {
+      out += ".B " + roff(row.name) + "\n";
+    }
+    std::string text = row.man;
+    if (const std::size_t at = text.find("@values@"); at != std::string::npos) {
+      const ValueKind* kind = value_kind(row.type);
+      text.replace(at, 8, join(kind->values(), ", "));
+    }
+    out += text + "\n";
+  }
+  return out;
+}
 
 const ValueKind* value_kind(std::string_view type) {
   for (const ValueKind& k : kValueKinds) {

@@ -128,6 +128,10 @@ struct ValueKind {
 /// The kind named `type`, or nullptr (a number, a list of fields: nothing to offer).
 const ValueKind* value_kind(std::string_view type);
 
+/// The man page's entries (roff) of the shared options documented in `section`
+/// (conventions, options, records, times), in the table's order.
+std::string man_entries(std::string_view section);
+
 /// --time-column's value: its 1-based position (all digits), 0 for a name, nullopt for a
 /// position that is 0 or too large.
 std::optional<std::size_t> time_column_of(const std::string& text);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/preset.hpp"
 #include "support/process.hpp"
 
 using orient::test::numbers;
@@ -17,8 +18,12 @@ using orient::test::words;
 
 namespace {
 
-const std::vector<std::string> kPresets = {"blender", "maya",      "three", "unity",  "godot",
-                                           "ros",     "aerospace", "gltf",  "opengl", "scipy"};
+// Every preset of core's table (a new row is explained without editing this test).
+const std::vector<std::string> kPresets = [] {
+  std::vector<std::string> names;
+  for (const orient::Preset& p : orient::presets()) names.emplace_back(p.name);
+  return names;
+}();
 const std::vector<std::string> kConversions = {"euler2quat", "quat2euler", "euler2mat", "mat2euler", "quat2mat",
                                                "mat2quat",   "euler2axis", "axis2euler", "rotvec2euler", "mat2rotvec"};
 // Each family of convention flags (both sides, then the output's alone).

@@ -1,9 +1,19 @@
 #!/bin/sh
 # Renders the man page (tables by tbl) with every groff warning on (groff exits 0 on warnings: any
-# output is a failure), then checks that every command and option of `orient --help`
-# is documented.
+# output is a failure), checks that it is the page the binary makes from the template (the
+# option table's entries put in, no marker left), then that every command and option of
+# `orient --help` is documented.
+#   check_man.sh PAGE ORIENT TEMPLATE
 set -eu
-man=$1 orient=$2
+man=$1 orient=$2 template=$3
+if ! "$orient" completions man < "$template" | cmp -s - "$man"; then
+  echo "$man is not what '$orient completions man < $template' makes"
+  exit 1
+fi
+if grep -n '^\.\\" orient: options ' "$man"; then
+  echo "markers of the template are left in $man"
+  exit 1
+fi
 warnings=$(groff -t -man -ww -z "$man" 2>&1)
 if [ -n "$warnings" ]; then
   echo "$warnings"
