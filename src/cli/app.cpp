@@ -94,6 +94,7 @@ int usage_error(const std::string& what, const std::string& command) {
 struct Command {
   std::string_view name;
   void (*setup)(CLI::App&, Context&);
+  bool explained = false;  // orient explain takes it (its flow writes its steps)
   bool named(std::string_view n) const {
     if (n == name) return true;
     if (name != "convert") return false;
@@ -108,12 +109,23 @@ struct Command {
     return false;
   }
 };
+// Every command: one row (its name, its file's setup, whether explain takes it).
 constexpr Command kCommands[] = {
-    {"convert", setup_convert}, {"compose", setup_compose},   {"inverse", setup_inverse},
-    {"rotate", setup_rotate},   {"interp", setup_interp},     {"check", setup_check},
-    {"identify", setup_identify}, {"explain", setup_explain}, {"presets", setup_presets},
-    {"mean", setup_mean},       {"delta", setup_delta},       {"align", setup_align},
-    {"distance", setup_distance}, {"swing-twist", setup_swing_twist}, {"lookat", setup_lookat},
+    {"convert", setup_convert, true},
+    {"compose", setup_compose, true},
+    {"inverse", setup_inverse, true},
+    {"rotate", setup_rotate, true},
+    {"interp", setup_interp, true},
+    {"check", setup_check, true},
+    {"identify", setup_identify},
+    {"explain", setup_explain},
+    {"presets", setup_presets},
+    {"mean", setup_mean},
+    {"delta", setup_delta},
+    {"align", setup_align},
+    {"distance", setup_distance},
+    {"swing-twist", setup_swing_twist, true},
+    {"lookat", setup_lookat},
     {"random", setup_random},
     {"completions", setup_completions},
 };
@@ -150,6 +162,53 @@ std::vector<std::string> option_names(const CLI::App& cmd) {
   return names;
 }
 
+// orient explain COMMAND ...: COMMAND runs with its own options and values, and shows the
+// worked steps of its path before its output (cli/explain.hpp). Sets ctx.explain and
+// drops "explain" from `args`; a usage error's status for a command explain does not take.
+std::optional<int> explain_mode(std::vector<char*>& args, Context& ctx) {
+  if (args.size() <= 2 || std::string_view(args[1]) != "explain" || args[2][0] == '-') return std::nullopt;
+  const std::string target = args[2];
+  const bool conversion = target.find('2') != std::string::npos;
+  const bool command = is_command(target) || target == "help";
+  const auto row = std::find_if(std::begin(kCommands), std::end(kCommands),
+                                [&](const Command& c) { return c.name == target; });
+  const bool known = row != std::end(kCommands) && row->explained;
+  if (!known && !(conversion && command)) {
+    std::string list;
+    for (const Command& c : kCommands) {
+      if (c.explained && c.name != "convert") list.append(", ").append(c.name);
+    }
+    const std::size_t last = list.rfind(", ");
+    list.replace(last, 2, " and ");
+    return usage_error(command ? "explain does not take " + target + ": it explains convert and every <a>2<b>" + list
+                               : "explain: no command '" + target + "'" + did_you_mean(target, all_command_names()),
+                       "explain");
+  }
+  ctx.explain = true;
+  args.erase(args.begin() + 1);
+  return std::nullopt;
+}
+
+// orient help [COMMAND]: the same text as --help.
+void add_help(CLI::App& app, std::string& help_for, Context& ctx) {
+  CLI::App* help = app.add_subcommand("help", "Show the help of orient, or of a command (as --help)");
+  help->add_option("command", help_for, "The command")->type_name("COMMAND");
+  help->callback([&app, &help_for, &ctx] {
+    if (help_for.empty()) {  // (app.help() would show the selected command's: this one)
+      write_text("", app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal));
+      return;
+    }
+    CLI::App* cmd = nullptr;
+    try {
+      cmd = app.get_subcommand(help_for);
+    } catch (const CLI::OptionNotFound&) {
+      throw UsageError("no command '" + help_for + "'" + did_you_mean(help_for, command_names(app)));
+    }
+    write_text("", cmd->help("orient"));
+    ctx.status = kSuccess;
+  });
+}
+
 int run(int argc, char** argv) {
   // A closed pipe shows up as EPIPE from write, handled quietly (orient ... | head -1).
   std::signal(SIGPIPE, SIG_IGN);
@@ -175,26 +234,9 @@ int run(int argc, char** argv) {
   argc = static_cast<int>(args.size());
   argv = args.data();
 
-  // orient explain COMMAND ...: COMMAND runs with its own options and values, and shows the
-  // worked steps of its path before its output (cli/explain.hpp).
-  if (args.size() > 2 && std::string_view(args[1]) == "explain" && args[2][0] != '-') {
-    const std::string target = args[2];
-    const bool conversion = target.find('2') != std::string::npos;
-    static constexpr std::string_view kExplained[] = {"convert", "inverse", "compose", "rotate", "interp", "check",
-                                                      "swing-twist"};
-    const bool command = is_command(target) || target == "help";
-    const bool known = std::find(std::begin(kExplained), std::end(kExplained), target) != std::end(kExplained);
-    if (!known && !(conversion && command)) {
-      return usage_error(command ? "explain does not take " + target +
-                                       ": it explains convert and every <a>2<b>, inverse, compose, rotate, interp, check and swing-twist"
-                                 : "explain: no command '" + target + "'" + did_you_mean(target, all_command_names()),
-                         "explain");
-    }
-    ctx.explain = true;
-    args.erase(args.begin() + 1);
-    argc = static_cast<int>(args.size());
-    argv = args.data();
-  }
+  if (const std::optional<int> refused = explain_mode(args, ctx)) return *refused;
+  argc = static_cast<int>(args.size());
+  argv = args.data();
 
   // Only the command being run is registered (a call per value costs its start-up); every
   // command for help, completions, a flag and an unknown name, which list them.
@@ -202,25 +244,7 @@ int run(int argc, char** argv) {
   for (const Command& c : kCommands) {
     if (ctx.only.empty() || c.named(ctx.only)) c.setup(app, ctx);
   }
-  if (ctx.only.empty()) {
-    // orient help [COMMAND]: the same text as --help.
-    CLI::App* help = app.add_subcommand("help", "Show the help of orient, or of a command (as --help)");
-    help->add_option("command", help_for, "The command")->type_name("COMMAND");
-    help->callback([&app, &help_for, &ctx] {
-      if (help_for.empty()) {  // (app.help() would show the selected command's: this one)
-        write_text("", app.get_formatter()->make_help(&app, "orient", CLI::AppFormatMode::Normal));
-        return;
-      }
-      CLI::App* cmd = nullptr;
-      try {
-        cmd = app.get_subcommand(help_for);
-      } catch (const CLI::OptionNotFound&) {
-        throw UsageError("no command '" + help_for + "'" + did_you_mean(help_for, command_names(app)));
-      }
-      write_text("", cmd->help("orient"));
-      ctx.status = kSuccess;
-    });
-  }
+  if (ctx.only.empty()) add_help(app, help_for, ctx);
 
   auto command = [&app]() -> std::string {
     const auto subs = app.get_subcommands();

@@ -249,7 +249,7 @@ int run_check(const CheckOptions& o, const std::vector<std::string>& args) {
         Notes given_notes;
         if (!not_rotation) decode_pose(o.given, v.subspan(split), conv, given_notes);
       } catch (const InvalidValue& e) {
-        throw InvalidValue(e.what(), static_cast<int>(split) + std::max(0, e.value_index()));
+        rethrow_at(e, static_cast<int>(split));
       }
       Verdict verdict = verdict_of(v.first(split), v.subspan(split));
       if (not_rotation) {

@@ -66,8 +66,7 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
       try {
         factors.push_back(decode_pose(o.from, in.subspan(at, size), conv, notes));
       } catch (const InvalidValue& e) {  // point at the value within the whole record
-        throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at)
-                                                          : static_cast<int>(at) + e.value_index());
+        rethrow_at(e, static_cast<int>(at));
       }
     }
     if (right) factors.push_back(*right);

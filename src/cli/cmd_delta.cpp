@@ -36,11 +36,21 @@ struct DeltaOptions {
 
 enum class Output { rotation, angle, velocity };
 
-int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
-  const Convention conv = o.common.convention();
-  const Convention out_conv = o.common.output_convention();
+// What the options ask for: the output, the time's unit, the reference.
+struct Plan {
   Output what = Output::rotation;
-  Rep to = o.from;
+  Rep to;
+  Rational per_second;
+  bool timed = false;  // (a time is read only where it is needed: angular velocity)
+  std::optional<Pose> fixed;  // --reference VALUES
+  bool first_reference = false;
+};
+
+Plan plan_of(const DeltaOptions& o, const Convention& conv, const Convention& out_conv) {
+  Plan plan;
+  Output& what = plan.what;
+  Rep& to = plan.to;
+  to = o.from;
   if (o.to == "angle") {
     what = Output::angle;
   } else if (o.to == "angular-velocity") {
@@ -57,10 +67,10 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
   if (!unit || *unit == TimeUnit::frames) {
     throw UsageError("--time-unit " + o.common.time_unit + ": delta takes s, ms, us or ns (frames need interp's --fps)");
   }
-  const Rational per_second = orient::per_second(*unit, {});
-  const bool timed = what == Output::velocity;  // (a time is read only where it is needed)
-  std::optional<Pose> fixed;  // --reference VALUES
-  const bool first_reference = o.reference == "first";
+  plan.per_second = orient::per_second(*unit, {});
+  plan.timed = what == Output::velocity;
+  std::optional<Pose>& fixed = plan.fixed;
+  const bool first_reference = plan.first_reference = o.reference == "first";
   if (!o.reference.empty() && !first_reference) {
     Notes notes;
     try {
@@ -69,27 +79,115 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
       throw UsageError(std::string("--reference: ") + e.what());
     }
   }
-  if (timed && (first_reference || fixed)) {
+  if (plan.timed && (first_reference || fixed)) {
     throw UsageError("--to angular-velocity is the motion of each step over its time: it takes no --reference");
   }
+  return plan;
+}
 
-  // The relative motion from `a` to `b`: local a^-1 b, or global b a^-1.
-  auto relative = [&](const Pose& a, const Pose& b) {
-    const Pose d = o.global ? compose(b, inverse(a)) : compose(inverse(a), b);
-    return Pose{normalize(d.q), d.t};
-  };
+// What the records before leave for the next: the record before (or the first), and
+// the output's buffers.
+struct State {
+  std::optional<Pose> previous;
+  std::optional<Rational> previous_time;
+  std::string previous_text;
+  io::Record shaped;  // the output record: the later record, its time a field of its own
+  io::Layout layout;  // ... under its layout less the time
+  const io::Layout* layout_of = nullptr;
+  std::vector<double> values;
+};
 
-  // What the records before leave for the next: the record before (or the first), and
-  // the output's buffers.
-  struct State {
-    std::optional<Pose> previous;
-    std::optional<Rational> previous_time;
-    std::string previous_text;
-    io::Record shaped;  // the output record: the later record, its time a field of its own
-    io::Layout layout;  // ... under its layout less the time
-    const io::Layout* layout_of = nullptr;
-    std::vector<double> values;
-  };
+// Writes `values` for record `in` with its time as it was read, in its place (a field of
+// its own before the output's values); the rest of the record as it is.
+void emit_timed(State& st, const io::Record& in, Sink& out) {
+  io::Record& shaped = st.shaped;
+  shaped = in;
+  const bool grouped = !shaped.groups.empty();
+  const io::Layout* l = grouped ? shaped.groups.front().layout : shaped.layout;
+  if (l != st.layout_of || l == nullptr) {
+    st.layout_of = l;
+    if (l != nullptr) {
+      st.layout = *l;
+      if (!st.layout.out.empty()) st.layout.out.erase(st.layout.out.begin());
+    }
+  }
+  const std::size_t at = grouped ? shaped.groups.front().at : shaped.values_at;
+  shaped.passthrough.insert(shaped.passthrough.begin() + static_cast<std::ptrdiff_t>(at),
+                            io::Field{l != nullptr && !l->out.empty() ? l->out.front() : "", in.time, io::Field::Kind::text});
+  if (grouped) {
+    shaped.groups.front().at = at + 1;
+    shaped.groups.front().layout = l != nullptr ? &st.layout : nullptr;
+  } else {
+    shaped.values_at = at + 1;
+    shaped.layout = l != nullptr ? &st.layout : nullptr;
+  }
+  out.emit(shaped, st.values);
+}
+
+// The layouts of named records: a time (with --to angular-velocity) then the rotation's
+// fields; the output in the rotation's place. Sets the flow's time position.
+void add_layouts(Flow& flow, const DeltaOptions& o, const Plan& plan, const Convention& conv,
+                 const Convention& out_conv) {
+  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}, {"frame"}}, io::Family::Role::time, false};
+  std::size_t time_position = 0;
+  if (!o.common.time_column.empty()) {
+    if (!plan.timed) throw UsageError("--time-column: the times are read for --to angular-velocity only");
+    time_position = time_column_of(o.common.time_column).value_or(0);  // (checked when parsed)
+    if (time_position == 0) {
+      refuse_rotation_field("--time-column", o.common.time_column, o.from, conv);
+      time = io::Family::named(o.common.time_column, io::Family::Role::time);
+    }
+    time.position = time_position;
+  }
+  const std::vector<std::string> velocity = {"wx", "wy", "wz"}, angle = {"angle"};
+  for (std::size_t count : value_counts(o.from, conv)) {
+    std::vector<io::Family> in;
+    if (plan.timed) in.push_back(time);
+    for (io::Family& f : rotation_families(o.from, conv, count)) in.push_back(std::move(f));
+    const int rotation = static_cast<int>(in.size()) - 1;
+    std::vector<io::OutNames> outs;
+    if (plan.timed) outs.push_back(io::OutNames{time.forms, 0});
+    if (plan.what == Output::rotation) {
+      outs = rotation_outs(plan.to, out_conv, conv.pose && !info(o.from).matrix ? rotation - 1 : -1, rotation);
+    } else {
+      outs.push_back(io::OutNames{{plan.what == Output::angle ? angle : velocity}, -1});
+    }
+    flow.layouts.push_back(io::Layout::flat(std::move(in), std::move(outs)));
+  }
+  flow.lead = time_position;
+  flow.lead_flag = "--time-column " + o.common.time_column;
+}
+
+// The relative motion from `a` to `b`: local a^-1 b, or global b a^-1.
+Pose relative(bool global, const Pose& a, const Pose& b) {
+  const Pose d = global ? compose(b, inverse(a)) : compose(inverse(a), b);
+  return Pose{normalize(d.q), d.t};
+}
+
+// The output's values of motion `d`: its angle, its angular velocity over `seconds`, or
+// the motion itself as plan.to.
+void motion_values(const Plan& plan, const Convention& out_conv, const Pose& d, double seconds,
+                   std::vector<double>& values, Notes& notes) {
+  const double unit = out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1;
+  if (plan.what == Output::angle) {
+    values.push_back(angle_between(Quat(1, 0, 0, 0), d.q) * unit);
+  } else if (plan.what == Output::velocity) {
+    const Vec3 w = quat_to_rotvec(d.q) / seconds * unit;
+    values.insert(values.end(), {w.x, w.y, w.z});
+  } else {
+    encode_pose(plan.to, d, out_conv, values, notes);
+  }
+}
+
+int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
+  const Plan plan = plan_of(o, conv, out_conv);
+  const Output what = plan.what;
+  const Rep to = plan.to;
+  const bool timed = plan.timed, first_reference = plan.first_reference;
+  const std::optional<Pose>& fixed = plan.fixed;
+
   Flow flow;
   const std::size_t time_values = timed ? 1 : 0;
   const std::size_t per = value_counts(o.from, conv).front() + time_values;  // a record on the command line
@@ -118,7 +216,7 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
       try {
         one(state, r, out, notes);
       } catch (const InvalidValue& e) {
-        throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(at) : static_cast<int>(at) + e.value_index());
+        rethrow_at(e, static_cast<int>(at));
       }
     }
   };
@@ -132,12 +230,13 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
   flow.one_thread = "each record's motion is from the record before it (--reference first or VALUES runs on --threads)";
   one = [&](State& st, const io::Record& in, Sink& out, Notes& notes) {
     auto& [previous, previous_time, previous_text, shaped, layout, layout_of, values] = st;
+    (void)shaped, (void)layout, (void)layout_of;  // (emit_timed's)
     const std::span<const double> v = std::span<const double>(in.values).subspan(time_values);
     Pose p;
     try {
       p = decode_pose(o.from, v, conv, notes);
     } catch (const InvalidValue& e) {
-      throw InvalidValue(e.what(), e.value_index() < 0 ? -1 : e.value_index() + static_cast<int>(time_values));
+      rethrow_at(e, static_cast<int>(time_values));
     }
     std::optional<Rational> t;
     if (timed) {
@@ -151,82 +250,27 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
       previous_text = in.time;
       return;
     }
-    const Pose d = relative(*base, p);
-    values.clear();
-    if (what == Output::angle) {
-      values.push_back(angle_between(Quat(1, 0, 0, 0), d.q) * (out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1));
-    } else if (what == Output::velocity) {
+    double seconds = 0;
+    if (timed) {
       const std::optional<Rational> dt = difference(*t, *previous_time);
       if (!dt || dt->num <= 0) {
         throw InvalidValue("times must strictly increase: " + in.time + " after " + previous_text, 0);
       }
-      const double seconds = to_double(*quotient(*dt, per_second));
-      const Vec3 w = quat_to_rotvec(d.q) / seconds * (out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1);
-      values.insert(values.end(), {w.x, w.y, w.z});
-    } else {
-      encode_pose(to, d, out_conv, values, notes);
+      seconds = to_double(*quotient(*dt, plan.per_second));
     }
+    values.clear();
+    motion_values(plan, out_conv, relative(o.global, *base, p), seconds, values, notes);
     previous_time = t;
     previous_text = in.time;
     if (!timed) {
       out.emit(in, values);
       return;
     }
-    // The time written as it was read, in its place; the rest of the record as it is.
-    shaped = in;
-    const bool grouped = !shaped.groups.empty();
-    const io::Layout* l = grouped ? shaped.groups.front().layout : shaped.layout;
-    if (l != layout_of || l == nullptr) {
-      layout_of = l;
-      if (l != nullptr) {
-        layout = *l;
-        if (!layout.out.empty()) layout.out.erase(layout.out.begin());
-      }
-    }
-    const std::size_t at = grouped ? shaped.groups.front().at : shaped.values_at;
-    shaped.passthrough.insert(shaped.passthrough.begin() + static_cast<std::ptrdiff_t>(at),
-                              io::Field{l != nullptr && !l->out.empty() ? l->out.front() : "", in.time, io::Field::Kind::text});
-    if (grouped) {
-      shaped.groups.front().at = at + 1;
-      shaped.groups.front().layout = l != nullptr ? &layout : nullptr;
-    } else {
-      shaped.values_at = at + 1;
-      shaped.layout = l != nullptr ? &layout : nullptr;
-    }
-    out.emit(shaped, values);
+    emit_timed(st, in, out);
   };
 
-  // Named records: a time (with --to angular-velocity) then the rotation's fields; the
-  // output in the rotation's place.
-  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}, {"frame"}}, io::Family::Role::time, false};
-  std::size_t time_position = 0;
-  if (!o.common.time_column.empty()) {
-    if (!timed) throw UsageError("--time-column: the times are read for --to angular-velocity only");
-    time_position = time_column_of(o.common.time_column).value_or(0);  // (checked when parsed)
-    if (time_position == 0) {
-      refuse_rotation_field("--time-column", o.common.time_column, o.from, conv);
-      time = io::Family::named(o.common.time_column, io::Family::Role::time);
-    }
-    time.position = time_position;
-  }
-  const std::vector<std::string> velocity = {"wx", "wy", "wz"}, angle = {"angle"};
-  for (std::size_t count : value_counts(o.from, conv)) {
-    std::vector<io::Family> in;
-    if (timed) in.push_back(time);
-    for (io::Family& f : rotation_families(o.from, conv, count)) in.push_back(std::move(f));
-    const int rotation = static_cast<int>(in.size()) - 1;
-    std::vector<io::OutNames> outs;
-    if (timed) outs.push_back(io::OutNames{time.forms, 0});
-    if (what == Output::rotation) {
-      outs = rotation_outs(to, out_conv, conv.pose && !info(o.from).matrix ? rotation - 1 : -1, rotation);
-    } else {
-      outs.push_back(io::OutNames{{what == Output::angle ? angle : velocity}, -1});
-    }
-    flow.layouts.push_back(io::Layout::flat(std::move(in), std::move(outs)));
-  }
+  add_layouts(flow, o, plan, conv, out_conv);
   flow.hints = rotation_hints(o.from, conv);
-  flow.lead = time_position;
-  flow.lead_flag = "--time-column " + o.common.time_column;
   if (what == Output::rotation) {
     flow.scales = value_scales(to, out_conv);
   } else {

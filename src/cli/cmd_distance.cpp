@@ -52,7 +52,7 @@ int run_distance(const DistanceOptions& o, const std::vector<std::string>& args)
     try {
       b = decode(o.from, in.subspan(n), conv, notes);
     } catch (const InvalidValue& e) {
-      throw InvalidValue(e.what(), static_cast<int>(n) + std::max(0, e.value_index()));
+      rethrow_at(e, static_cast<int>(n));
     }
     out.push_back(angle_between(a, b) * unit);
   };

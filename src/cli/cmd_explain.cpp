@@ -136,7 +136,12 @@ class Explainer {
     const double sb = -e * r(k, i);
     line("  b = asin(" + std::string(e > 0 ? "-" : "") + name(k, i) + ") = asin(" + n(sb) + ") = " +
          deg(libm::asin(std::clamp(sb, -1.0, 1.0))));
-    if (std::abs(sb) > 1 - 1e-12) {
+    // Gimbal lock where the command's own route finds it (core/euler: kGimbalLockTolerance
+    // on b), so that the words say what the output does.
+    Notes route;
+    std::vector<double> written;
+    encode(Rep::euler, mat_to_quat(m), c_, written, route);
+    if (route.gimbal_lock) {
       line("  cos b = 0: gimbal lock; a and c are not determined apart (only their " +
            std::string(sb > 0 ? "difference" : "sum") + "): the quaternion route below sets the third to 0");
       return;
@@ -186,7 +191,7 @@ class Explainer {
     const double len = norm(raw);
     line(std::string("quaternion q = (w, x, y, z) = ") + q4(raw));
     const Quat q = normalize(raw);
-    if (std::abs(len - 1) > 1e-12) {
+    if (std::abs(len - 1) > kShownUnit) {
       line("|q| = sqrt(w^2 + x^2 + y^2 + z^2) = " + n(len) + ": a rotation needs |q| = 1, so q / |q| = " + q4(q));
     }
     return q;
@@ -697,9 +702,13 @@ std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const dou
               q4((1 - t) * a.q + t * b.q) + " normalised");
       result.q = nlerp(a.q, b.q, t);
     } else {
-      const double omega = libm::acos(std::min(1.0, dot));
+      // Omega as slerp computes it: atan2(|v|, w) of q1^-1 q2, whose w is q1.q2 (the same
+      // angle as acos(q1.q2), and never 0 while q1^-1 q2 turns at all).
+      const Quat d = product(conjugate(a.q), b.q);
+      const double turn = glm::length(Vec3(d.x, d.y, d.z));
+      const double omega = libm::atan2(turn, d.w);
       ex.line("Omega = acos(q1.q2) = " + ex.deg(omega) + " (half the angle between the rotations)");
-      if (libm::sin(omega) < 1e-9) {
+      if (turn == 0) {
         ex.line("sin Omega = 0: the rotations are the same, and so is every point between them");
       } else {
         const double w1 = libm::sin((1 - t) * omega) / libm::sin(omega), w2 = libm::sin(t * omega) / libm::sin(omega);

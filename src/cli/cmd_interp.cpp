@@ -405,9 +405,9 @@ Times sampling_times(const InterpOptions& o, const TimeUnits& u) {
   return Times(dt, start, end, fraction);
 }
 
-int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
-  const Convention conv = o.common.convention();
-  const Convention out_conv = o.common.output_convention();
+// What the time field counts (seconds, ms, us, ns, or frames at --fps), and the one
+// sampling given: --at, --dt, --fps (for frames, --to-fps; every frame when none), --steps.
+TimeUnits time_units(const InterpOptions& o) {
   // What the time field counts: seconds, ms, us, ns, or frames at --fps.
   TimeUnits units;
   const std::optional<TimeUnit> unit = parse_time_unit(o.common.time_unit).value();  // (checked when parsed)
@@ -423,7 +423,6 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     throw UsageError("--to-fps " + o.to_fps + " resamples frame numbers: give --time-unit frames and their --fps");
   }
   units.per_second = per_second(units.unit, units.fps);
-  // One sampling: --at, --dt, --fps (for frames, --to-fps; every frame when none), --steps.
   const int sampling = (o.at.empty() ? 0 : 1) + (o.dt.empty() ? 0 : 1) + (o.steps_given ? 1 : 0) +
                        (frames ? (o.to_fps.empty() ? 0 : 1) : (o.fps.empty() ? 0 : 1));
   if (sampling > 1 || (sampling == 0 && !frames)) {
@@ -436,6 +435,58 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   if ((!o.start.empty() || !o.end.empty()) && (!o.at.empty() || o.steps_given)) {
     throw UsageError("--start and --end set the grid of --dt or --fps");
   }
+  return units;
+}
+
+// The layouts of named records: a time field (t, time, timestamp, or --time-column's name
+// or position), kept by name, then the rotation's fields as convert reads them: flat names
+// and their families, or one member holding them ({"t": 0, "quat": [...]}, written back so).
+void add_layouts(Flow& flow, const InterpOptions& o, const Convention& conv, const Convention& out_conv,
+                 const std::optional<std::string>& time_name, std::size_t time_position) {
+  const std::size_t n_extra = o.lerp.size();
+  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}, {"frame"}}, io::Family::Role::time, false};
+  if (time_name) {
+    refuse_rotation_field("--time-column", *time_name, o.from, conv);
+    time = io::Family::named(*time_name, io::Family::Role::time);
+  }
+  time.position = time_position;
+  const std::size_t out_count = output_count(o.to, out_conv);
+  const std::vector<std::string> out_names = field_names(o.to, out_conv, out_count);
+  for (std::size_t count : value_counts(o.from, conv)) {
+    std::vector<io::Family> in = {time};
+    for (io::Family& f : rotation_families(o.from, conv, count)) in.push_back(std::move(f));
+    const int rotation = static_cast<int>(in.size()) - 1;
+    std::vector<io::OutNames> outs = {io::OutNames{time.forms, 0}};
+    for (io::OutNames& n : rotation_outs(o.to, out_conv, rotation - 1, rotation)) outs.push_back(std::move(n));
+    if (!o.lerp.empty()) {  // records with the time and the rotation, but not --lerp's fields
+      flow.hints.push_back({io::Layout::flat(in, {}), "--lerp " + join(o.lerp) + ": the records have no such field"});
+    }
+    for (const std::string& f : o.lerp) {  // --lerp's fields, by their names
+      in.push_back(io::Family::named(f));
+      outs.push_back(io::OutNames{in.back().forms, static_cast<int>(in.size()) - 1});
+    }
+    flow.layouts.push_back(io::Layout::flat(std::move(in), std::move(outs)));
+  }
+  for (io::Hint& h : rotation_hints(o.from, conv)) flow.hints.push_back(std::move(h));
+  flow.lead = time_position;
+  flow.lead_flag = "--time-column " + o.common.time_column;
+  flow.keep_time = true;
+  for (const std::vector<std::string>& names : time.forms) {
+    if (time.position != 0) break;  // (a nested record names its time)
+    std::vector<std::string> members = {names.front(), std::string(rep_name(o.from))};
+    std::vector<std::string> out = {names.front()};
+    out.insert(out.end(), out_names.begin(), out_names.end());
+    members.insert(members.end(), o.lerp.begin(), o.lerp.end());
+    out.insert(out.end(), o.lerp.begin(), o.lerp.end());
+    flow.layouts.push_back(io::Layout::nested_member(std::move(members), std::move(out), std::string(rep_name(o.to)),
+                                                     nested_rows(o.to, out_conv), 1, n_extra));
+  }
+}
+
+int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
+  const Convention conv = o.common.convention();
+  const Convention out_conv = o.common.output_convention();
+  const TimeUnits units = time_units(o);
   Interpolator interp(o, conv, out_conv, sampling_times(o, units), o.dt);
 
   Flow flow;
@@ -458,8 +509,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
       }
       return p;
     } catch (const InvalidValue& e) {
-      throw InvalidValue(e.what(), e.value_index() < 0 ? static_cast<int>(offset)
-                                                       : static_cast<int>(offset) + e.value_index());
+      rethrow_at(e, static_cast<int>(offset));
     }
   };
   // --time-column N: in positional records, the time is value N, the rotation the rest.
@@ -508,46 +558,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     return explain_interp(o.from, o.to, {o.common, conv, out_conv}, v, to_double(time_value("--at", o.at, units)), method);
   };
 
-  // Named records: a time field (t, time, timestamp, or --time-column's name or position),
-  // kept by name, then the rotation's fields as convert reads them: flat names and their
-  // families, or one member holding them ({"t": 0, "quat": [...]}, written back so).
-  io::Family time{{{"t"}, {"time"}, {"timestamp"}, {"%time"}, {"frame"}}, io::Family::Role::time, false};
-  if (time_name) {
-    refuse_rotation_field("--time-column", *time_name, o.from, conv);
-    time = io::Family::named(*time_name, io::Family::Role::time);
-  }
-  time.position = time_position;
-  const std::size_t out_count = output_count(o.to, out_conv);
-  const std::vector<std::string> out_names = field_names(o.to, out_conv, out_count);
-  for (std::size_t count : value_counts(o.from, conv)) {
-    std::vector<io::Family> in = {time};
-    for (io::Family& f : rotation_families(o.from, conv, count)) in.push_back(std::move(f));
-    const int rotation = static_cast<int>(in.size()) - 1;
-    std::vector<io::OutNames> outs = {io::OutNames{time.forms, 0}};
-    for (io::OutNames& n : rotation_outs(o.to, out_conv, rotation - 1, rotation)) outs.push_back(std::move(n));
-    if (!o.lerp.empty()) {  // records with the time and the rotation, but not --lerp's fields
-      flow.hints.push_back({io::Layout::flat(in, {}), "--lerp " + join(o.lerp) + ": the records have no such field"});
-    }
-    for (const std::string& f : o.lerp) {  // --lerp's fields, by their names
-      in.push_back(io::Family::named(f));
-      outs.push_back(io::OutNames{in.back().forms, static_cast<int>(in.size()) - 1});
-    }
-    flow.layouts.push_back(io::Layout::flat(std::move(in), std::move(outs)));
-  }
-  for (io::Hint& h : rotation_hints(o.from, conv)) flow.hints.push_back(std::move(h));
-  flow.lead = time_position;
-  flow.lead_flag = "--time-column " + o.common.time_column;
-  flow.keep_time = true;
-  for (const std::vector<std::string>& names : time.forms) {
-    if (time.position != 0) break;  // (a nested record names its time)
-    std::vector<std::string> members = {names.front(), std::string(rep_name(o.from))};
-    std::vector<std::string> out = {names.front()};
-    out.insert(out.end(), out_names.begin(), out_names.end());
-    members.insert(members.end(), o.lerp.begin(), o.lerp.end());
-    out.insert(out.end(), o.lerp.begin(), o.lerp.end());
-    flow.layouts.push_back(io::Layout::nested_member(std::move(members), std::move(out), std::string(rep_name(o.to)),
-                                                     nested_rows(o.to, out_conv), 1, n_extra));
-  }
+  add_layouts(flow, o, conv, out_conv, time_name, time_position);
   // The time (exact), the rotation (or pose), then --lerp's fields (each at its own size).
   flow.scales.clear();  // (the time is written as a field, as exact as it was read)
   for (Scale s : value_scales(o.to, out_conv)) {

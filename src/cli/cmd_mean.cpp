@@ -8,6 +8,7 @@
 #include "cli/driver.hpp"
 #include "cli/errors.hpp"
 #include "core/average.hpp"
+#include "core/constants.hpp"
 #include "core/errors.hpp"
 
 namespace orient::cli {
@@ -60,7 +61,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
     try {
       p = decode_pose(o.from, v, conv, notes);
     } catch (const InvalidValue& e) {  // (its index in the whole record)
-      throw InvalidValue(e.what(), e.value_index() < 0 ? -1 : e.value_index() + (weighted ? 1 : 0));
+      rethrow_at(e, weighted ? 1 : 0);
     }
     mean.add(p.q, w, p.t);
     layout = in.layout;
@@ -68,7 +69,7 @@ int run_mean(const MeanOptions& o, const std::vector<std::string>& args) {
   flow.aggregate = true;
   flow.end = [&](Sink& out) {
     if (mean.empty()) throw InvalidValue("no rotations (or only weights of 0) to average");
-    if (mean.definiteness() < 1e-12) {
+    if (mean.definiteness() < kMeanUndetermined) {
       std::fprintf(stderr, "orient: warning: the mean is not determined: two rotations are equally the mean\n");
     }
     std::vector<double> values;

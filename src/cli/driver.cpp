@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 
 #include "cli/errors.hpp"
@@ -508,34 +509,8 @@ unsigned stream_threads(const CommonOptions& opts, const Flow& flow, io::Format 
   return 1;
 }
 
-}  // namespace
-
-int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow) {
-  Diagnostics diag;
-  if (opts.explain && !flow.explain) throw UsageError("explain does not take this command (orient explain --help)");
-  if (opts.explain && args.empty()) throw UsageError("explain shows the steps for values given on the command line");
-  if (!args.empty()) {
-    if (const char* stream = opts.stream_option()) {  // (values given: no input is read)
-      throw UsageError(std::string(stream).append(" is for records read from a stream, but the values are given on "
-                                                  "the command line: give one or the other"));
-    }
-    return run_command_line(opts, args, flow, diag);
-  }
-
-  Fd in_fd(STDIN_FILENO);
-  std::string source = "stdin";
-  if (!opts.input.empty()) {
-    in_fd.open(opts.input, O_RDONLY, "reading");
-    source = opts.input;
-  }
-  refuse_output_is_input(in_fd.get(), source, opts.output);  // before anything is truncated
-  Fd out_fd(STDOUT_FILENO);
-  if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
-  io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
-
-  io::FdSource bytes(in_fd.get(), source);
-  io::LineInput input(bytes, source);
-
+// The input's layouts, names and groups: the command's, --to-columns, --columns.
+io::InputSpec input_spec(const CommonOptions& opts, const Flow& flow) {
   io::InputSpec spec;
   spec.layouts = flow.layouts;
   spec.hints = flow.hints;
@@ -572,6 +547,12 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   } catch (const io::NameError& e) {
     throw UsageError(e.what());
   }
+  return spec;
+}
+
+// The input's format (--format, --delimiter, --header, else detected), and in `spec` its
+// CSV delimiter and --header line.
+io::Format input_format(const CommonOptions& opts, io::LineInput& input, io::InputSpec& spec) {
   // --delimiter: -1 not given, 0 space (the text format), else the CSV delimiter.
   const int forced = opts.delimiter.empty() ? -1 : io::parse_delimiter(opts.delimiter).value_or(',');
   io::Format in_format =
@@ -589,6 +570,129 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
                    : !opts.header.empty()             ? io::delimiter_of(opts.header)
                    : in_format == io::Format::csv     ? io::detect_delimiter(input)
                                                       : ',';
+  return in_format;
+}
+
+// What a stream's run holds, for the part of it on threads.
+struct Stream {
+  const CommonOptions& opts;
+  const Flow& flow;
+  const std::string& source;
+  io::ByteSource& bytes;
+  io::LineInput& input;
+  io::Reader& reader;
+  io::Writer& writer;
+  io::Output& output;
+  const std::optional<io::Cleaner>& cleaner;
+  Diagnostics& diag;
+  Pump& pump;
+  io::Record& rec;
+  const std::function<void(const io::InputError&)>& fail;
+  int& status;
+};
+
+// The rest of a stream in blocks on `threads` (io/blocks), each read by a fork of the
+// reader and written by a fork of the writer, delivered here in input order.
+void run_in_blocks(const Stream& st, unsigned threads) {
+  const CommonOptions& opts = st.opts;
+  const Flow& flow = st.flow;
+  const std::string& source = st.source;
+  io::ByteSource& bytes = st.bytes;
+  io::LineInput& input = st.input;
+  io::Reader* const reader = &st.reader;
+  io::Writer* const writer = &st.writer;
+  io::Output& output = st.output;
+  const std::optional<io::Cleaner>& cleaner = st.cleaner;
+  Diagnostics& diag = st.diag;
+  Pump& pump = st.pump;
+  io::Record& rec = st.rec;
+  const auto& fail = st.fail;
+  int& status = st.status;
+  io::BlockPlan plan;
+  plan.threads = threads;
+  plan.block_bytes = opts.block_size;
+  plan.record_end = [&](std::string_view b) { return reader->record_end(b); };
+  plan.worker = [&]() -> std::function<void(io::Block&)> {
+    return [&, record = flow.per_thread()](io::Block& b) {
+      io::Output out(io::Output::kMemory, false);
+      out.buffer().reserve(2 * b.bytes.size());  // (about what a block's records become)
+      io::StringSource block_bytes(std::move(b.bytes));
+      io::LineInput lines(block_bytes, source, b.first_line);
+      const std::unique_ptr<io::Reader> r = reader->fork(lines);
+      const std::unique_ptr<io::Writer> w = writer->fork(out);
+      Diagnostics said(&b);
+      RecordSink s(*w, source, opts.strict, said, cleaner);
+      Pump p{flow, record, s, source};
+      io::Record one;
+      try {
+        p.run(*r, one, [&](const io::InputError& e) {
+          if (!opts.keep_going) throw e;
+          said.skipped(e);
+          b.status = kInvalidInput;
+        }, [] { return false; });
+      } catch (...) {  // (delivered in order, after the output before it)
+        b.stopped = std::current_exception();
+      }
+      b.out = std::move(out.buffer());
+      b.last_line = p.last_line;
+      b.last_column = p.last_column;
+    };
+  };
+  plan.deliver = [&](io::Block& b) {
+    output.append(b.out);
+    diag.repeat(b);
+    if (b.status != kSuccess) status = b.status;
+    if (b.last_line != 0) {
+      pump.last_line = b.last_line;
+      pump.last_column = b.last_column;
+    }
+    if (b.stopped) {
+      try {
+        std::rethrow_exception(b.stopped);
+      } catch (const io::InputError& e) {
+        fail(e);  // (throws)
+      }
+    }
+    return true;
+  };
+  io::BlockRest rest = io::run_blocks(bytes, input.take_buffered(), input.next_line_number(), plan);
+  if (!rest.cut) {  // a record no block holds: the rest on this thread
+    io::StringSource tail(std::move(rest.bytes), &bytes);
+    io::LineInput lines(tail, source, rest.first_line);
+    pump.run(*reader->fork(lines), rec, fail, [] { return false; });
+  }
+}
+
+}  // namespace
+
+int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow) {
+  Diagnostics diag;
+  if (opts.explain && !flow.explain) throw UsageError("explain does not take this command (orient explain --help)");
+  if (opts.explain && args.empty()) throw UsageError("explain shows the steps for values given on the command line");
+  if (!args.empty()) {
+    if (const char* stream = opts.stream_option()) {  // (values given: no input is read)
+      throw UsageError(std::string(stream).append(" is for records read from a stream, but the values are given on "
+                                                  "the command line: give one or the other"));
+    }
+    return run_command_line(opts, args, flow, diag);
+  }
+
+  Fd in_fd(STDIN_FILENO);
+  std::string source = "stdin";
+  if (!opts.input.empty()) {
+    in_fd.open(opts.input, O_RDONLY, "reading");
+    source = opts.input;
+  }
+  refuse_output_is_input(in_fd.get(), source, opts.output);  // before anything is truncated
+  Fd out_fd(STDOUT_FILENO);
+  if (!opts.output.empty()) out_fd.open(opts.output, O_WRONLY | O_CREAT | O_TRUNC, "writing");
+  io::Output output(out_fd.get(), opts.unbuffered || ::isatty(out_fd.get()) != 0);
+
+  io::FdSource bytes(in_fd.get(), source);
+  io::LineInput input(bytes, source);
+
+  io::InputSpec spec = input_spec(opts, flow);
+  const io::Format in_format = input_format(opts, input, spec);
   const char out_delimiter = in_format == io::Format::csv ? spec.delimiter : ',';
   std::unique_ptr<io::Reader> reader;
   try {
@@ -645,59 +749,9 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   } else if (!pump.run(*reader, rec, fail, [&] { return sink.written() > 0 && reader->fork(input) != nullptr; })) {
     // One thread until the first record is written (the header read, the output's shape
     // set), then the rest in blocks on `threads`, written here in order.
-    io::BlockPlan plan;
-    plan.threads = threads;
-    plan.block_bytes = opts.block_size;
-    plan.record_end = [&](std::string_view b) { return reader->record_end(b); };
-    plan.worker = [&]() -> std::function<void(io::Block&)> {
-      return [&, record = flow.per_thread()](io::Block& b) {
-        io::Output out(io::Output::kMemory, false);
-        out.buffer().reserve(2 * b.bytes.size());  // (about what a block's records become)
-        io::StringSource block_bytes(std::move(b.bytes));
-        io::LineInput lines(block_bytes, source, b.first_line);
-        const std::unique_ptr<io::Reader> r = reader->fork(lines);
-        const std::unique_ptr<io::Writer> w = writer->fork(out);
-        Diagnostics said(&b);
-        RecordSink s(*w, source, opts.strict, said, cleaner);
-        Pump p{flow, record, s, source};
-        io::Record one;
-        try {
-          p.run(*r, one, [&](const io::InputError& e) {
-            if (!opts.keep_going) throw e;
-            said.skipped(e);
-            b.status = kInvalidInput;
-          }, [] { return false; });
-        } catch (...) {  // (delivered in order, after the output before it)
-          b.stopped = std::current_exception();
-        }
-        b.out = std::move(out.buffer());
-        b.last_line = p.last_line;
-        b.last_column = p.last_column;
-      };
-    };
-    plan.deliver = [&](io::Block& b) {
-      output.append(b.out);
-      diag.repeat(b);
-      if (b.status != kSuccess) status = b.status;
-      if (b.last_line != 0) {
-        pump.last_line = b.last_line;
-        pump.last_column = b.last_column;
-      }
-      if (b.stopped) {
-        try {
-          std::rethrow_exception(b.stopped);
-        } catch (const io::InputError& e) {
-          fail(e);  // (throws)
-        }
-      }
-      return true;
-    };
-    io::BlockRest rest = io::run_blocks(bytes, input.take_buffered(), input.next_line_number(), plan);
-    if (!rest.cut) {  // a record no block holds: the rest on this thread
-      io::StringSource tail(std::move(rest.bytes), &bytes);
-      io::LineInput lines(tail, source, rest.first_line);
-      pump.run(*reader->fork(lines), rec, fail, [] { return false; });
-    }
+    run_in_blocks(Stream{opts, flow, source, bytes, input, *reader, *writer, output, cleaner, diag, pump, rec, fail,
+                         status},
+                  threads);
   }
   try {
     end();
@@ -749,7 +803,7 @@ int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
           try {
             m.map(all.subspan(g.first, g.count), out, notes);
           } catch (const InvalidValue& e) {
-            throw InvalidValue(e.what(), static_cast<int>(g.first) + std::max(e.value_index(), 0));
+            rethrow_at(e, static_cast<int>(g.first));
           }
           if (m.continuity) continuous(k, from);
         }

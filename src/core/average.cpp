@@ -154,14 +154,14 @@ bool VectorAlign::unique() const {
   horn(s_, n);
   const Eigen4 e = symmetric_eigen(n);
   const double scale = std::sqrt(aa_ * bb_);
-  return scale > 0 && e.values[0] - e.values[1] > 1e-9 * scale;
+  return scale > 0 && e.values[0] - e.values[1] > kAlignUndetermined * scale;
 }
 
 Quat VectorAlign::rotation() const {
   if (!unique()) {  // the smallest rotation from the first a to the first b
     const Vec3 a = glm::normalize(first_a_), b = glm::normalize(first_b_);
     const double d = glm::dot(a, b);
-    if (d < -1 + 1e-15) {  // opposite: a half turn about any axis perpendicular to a
+    if (d < -1 + kOppositeDot) {  // opposite: a half turn about any axis perpendicular to a
       const Vec3 axis = glm::normalize(std::abs(a.x) > 0.9 ? glm::cross(a, Vec3(0, 1, 0)) : glm::cross(a, Vec3(1, 0, 0)));
       return Quat(0, axis.x, axis.y, axis.z);
     }

@@ -64,4 +64,29 @@ inline constexpr double kLookAtParallel = 1e-12;
 inline constexpr double kCleanTolerance = 0x1p-47;
 inline constexpr int kCleanDigits = 10;
 
+/// Jacobi's eigen solver (core/average) gives eigenvalues of a 4x4 to a few ulps of its
+/// largest. Two quaternions' mean (Markley): when the gap between the two largest
+/// eigenvalues of M, over the total weight, is below this, the top eigenvector is not
+/// determined (two rotations equally the mean; mean warns).
+inline constexpr double kMeanUndetermined = 1e-12;
+/// Aligning vectors (Horn): a gap between the two largest eigenvalues below this times
+/// |a||b| leaves the rotation undetermined (one pair, or pairs along one line).
+inline constexpr double kAlignUndetermined = 1e-9;
+/// Two unit vectors whose dot product is within this of -1 are opposite: the rotation
+/// between them is a half turn about any perpendicular axis (a cross product that small
+/// has no direction).
+inline constexpr double kOppositeDot = 1e-15;
+/// Polar decomposition (nearest_rotation): a Newton step that moves the columns less than
+/// this has reached double precision.
+inline constexpr double kPolarConverged = 1e-15;
+/// check and identify: readings of an answer whose rotations are within this (degrees) are
+/// the same reading found twice, and two interpretations within it are equally close.
+inline constexpr double kSameReadingDegrees = 1e-9;
+/// check's rounding verdict: a given value within (1 + this) of a rounding unit of the
+/// expected one rounded is rounded correctly (the unit 10^-k is not exact in binary).
+inline constexpr double kRoundingUnitSlack = 1e-9;
+/// explain: a quaternion whose norm is within this of 1 is shown as unit, without the
+/// division by |q| (which changes it only by rounding).
+inline constexpr double kShownUnit = 1e-12;
+
 }  // namespace orient

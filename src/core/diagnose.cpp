@@ -215,7 +215,7 @@ Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
   std::vector<Reading> explains;  // (slips that make the same numbers count once)
   for (const Reading& r : slips(given_rep, given, conv)) {
     const bool seen = std::any_of(explains.begin(), explains.end(),
-                                  [&](const Reading& e) { return degrees_apart(e.q, r.q) < 1e-9; });
+                                  [&](const Reading& e) { return degrees_apart(e.q, r.q) < kSameReadingDegrees; });
     if (degrees_apart(want, r.q) <= tolerance && !seen) explains.push_back(r);
   }
   if (explains.size() == 1) {
@@ -319,7 +319,7 @@ RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decima
     RoundingVerdict v{true, f, {}};
     for (std::size_t k = 0; k < f.size(); ++k) {
       const double rounded = std::round(f[k] / unit) * unit;  // the expected, to the places given
-      if (std::abs(given[k] - rounded) > unit * (1 + 1e-9)) {
+      if (std::abs(given[k] - rounded) > unit * (1 + kRoundingUnitSlack)) {
         v.right = false;
         v.wrong.push_back(k);
       }
@@ -417,7 +417,7 @@ std::vector<Interpretation> identify(Rep input_rep, std::span<const double> inpu
   };
   std::stable_sort(found.begin(), found.end(), [&](const Interpretation& x, const Interpretation& y) {
     // Closest first; within rounding noise of each other, the fewest flags first.
-    if (std::abs(x.degrees - y.degrees) > 1e-9) return x.degrees < y.degrees;
+    if (std::abs(x.degrees - y.degrees) > kSameReadingDegrees) return x.degrees < y.degrees;
     return words(x) < words(y);
   });
   return found;

@@ -19,4 +19,11 @@ class InvalidValue : public std::runtime_error {
   int value_index_;
 };
 
+/// The one rule of error positions: `e`, about values that stand from index `first` in a
+/// record, as an error of the record: the value it names moved by `first`, or, when it
+/// names none (a zero quaternion), the first of those values.
+[[noreturn]] inline void rethrow_at(const InvalidValue& e, int first) {
+  throw InvalidValue(e.what(), first + (e.value_index() < 0 ? 0 : e.value_index()));
+}
+
 }  // namespace orient

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
+
 namespace orient {
 
 Mat3 quat_to_mat(const Quat& q) {
@@ -60,8 +62,6 @@ double orthogonality_error(const Mat3& m) {
 }
 
 Mat3 nearest_rotation(const Mat3& m) {
-  // A step that moves the columns less than this has reached double precision.
-  constexpr double kConverged = 1e-15;
   constexpr int kMaxSteps = 50;
   Mat3 x = m;
   // Quadratic convergence: from 0.1 off orthogonal, under 10 steps reach double precision.
@@ -70,7 +70,7 @@ Mat3 nearest_rotation(const Mat3& m) {
     double change = 0;
     for (int c = 0; c < 3; ++c) change = std::fmax(change, glm::length(next[c] - x[c]));
     x = next;
-    if (change <= kConverged) break;
+    if (change <= kPolarConverged) break;
   }
   return x;
 }

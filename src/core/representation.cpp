@@ -841,8 +841,9 @@ Quat decode_part(Rep rep, std::span<const double> values, const Convention& conv
   try {
     return decode(rep, values, conv, notes);
   } catch (const InvalidValue& e) {
-    if (e.value_index() < 0) throw;
-    throw InvalidValue(e.what(), static_cast<int>(index(static_cast<std::size_t>(e.value_index()))));
+    // (the one rule of core/errors.hpp, through the layout's index: a message naming no
+    // value points at the rotation's first)
+    throw InvalidValue(e.what(), static_cast<int>(index(static_cast<std::size_t>(std::max(e.value_index(), 0)))));
   }
 }
 
