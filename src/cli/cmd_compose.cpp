@@ -49,8 +49,8 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   const std::optional<Pose> right = fixed("--right", o.right);
   const std::size_t fixed_count = (left ? 1U : 0U) + (right ? 1U : 0U);
 
-  Mapping m;
-  m.accepts = [&](std::size_t n) {
+  Flow m;
+  m.accepts = [&](std::size_t n, bool) {
     const std::size_t size = factor_size(o.from, n, conv);
     return size != 0 && n / size + fixed_count >= 2;
   };
@@ -101,7 +101,7 @@ int run_compose(const ComposeOptions& o, const std::vector<std::string>& args) {
   m.explain = [&](std::span<const double> v) {
     return explain_compose(o.from, o.to, {o.common, conv, out_conv}, v, factor_size(o.from, v.size(), conv), left, right);
   };
-  return run_mapping(o.common, args, m);
+  return run_flow(o.common, args, m);
 }
 
 }  // namespace

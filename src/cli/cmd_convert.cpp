@@ -23,8 +23,8 @@ struct ConvertOptions {
 int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
-  Mapping m;
-  m.accepts = [from = o.from, &conv](std::size_t n) { return takes_count(from, n, conv); };
+  Flow m;
+  m.accepts = [from = o.from, &conv](std::size_t n, bool) { return takes_count(from, n, conv); };
   m.expects = describe_values(o.from, conv);
   if (!conv.pose) m.pose_takes = [&](std::size_t n) { Convention p = conv; p.pose = true; return takes_count(o.from, n, p); };
   if (conv.pose) {
@@ -42,7 +42,7 @@ int run_convert(const ConvertOptions& o, const std::vector<std::string>& args) {
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
   m.scales = value_scales(o.to, out_conv, Scale{});  // (a translation is copied: exact)
   m.explain = [&](std::span<const double> v) { return explain_conversion(o.from, o.to, {o.common, conv, out_conv}, v); };
-  return run_mapping(o.common, args, m);
+  return run_flow(o.common, args, m);
 }
 
 // The help's example of A2B: 90 degrees about z read as A, with what orient writes for it

@@ -32,14 +32,14 @@ int run_distance(const DistanceOptions& o, const std::vector<std::string>& args)
     }
   }
   const double unit = conv.unit == AngleUnit::degrees ? 180 / kPi : 1;
-  Mapping m;
+  Flow m;
   auto half = [&](std::size_t n) -> std::size_t {
     for (std::size_t c : value_counts(o.from)) {
       if (n == 2 * c) return c;
     }
     return 0;
   };
-  m.accepts = [&](std::size_t n) { return reference ? takes_count(o.from, n) : half(n) != 0; };
+  m.accepts = [&](std::size_t n, bool) { return reference ? takes_count(o.from, n) : half(n) != 0; };
   m.expects = reference ? describe_values(o.from, conv) : "two rotations of " + describe_values(o.from, conv);
   m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
     if (reference) {
@@ -63,7 +63,7 @@ int run_distance(const DistanceOptions& o, const std::vector<std::string>& args)
     m.layouts.push_back(io::Layout::flat(std::move(in), {io::OutNames{{{"angle"}}, -1}}));
   }
   m.scales = {Scale{Scale::Kind::fixed, half_turn(conv.unit)}};
-  return run_mapping(o.common, args, m);
+  return run_flow(o.common, args, m);
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ struct InverseOptions {
 int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
-  Mapping m;
-  m.accepts = [&](std::size_t n) { return takes_count(o.from, n, conv); };
+  Flow m;
+  m.accepts = [&](std::size_t n, bool) { return takes_count(o.from, n, conv); };
   m.expects = describe_values(o.from, conv);
   if (!conv.pose) m.pose_takes = [&](std::size_t n) { Convention p = conv; p.pose = true; return takes_count(o.from, n, p); };
   const bool clean = o.common.cleans();
@@ -38,7 +38,7 @@ int run_inverse(const InverseOptions& o, const std::vector<std::string>& args) {
   if (o.common.continuous) m.continuity.emplace(o.to, out_conv);
   m.scales = value_scales(o.to, out_conv, Scale{});  // (the translation cleaned by written())
   m.explain = [&](std::span<const double> v) { return explain_inverse(o.from, o.to, {o.common, conv, out_conv}, v); };
-  return run_mapping(o.common, args, m);
+  return run_flow(o.common, args, m);
 }
 
 }  // namespace

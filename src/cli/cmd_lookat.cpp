@@ -32,8 +32,8 @@ int run_lookat(const LookAtOptions& o, const std::vector<std::string>& args) {
     throw UsageError("--forward-axis and --up-axis are one axis: give two perpendicular ones");
   }
   const Vec3 world_up(0, 0, 1);  // the frame's up, the default UP
-  Mapping m_;
-  m_.accepts = [](std::size_t n) { return n == 3 || n == 6; };
+  Flow m_;
+  m_.accepts = [](std::size_t n, bool) { return n == 3 || n == 6; };
   m_.expects = "a direction (3 values), or a direction and an up vector (6)";
   m_.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
     for (std::size_t n = 0; n < in.size(); ++n) {
@@ -61,7 +61,7 @@ int run_lookat(const LookAtOptions& o, const std::vector<std::string>& args) {
   }
   if (o.common.continuous) m_.continuity.emplace(o.to, out_conv);
   m_.scales = value_scales(o.to, out_conv, Scale{});
-  return run_mapping(o.common, args, m_);
+  return run_flow(o.common, args, m_);
 }
 
 }  // namespace

@@ -34,8 +34,8 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
     }
   }
   const bool clean = o.common.cleans();
-  Mapping m;
-  m.accepts = [&](std::size_t n) {
+  Flow m;
+  m.accepts = [&](std::size_t n, bool) {
     return by ? n == 3 : n > 3 && takes_count(o.from, n - 3, conv);
   };
   m.expects = by ? std::string("3 point coordinates (x y z)")
@@ -67,7 +67,7 @@ int run_rotate(const RotateOptions& o, const std::vector<std::string>& args) {
   }
   m.scales.assign(3, Scale{});  // (cleaned by written(): each component at its own terms' scale)
   m.explain = [&](std::span<const double> v) { return explain_rotate(o.from, {o.common, conv, out_conv}, v, by); };
-  return run_mapping(o.common, args, m);
+  return run_flow(o.common, args, m);
 }
 
 }  // namespace

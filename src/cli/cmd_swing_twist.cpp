@@ -35,8 +35,8 @@ int run_swing_twist(const SwingTwistOptions& o, const std::vector<std::string>& 
     axis = Vec3(a.x, a.y, a.z);
   }
   const double unit = out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1;
-  Mapping m;
-  m.accepts = [&](std::size_t n) { return takes_count(o.from, n, conv); };
+  Flow m;
+  m.accepts = [&](std::size_t n, bool) { return takes_count(o.from, n, conv); };
   m.expects = describe_values(o.from, conv);
   m.map = [&](std::span<const double> in, std::vector<double>& out, Notes& notes) {
     const SwingTwist st = swing_twist(decode(o.from, in, conv, notes), axis);
@@ -84,7 +84,7 @@ int run_swing_twist(const SwingTwistOptions& o, const std::vector<std::string>& 
   m.explain = [&](std::span<const double> v) {
     return explain_swing_twist(o.from, o.to, {o.common, conv, out_conv}, v, axis, o.twist_angle);
   };
-  return run_mapping(o.common, args, m);
+  return run_flow(o.common, args, m);
 }
 
 }  // namespace

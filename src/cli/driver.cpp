@@ -663,9 +663,74 @@ void run_in_blocks(const Stream& st, unsigned threads) {
   }
 }
 
+// A flow that maps (Flow::map) with its record functions: each --columns group on its own,
+// --continuous per group, the positional layout; one per thread unless continuous.
+Flow mapped(const Flow& mapping) {
+  Flow flow = mapping;
+  flow.groups = true;
+  if (mapping.continuity) {  // continuous angles leave their ranges: -180 stays -180
+    for (Scale& s : flow.scales) s.half_open = false;
+  }
+  // A record function with its own output buffers (one per thread under --threads).
+  auto make = [&mapping]() -> Flow::Record {
+    struct State {
+      std::vector<double> out;
+      io::Record shaped;                   // a positional record given the positional layout
+      std::vector<Continuity> continuity;  // one for each group of a record
+    };
+    // The uncommon records out of line, so that the common one's call is lean (the hot path).
+    auto rest = [](const Flow& m, State& s, const io::Record& in, Sink& sink,
+                   Notes& notes) __attribute__((noinline)) {
+      std::vector<double>& out = s.out;
+      auto continuous = [&](std::size_t group, std::size_t from) {
+        while (s.continuity.size() <= group) s.continuity.push_back(*m.continuity);
+        s.continuity[group].apply(std::span<double>(out).subspan(from));
+      };
+      if (in.groups.empty()) {
+        m.map(in.values, out, notes);
+        if (m.continuity) continuous(0, 0);
+      } else {  // --columns: each rotation of the record on its own, its output in its place
+        const std::span<const double> all(in.values);
+        for (std::size_t k = 0; k < in.groups.size(); ++k) {
+          const io::Group& g = in.groups[k];
+          const std::size_t from = out.size();
+          try {
+            m.map(all.subspan(g.first, g.count), out, notes);
+          } catch (const InvalidValue& e) {
+            rethrow_at(e, static_cast<int>(g.first));
+          }
+          if (m.continuity) continuous(k, from);
+        }
+      }
+      if (m.positional && in.layout == nullptr && in.groups.empty()) {
+        s.shaped = in;
+        s.shaped.layout = &*m.positional;
+        sink.emit(s.shaped, out);
+        return;
+      }
+      sink.emit(in, out);
+    };
+    return [&mapping, rest, s = std::make_shared<State>()](const io::Record& in, Sink& sink, Notes& notes) {
+      s->out.clear();
+      if (!in.groups.empty() || mapping.continuity || mapping.positional) {
+        rest(mapping, *s, in, sink, notes);
+        return;
+      }
+      mapping.map(in.values, s->out, notes);  // one rotation: the common record
+      sink.emit(in, s->out);
+    };
+  };
+  flow.record = make();
+  if (!mapping.continuity) flow.per_thread = make;
+  flow.one_thread = "--continuous keeps each record's values near the record's before it";
+  return flow;
+}
+
+
 }  // namespace
 
 int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow) {
+  if (flow.map && !flow.record) return run_flow(opts, args, mapped(flow));  // (flow outlives the call)
   Diagnostics diag;
   if (opts.explain && !flow.explain) throw UsageError("explain does not take this command (orient explain --help)");
   if (opts.explain && args.empty()) throw UsageError("explain shows the steps for values given on the command line");
@@ -761,75 +826,6 @@ int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, co
   writer->finish();
   output.flush();
   return status;
-}
-
-int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
-                const Mapping& mapping) {
-  Flow flow;
-  flow.accepts = [&](std::size_t n, bool) { return mapping.accepts(n); };
-  flow.expects = mapping.expects;
-  flow.layouts = mapping.layouts;
-  flow.groups = true;
-  flow.scales = mapping.scales;
-  flow.explain = mapping.explain;
-  flow.pose_takes = mapping.pose_takes;
-  flow.hints = mapping.hints;
-  if (mapping.continuity) {  // continuous angles leave their ranges: -180 stays -180
-    for (Scale& s : flow.scales) s.half_open = false;
-  }
-  // A record function with its own output buffers (one per thread under --threads).
-  auto make = [&mapping]() -> Flow::Record {
-    struct State {
-      std::vector<double> out;
-      io::Record shaped;                   // a positional record given the positional layout
-      std::vector<Continuity> continuity;  // one for each group of a record
-    };
-    // The uncommon records out of line, so that the common one's call is lean (the hot path).
-    auto rest = [](const Mapping& m, State& s, const io::Record& in, Sink& sink,
-                   Notes& notes) __attribute__((noinline)) {
-      std::vector<double>& out = s.out;
-      auto continuous = [&](std::size_t group, std::size_t from) {
-        while (s.continuity.size() <= group) s.continuity.push_back(*m.continuity);
-        s.continuity[group].apply(std::span<double>(out).subspan(from));
-      };
-      if (in.groups.empty()) {
-        m.map(in.values, out, notes);
-        if (m.continuity) continuous(0, 0);
-      } else {  // --columns: each rotation of the record on its own, its output in its place
-        const std::span<const double> all(in.values);
-        for (std::size_t k = 0; k < in.groups.size(); ++k) {
-          const io::Group& g = in.groups[k];
-          const std::size_t from = out.size();
-          try {
-            m.map(all.subspan(g.first, g.count), out, notes);
-          } catch (const InvalidValue& e) {
-            rethrow_at(e, static_cast<int>(g.first));
-          }
-          if (m.continuity) continuous(k, from);
-        }
-      }
-      if (m.positional && in.layout == nullptr && in.groups.empty()) {
-        s.shaped = in;
-        s.shaped.layout = &*m.positional;
-        sink.emit(s.shaped, out);
-        return;
-      }
-      sink.emit(in, out);
-    };
-    return [&mapping, rest, s = std::make_shared<State>()](const io::Record& in, Sink& sink, Notes& notes) {
-      s->out.clear();
-      if (!in.groups.empty() || mapping.continuity || mapping.positional) {
-        rest(mapping, *s, in, sink, notes);
-        return;
-      }
-      mapping.map(in.values, s->out, notes);  // one rotation: the common record
-      sink.emit(in, s->out);
-    };
-  };
-  flow.record = make();
-  if (!mapping.continuity) flow.per_thread = make;
-  flow.one_thread = "--continuous keeps each record's values near the record's before it";
-  return run_flow(opts, args, flow);
 }
 
 }  // namespace orient::cli

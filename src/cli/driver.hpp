@@ -16,33 +16,6 @@
 
 namespace orient::cli {
 
-/// What a command does to one record. It knows nothing of formats or positions.
-struct Mapping {
-  /// The value counts the command takes per record, and what they are, for messages.
-  std::function<bool(std::size_t)> accepts;
-  std::string expects;
-  /// Maps one record's values to output values; throws InvalidValue for a bad value.
-  /// Called from several threads at once (--threads): it keeps no state.
-  std::function<void(std::span<const double> in, std::vector<double>& out, Notes& notes)> map;
-  /// How records with named fields name the values, tried in order (see io::Layout).
-  std::vector<io::Layout> layouts;
-  /// Names that a flag would read (for messages: rotation_hints).
-  std::vector<io::Hint> hints;
-  /// How positional records are written, when not as positional (--to all: labelled).
-  std::optional<io::Layout> positional;
-  /// --continuous: how the output is kept continuous; a copy per --columns group.
-  std::optional<Continuity> continuity;
-  /// The scale of each output value of one rotation (value_scales), for the default
-  /// output's cleaning (io::Cleaner); empty: every value written exactly.
-  std::vector<Scale> scales;
-  /// orient explain: the worked steps for one record's values (cli/explain.hpp), written
-  /// before its output; empty: the command cannot be explained.
-  std::function<std::string(std::span<const double> in)> explain;
-  /// Without --pose, whether the command would take a count as a pose (for the message of
-  /// a wrong count: "12 values are a pose ... give --pose"); empty: never.
-  std::function<bool(std::size_t)> pose_takes;
-};
-
 /// Where a flow writes its output records.
 class Sink {
  public:
@@ -53,8 +26,10 @@ class Sink {
   ~Sink() = default;
 };
 
-/// A command whose records are not one in, one out (interp): each input record may emit
-/// any number of output records, and the end of the input may emit more.
+/// What a command does to records. Most map one record's values to output values
+/// (`map`: convert, inverse, compose, rotate ...); the others (interp, delta, mean) give
+/// `record`, which may emit any number of output records, and `end`, called after the
+/// input, which may emit more.
 struct Flow {
   using Record = std::function<void(const io::Record& in, Sink& out, Notes& notes)>;
   /// The value counts taken per record, from the command line (true) or a stream.
@@ -69,6 +44,14 @@ struct Flow {
   /// Whether the reader keeps the text of each record's time, the first value (interp's
   /// exact times: io::Record::time).
   bool keep_time = false;
+  /// One in, one out: maps one rotation's values to output values, each --columns group
+  /// of a record on its own; throws InvalidValue for a bad value. Called from several
+  /// threads at once (--threads): it keeps no state. run_flow makes `record` of it.
+  std::function<void(std::span<const double> in, std::vector<double>& out, Notes& notes)> map;
+  /// With `map`: how positional records are written, when not as positional (--to all:
+  /// labelled), and --continuous's state (a copy per --columns group).
+  std::optional<io::Layout> positional;
+  std::optional<Continuity> continuity;
   /// Called per input record (line 0: the command line); throws InvalidValue for a bad
   /// value, io::InputError for a bad record.
   Record record;
@@ -84,24 +67,24 @@ struct Flow {
   /// record, without --keep-going, it is not called (an aggregate of some records would
   /// be a wrong answer); interp's end instead writes what the records before determine.
   bool aggregate = false;
-  /// Whether a record may hold several --columns groups (a Mapping maps each on its own);
+  /// Whether a record may hold several --columns groups (`map` maps each on its own);
   /// otherwise a record holds one.
   bool groups = false;
-  /// The scale of each value of an output record, as Mapping::scales.
+  /// The scale of each output value of one rotation (value_scales), for the default
+  /// output's cleaning (io::Cleaner); empty: every value written exactly.
   std::vector<Scale> scales;
-  /// orient explain: as Mapping::explain, for the command line's one record.
+  /// orient explain: the worked steps for the command line's one record (cli/explain.hpp),
+  /// written before its output; empty: the command cannot be explained.
   std::function<std::string(std::span<const double> in)> explain;
-  std::function<bool(std::size_t)> pose_takes;  // as Mapping::pose_takes
+  /// Without --pose, whether the command would take a count as a pose (for the message of
+  /// a wrong count: "12 values are a pose ... give --pose"); empty: never.
+  std::function<bool(std::size_t)> pose_takes;
 };
 
-/// Runs `flow` over the command-line values or the input stream, like run_mapping.
-int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow);
-
-/// Runs `mapping` over `args` (the values given on the command line, one record printed as
+/// Runs `flow` over `args` (the values given on the command line, one record printed as
 /// text) or, when there are none, over the records of --input or standard input.
 /// Returns the exit status; throws UsageError, io::InputError, io::IoError.
-int run_mapping(const CommonOptions& opts, const std::vector<std::string>& args,
-                const Mapping& mapping);
+int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow);
 
 /// An argument that is an option, not a value: "-x", "--bogus" (but not "-0.5", "-inf",
 /// "-pi/2").
