@@ -52,6 +52,8 @@ add_library(orient_cli STATIC
   cli/files.cpp
   cli/options.cpp
   cli/driver.cpp
+  cli/layouts.cpp
+  cli/values.cpp
   cli/cmd_convert.cpp
   cli/cmd_compose.cpp
   cli/cmd_inverse.cpp

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/layouts.hpp"
 #include "cli/options.hpp"
+#include "cli/values.hpp"
 #include "core/continuity.hpp"
 #include "core/representation.hpp"
 #include "io/record.hpp"
@@ -85,67 +87,5 @@ struct Flow {
 /// text) or, when there are none, over the records of --input or standard input.
 /// Returns the exit status; throws UsageError, io::InputError, io::IoError.
 int run_flow(const CommonOptions& opts, const std::vector<std::string>& args, const Flow& flow);
-
-/// An argument that is an option, not a value: "-x", "--bogus" (but not "-0.5", "-inf",
-/// "-pi/2").
-bool looks_like_option(const std::string& arg);
-
-/// The values given on the command line as one record (columns: value numbers), angles
-/// such as pi/4 or 45° in `unit`. Throws UsageError for an option among them,
-/// io::InputError for a non-number.
-io::Record command_line_record(const std::vector<std::string>& args, AngleUnit unit = AngleUnit::degrees);
-
-/// For a wrong count of command-line values: a hint when an argument such as 0,966 looks
-/// like one value written with a decimal comma (never guessed); empty otherwise.
-std::string decimal_comma_hint(const std::vector<std::string>& args);
-
-/// A computed vector as it is written: each component cleaned at its own scale (the
-/// magnitude of the terms that made it) when `clean`, an exact copy never (Traced). The
-/// commands that compute points and translations clean them so, and give them exact
-/// scales for the sink: a value of an exact operation (an identity, a quarter turn's
-/// permutation, a copy) is written as given.
-Vec3 written(const Traced& v, bool clean);
-
-/// Parses values given to an option such as --left or --by ("0.9 0.4 0 0" or "0.9,0.4,0,0").
-std::vector<double> parse_values(const std::string& flag, const std::string& text);
-
-/// An axis given to an option (swing-twist's --axis, lookat's --forward-axis): x, y or z
-/// with an optional sign, or when `vectors` three numbers ("0 0 1", 0,0,1), made a unit
-/// vector. Throws UsageError naming `flag` for anything else or a vector of no direction.
-Vec3 parse_axis(const std::string& flag, const std::string& text, bool vectors);
-
-/// The rows a matrix written as `rep` under `conv` is nested in JSON as: 3 or 4 (4x3 for
-/// a pose's row vectors); 0 for other representations.
-std::size_t nested_rows(Rep rep, const Convention& conv);
-
-/// The parts of Rep::all written under `conv`: each representation's name, values, label.
-std::vector<io::Part> all_parts(const Convention& conv);
-
-/// The families of one rotation (or pose) of `rep` under `conv` listed as `count` values:
-/// a pose's position (tx ty tz, and x y z, px py pz, pos_x... as tools name it), then the
-/// rotation's names and the families tools give them; a matrix pose's entries are one.
-/// `suffix` follows every name (compose's factors: w1 x1 y1 z1).
-std::vector<io::Family> rotation_families(Rep rep, const Convention& conv, std::size_t count,
-                                          const std::string& suffix = "");
-
-/// The output names of one rotation (or pose) of `to` under `out_conv`: the position's
-/// keep the prefix and spelling of the input's family `position_source`, the rotation's
-/// those of `rotation_source` (-1: none, orient's own names).
-std::vector<io::OutNames> rotation_outs(Rep to, const Convention& out_conv, int position_source,
-                                        int rotation_source);
-
-/// The layouts of a record holding one rotation of `from` under `conv` (flat names, and
-/// nested {"<from>": [...]}) whose output is one rotation of `to` under `out_conv`.
-std::vector<io::Layout> rotation_layouts(Rep from, Rep to, const Convention& conv,
-                                         const Convention& out_conv);
-
-/// Throws UsageError when `name`, given to `flag` for another field (a time, a weight),
-/// is one of the names of a rotation (or pose) of `rep` under `conv`: it would take a
-/// component as the time (interp --time-column w, mean --weights w).
-void refuse_rotation_field(const std::string& flag, const std::string& name, Rep rep, const Convention& conv);
-
-/// Names a flag would read as a rotation of `from` (x y z for the angles about x, y, z
-/// without --xyz-angles), with the flag: for messages.
-std::vector<io::Hint> rotation_hints(Rep from, const Convention& conv);
 
 }  // namespace orient::cli
