@@ -106,10 +106,7 @@ void emit_timed(State& st, const io::Record& in, Sink& out) {
   const io::Layout* l = grouped ? shaped.groups.front().layout : shaped.layout;
   if (l != st.layout_of || l == nullptr) {
     st.layout_of = l;
-    if (l != nullptr) {
-      st.layout = *l;
-      if (!st.layout.out.empty()) st.layout.out.erase(st.layout.out.begin());
-    }
+    if (l != nullptr) st.layout = l->time_apart();
   }
   const std::size_t at = grouped ? shaped.groups.front().at : shaped.values_at;
   shaped.passthrough.insert(shaped.passthrough.begin() + static_cast<std::ptrdiff_t>(at),

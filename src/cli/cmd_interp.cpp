@@ -272,10 +272,8 @@ class Interpolator {
     sample_.values_at = 1;
     sample_.layout = nullptr;
     if (l == nullptr) return;
-    sample_layout_ = *l;
+    sample_layout_ = l->time_apart();
     sample_.passthrough.front().name = l->out.empty() ? "t" : l->out.front();
-    if (!sample_layout_.out.empty()) sample_layout_.out.erase(sample_layout_.out.begin());
-    if (sample_layout_.nested && sample_layout_.leading > 0) --sample_layout_.leading;
     sample_.layout = &sample_layout_;
   }
 

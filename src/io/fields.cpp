@@ -443,6 +443,13 @@ Layout Layout::written(std::vector<std::string> out) {
   return l;
 }
 
+Layout Layout::time_apart() const {
+  Layout l = *this;
+  if (!l.out.empty()) l.out.erase(l.out.begin());
+  if (l.nested && l.leading > 0) --l.leading;
+  return l;
+}
+
 Layout Layout::nested_member(std::vector<std::string> members, std::vector<std::string> out,
                              std::string nested_out, std::size_t group, std::size_t leading, std::size_t trailing) {
   Layout l;

@@ -87,6 +87,11 @@ struct Layout {
   static Layout nested_member(std::vector<std::string> members, std::vector<std::string> out,
                               std::string nested_out, std::size_t group, std::size_t leading = 0,
                               std::size_t trailing = 0);
+
+  /// This layout for records that write their first output value, a time, as a field of
+  /// their own (its text exact): `out` less its first name, a nested member's leading
+  /// members one fewer. interp's samples and delta's motions are written under it.
+  Layout time_apart() const;
 };
 
 /// A field that is not part of the rotation: kept, value and place, in the output.
