@@ -9,11 +9,9 @@
   let reps = [];  // the representations, as orient --help names them
   const FLAGS = [['--radians', 'radians'], ['--scalar-last', 'x y z w'], ['--row-vectors', 'row vectors'],
     ['--column-major', 'column major'], ['--4x4', '4x4'], ['--canonical', 'w ≥ 0'], ['--exact', 'exact doubles']];
-  // Options of the output side, and those that take a value: left out of the picture's runs.
-  const OUTPUT_VALUED = ['--to', '--to-preset', '--to-order', '--to-frame', '--to-columns', '--output-format',
-    '--precision', '--output'];
-  const OUTPUT_FLAGS = ['--to-radians', '--to-degrees', '--to-scalar-last', '--to-scalar-first', '--to-row-vectors',
-    '--to-column-vectors', '--to-column-major', '--to-row-major', '--exact', '--continuous', '--unbuffered'];
+  // Options of the output side, left out of the picture's runs (which set --to themselves):
+  // those orient's help lists under the output's headings, and whether each takes a value.
+  const OUTPUT = new Map([['--to', true]]);
   const SCALE = 90;  // pixels a unit
   const COS30 = Math.sqrt(3) / 2;
 
@@ -112,10 +110,10 @@
     const kept = [];
     for (let i = 0; i < a.length; ++i) {
       const name = a[i].split('=')[0];
-      if (OUTPUT_VALUED.includes(name)) {
-        if (!a[i].includes('=')) ++i;
-      } else if (!OUTPUT_FLAGS.includes(name)) {
+      if (!OUTPUT.has(name)) {
         kept.push(a[i]);
+      } else if (OUTPUT.get(name) && !a[i].includes('=')) {
+        ++i;  // (its value)
       }
     }
     const head = stdin.split('\n').slice(0, 2).join('\n') + '\n';  // a header and a record
@@ -230,6 +228,15 @@
       if (!m) throw new Error('orient convert --help lists no values of ' + flag);
       return m[1].split(' ');
     };
+    // The output side: the options under the headings of the output's conventions and of
+    // Output, a value when help names one (--to-order SEQ).
+    let heading = '';
+    for (const line of help.split('\n')) {
+      const h = /^(\S.*):$/.exec(line);
+      if (h) heading = h[1];
+      const o = /^\s+(--[a-z0-9-]+)( [A-Z|,.]+)?\s/.exec(line);
+      if (o && (heading.startsWith('Conventions of the output') || heading === 'Output')) OUTPUT.set(o[1], !!o[2]);
+    }
     reps = values('--from', 'REP');
     for (const id of ['from', 'to']) reps.forEach((r) => option($(id), r));
     option($('to'), 'all');

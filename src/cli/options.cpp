@@ -735,7 +735,8 @@ const char* heading(unsigned groups) {
   if ((groups & (kConventions | kPose)) != 0) return "Conventions";
   if ((groups & (kOutputConventions | kOutputFrame)) != 0) return "Conventions of the output (default: as the input's)";
   if ((groups & kTime) != 0) return "Times";
-  return "Input and output";
+  if ((groups & (kRecordsOut | kTextOut | kContinuity)) != 0) return "Output";
+  return "Input";
 }
 
 // Why a command without these groups does not take the option.
