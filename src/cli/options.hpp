@@ -1,6 +1,7 @@
 // The options every command shares: conventions, output, error policy, times. Each is one
-// row of the table in options.cpp (name, capability group, value kind, help, field, check),
-// from which the parser, --help, the reason a command refuses it, and the completions come.
+// row of the table in options.cpp (name, capability groups, value kind, help line, field,
+// check, man page section and entry), from which the parser, --help, the reason a command
+// refuses it, the man page's entries and the completions come.
 #pragma once
 
 #include <memory>
