@@ -61,7 +61,7 @@ int run_align(const AlignOptions& o, const std::vector<std::string>& args) {
       std::fprintf(stderr, "orient: warning: fewer than two independent pairs: the rotation is not unique; the "
                            "smallest one taking the first a to the first b is written\n");
     }
-    const Quat r = align.rotation();
+    const UnitQuat r = align.rotation();
     std::vector<double> values;
     Notes notes;
     encode(o.to, r, out_conv, values, notes);

@@ -105,7 +105,7 @@ std::string expected_values(const std::vector<double>& e, int places) {
 // What the answer should have been, in its representation and conventions.
 std::string expected_line(Rep given_rep, std::span<const double> expected, Rep expected_rep, const Convention& conv) {
   Notes notes;
-  const Quat want = decode(expected_rep, expected, conv, notes);
+  const UnitQuat want = decode(expected_rep, expected, conv, notes);
   std::vector<double> v;
   encode(given_rep, want, conv, v, notes);
   const std::string as = !info(given_rep).matrix ? describe_values(given_rep, conv)
@@ -149,7 +149,7 @@ std::string command_line_verdict(const CheckOptions& o, const std::vector<std::s
                          (a.decimals[0] == 0 || a.decimals[0] > kRoundedPlaces);
     if (rounded) {
       Notes notes;
-      const Quat want = decode(o.from, v.first(split), conv, notes);
+      const UnitQuat want = decode(o.from, v.first(split), conv, notes);
       const RoundingVerdict r = judge_rounded(o.given, v.subspan(split), places, want, conv);
       const std::string decimals = std::to_string(places) + (places == 1 ? " decimal" : " decimals");
       const std::string shown = expected_values(r.expected, places);

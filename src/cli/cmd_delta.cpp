@@ -167,7 +167,7 @@ void motion_values(const Plan& plan, const Convention& out_conv, const Pose& d, 
                    std::vector<double>& values, Notes& notes) {
   const double unit = out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1;
   if (plan.what == Output::angle) {
-    values.push_back(angle_between(Quat(1, 0, 0, 0), d.q) * unit);
+    values.push_back(angle_between(UnitQuat(), d.q) * unit);
   } else if (plan.what == Output::velocity) {
     const Vec3 w = quat_to_rotvec(d.q) / seconds * unit;
     values.insert(values.end(), {w.x, w.y, w.z});

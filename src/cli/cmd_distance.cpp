@@ -22,7 +22,7 @@ struct DistanceOptions {
 
 int run_distance(const DistanceOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
-  std::optional<Quat> reference;
+  std::optional<UnitQuat> reference;
   if (!o.reference.empty()) {
     Notes notes;
     try {
@@ -47,8 +47,8 @@ int run_distance(const DistanceOptions& o, const std::vector<std::string>& args)
       return;
     }
     const std::size_t n = half(in.size());
-    const Quat a = decode(o.from, in.first(n), conv, notes);
-    Quat b;
+    const UnitQuat a = decode(o.from, in.first(n), conv, notes);
+    UnitQuat b;
     try {
       b = decode(o.from, in.subspan(n), conv, notes);
     } catch (const InvalidValue& e) {

@@ -140,7 +140,7 @@ class Explainer {
     // on b), so that the words say what the output does.
     Notes route;
     std::vector<double> written;
-    encode(Rep::euler, mat_to_quat(m), c_, written, route);
+    encode(Rep::euler, normalize(mat_to_quat(m)), c_, written, route);
     if (route.gimbal_lock) {
       line("  cos b = 0: gimbal lock; a and c are not determined apart (only their " +
            std::string(sb > 0 ? "difference" : "sum") + "): the quaternion route below sets the third to 0");
@@ -153,7 +153,7 @@ class Explainer {
   }
 
   // euler -> quaternion, the product of the factor quaternions.
-  Quat euler(std::span<const double> v) {
+  UnitQuat euler(std::span<const double> v) {
     const EulerOrder& o = c_.order;
     const double k = c_.unit == AngleUnit::degrees ? kPi / 180 : 1;
     std::string r = "R = ";
@@ -166,7 +166,7 @@ class Explainer {
          (o.intrinsic ? "intrinsic: about the moving axes" : "extrinsic: about the fixed axes") +
          "): " + r);
     line("each factor is q = (cos(theta/2), sin(theta/2) u) for its axis u:");
-    Quat f[3];
+    UnitQuat f[3];
     for (std::size_t i = 0; i < 3; ++i) {
       const double half = v[i] * k / 2;
       const SinCos h = sincos(v[i] / 2, c_.unit);
@@ -179,25 +179,25 @@ class Explainer {
     auto name = [&](std::size_t i) { return "q" + std::string(kAxis[o.axes[i]]) + std::to_string(i + 1); };
     line("q = " + name(a) + " " + name(b) + " " + name(c) +
          " (the rightmost is applied first; q1 q2 = (s1 s2 - u1.u2, s1 u2 + s2 u1 + u1 x u2))");
-    const Quat bc = product(f[b], f[c]);
+    const UnitQuat bc = product(f[b], f[c]);
     line("  " + name(b) + " " + name(c) + " = " + q4(bc));
-    const Quat q = euler_to_quat(o, Vec3(v[0], v[1], v[2]), c_.unit);
+    const UnitQuat q = euler_to_quat(o, Vec3(v[0], v[1], v[2]), c_.unit);
     line("  " + name(a) + " (" + name(b) + " " + name(c) + ") = " + q4(product(f[a], bc)));
     return q;
   }
 
-  Quat quat(std::span<const double> v) {
+  UnitQuat quat(std::span<const double> v) {
     const Quat raw = c_.scalar_last ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
     const double len = norm(raw);
     line(std::string("quaternion q = (w, x, y, z) = ") + q4(raw));
-    const Quat q = normalize(raw);
+    const UnitQuat q = normalize(raw);
     if (std::abs(len - 1) > kShownUnit) {
       line("|q| = sqrt(w^2 + x^2 + y^2 + z^2) = " + n(len) + ": a rotation needs |q| = 1, so q / |q| = " + q4(q));
     }
     return q;
   }
 
-  Quat axis(std::span<const double> v) {
+  UnitQuat axis(std::span<const double> v) {
     const Vec3 a(v[0], v[1], v[2]);
     const double len = glm::length(a);
     line("axis (" + n(v[0]) + ", " + n(v[1]) + ", " + n(v[2]) + "), angle theta = " + n(v[3]) +
@@ -213,14 +213,14 @@ class Explainer {
     return axis_angle_to_quat(a, v[3], c_.unit);
   }
 
-  Quat rotvec(std::span<const double> v) {
+  UnitQuat rotvec(std::span<const double> v) {
     const Vec3 r(v[0], v[1], v[2]);
     line("rotation vector r = " + v3(r) + ": angle theta = |r| = " + n(glm::length(r)) +
          " rad about u = r / |r|; q = (cos(theta/2), sin(theta/2) u)");
     return rotvec_to_quat(r);
   }
 
-  Quat mrp(std::span<const double> v) {
+  UnitQuat mrp(std::span<const double> v) {
     const Vec3 p(v[0], v[1], v[2]);
     const double n2 = glm::dot(p, p);
     line("modified Rodrigues parameters p = " + v3(p) + " = u tan(theta/4): |p|^2 = " + n(n2) +
@@ -229,9 +229,9 @@ class Explainer {
     return mrp_to_quat(p);
   }
 
-  Quat mat(std::span<const double> v) {
+  UnitQuat mat(std::span<const double> v) {
     Notes notes;
-    const Quat q = decode(Rep::mat, v, c_, notes);
+    const UnitQuat q = decode(Rep::mat, v, c_, notes);
     Mat3 m = quat_to_mat(q);  // the rotation used (after any projection)
     const Mat3 given = matrix_from_values(v, c_);
     line("matrix M (acting on column vectors, p' = M p):");
@@ -295,7 +295,7 @@ class Explainer {
     return q;
   }
 
-  Quat read(Rep rep, std::span<const double> v) {
+  UnitQuat read(Rep rep, std::span<const double> v) {
     switch (rep) {
       case Rep::euler: return euler(v);
       case Rep::quat: return quat(v);
@@ -322,7 +322,7 @@ class Explainer {
     line("  m33 = 1 - 2x^2 - 2y^2 = 1 - 2(" + n(x) + ")^2 - 2(" + n(y) + ")^2 = " + n(1 - 2 * x * x - 2 * y * y));
   }
 
-  void write_euler(const Quat& q) {
+  void write_euler(const UnitQuat& q) {
     const EulerOrder& o = c_.order;
     const EulerAngles e = quat_to_euler(o, q);
     line("angles of q = " + q4(q) + " in --order " + o.name() + " (the direct method of Bernardes " +
@@ -360,7 +360,7 @@ class Explainer {
   }
 
   // The representation's own values of q, the derivation shown; returns them.
-  std::vector<double> write(Rep rep, const Quat& q) {
+  std::vector<double> write(Rep rep, const UnitQuat& q) {
     switch (rep) {
       case Rep::mat: write_matrix(q); break;
       case Rep::euler: write_euler(q); break;
@@ -470,7 +470,7 @@ Pose read(Explainer& ex, Rep rep, std::span<const double> values, const Conventi
   }
   const std::vector<double> mine = canonical_values(rep, listed, rotation);
   listing(ex, rep, rotation, listed, mine, o, false);
-  Quat q = ex.read(rep, mine);
+  UnitQuat q = ex.read(rep, mine);
   if (conv.frame) {
     const Frame& f = *conv.frame;
     const Mat3& m = f.to_reference;
@@ -486,7 +486,7 @@ Pose read(Explainer& ex, Rep rep, std::span<const double> values, const Conventi
 // Pose p (in the reference frame) written as `rep` under `out`, each step shown: what
 // encode_pose() computes. The command writes the values themselves.
 void write(Explainer& ex, Rep rep, const Pose& p, const Convention& out, const CommonOptions& o) {
-  Quat q = p.q;
+  UnitQuat q = p.q;
   Vec3 t = p.t;
   if (out.frame) {
     const Frame& f = *out.frame;
@@ -515,7 +515,7 @@ void write(Explainer& ex, Rep rep, const Pose& p, const Convention& out, const C
   if (out.pose) ex.line("with the translation t = " + v3(t) + ", as the pose's values:");
 }
 
-Quat rotation_of(Explainer& ex, Rep rep, std::span<const double> values, const Convention& conv,
+UnitQuat rotation_of(Explainer& ex, Rep rep, std::span<const double> values, const Convention& conv,
                  const CommonOptions& o) {
   return read(ex, rep, values, conv, o).q;
 }
@@ -530,7 +530,7 @@ std::string explain_conversion(Rep from, Rep to, const Sides& s, std::span<const
     const std::vector<double> mine = canonical_values(from, values, s.in);
     listing(ex, from, s.in, values, mine, s.options, false);
     ex.euler_matrix(mine);
-    const Quat q = decode(from, values, s.in, notes);
+    const UnitQuat q = decode(from, values, s.in, notes);
     std::vector<double> own_out, listed;
     Convention out = s.out;
     encode(Rep::mat, q, own(out), own_out, notes);
@@ -626,7 +626,7 @@ std::string explain_rotate(Rep from, const Sides& s, std::span<const double> val
   ex.line("  (s^2 - u.u) v = " + v3((w * w - glm::dot(u, u)) * p) + ", 2u (u.v) = " + v3(2 * glm::dot(u, p) * u) +
           ", 2s (u x v) = " + v3(2 * w * glm::cross(u, p)));
   Vec3 r = transform(t, p);
-  ex.line("v' = " + v3(rotate(q, p)) + (s.in.pose ? ", plus t = " + v3(t.t) + ": " + v3(r) : ""));
+  ex.line("v' = " + v3(rotate(t.q, p)) + (s.in.pose ? ", plus t = " + v3(t.t) + ": " + v3(r) : ""));
   if (s.out.frame) {
     r = glm::transpose(s.out.frame->to_reference) * r;
     ex.line("in the output's frame " + s.out.frame->code + ": M^T v' = " + v3(r));
@@ -639,8 +639,8 @@ std::string explain_swing_twist(Rep from, Rep to, const Sides& s, std::span<cons
   Explainer ex(s.in);
   const Pose p = read(ex, from, values, s.in, s.options);
   const SwingTwist st = swing_twist(p.q, axis);  // the command's own step
-  const Quat q = p.q.w < 0 ? -p.q : p.q;
-  if (p.q.w < 0) ex.line("q and -q are one rotation: q = " + q4(q) + ", with w >= 0");
+  const Quat q = p.q->w < 0 ? -p.q.quat() : p.q.quat();
+  if (p.q->w < 0) ex.line("q and -q are one rotation: q = " + q4(q) + ", with w >= 0");
   const double along = q.x * axis.x + q.y * axis.y + q.z * axis.z;
   ex.line("the twist axis a = " + v3(axis) + (s.in.frame ? " (in the reference frame)" : "") + ": v.a = " + n(along) +
           ", t = |(w, v.a)| = " + n(libm::hypot(q.w, along)));
@@ -687,7 +687,7 @@ std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const dou
     rotation.negated_axes = 0;
     result.q = decode(Rep::euler, e, rotation, notes);
   } else {
-    double dot = glm::dot(a.q, b.q);
+    double dot = glm::dot(a.q.quat(), b.q.quat());
     ex.line("q1.q2 = w1 w2 + x1 x2 + y1 y2 + z1 z2 = " + n(dot));
     if (dot < 0) {
       b.q = -b.q;
@@ -699,7 +699,7 @@ std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const dou
     }
     if (method == "nlerp") {
       ex.line("nlerp(q1, q2, t) = ((1 - t) q1 + t q2) / |(1 - t) q1 + t q2| with t = " + n(t) + ": " +
-              q4((1 - t) * a.q + t * b.q) + " normalised");
+              q4((1 - t) * a.q.quat() + t * b.q.quat()) + " normalised");
       result.q = nlerp(a.q, b.q, t);
     } else {
       // Omega as slerp computes it: atan2(|v|, w) of q1^-1 q2, whose w is q1.q2 (the same
@@ -714,7 +714,7 @@ std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const dou
         const double w1 = libm::sin((1 - t) * omega) / libm::sin(omega), w2 = libm::sin(t * omega) / libm::sin(omega);
         ex.line("slerp(q1, q2, t) = sin((1 - t) Omega)/sin Omega q1 + sin(t Omega)/sin Omega q2 with t = " + n(t) + ":");
         ex.line("  weights " + n(w1) + " and " + n(w2));
-        ex.line("  = " + q4(w1 * a.q + w2 * b.q));
+        ex.line("  = " + q4(w1 * a.q.quat() + w2 * b.q.quat()));
       }
       result.q = slerp(a.q, b.q, t);
     }
@@ -728,15 +728,15 @@ std::string explain_interp(Rep from, Rep to, const Sides& s, std::span<const dou
 std::string explain_check(Rep expected, Rep given, const Sides& s, std::span<const double> values, std::size_t split) {
   Explainer ex(s.in);
   ex.line("the expected rotation (" + std::string(rep_name(expected)) + "):");
-  const Quat a = rotation_of(ex, expected, values.first(split), s.in, s.options);
+  const UnitQuat a = rotation_of(ex, expected, values.first(split), s.in, s.options);
   ex.line("as a quaternion: q1 = " + q4(a));
   Convention rotation = s.in;
   rotation.pose = false;
   Notes notes;
   try {
     ex.line("the answer (" + std::string(rep_name(given)) + "):");
-    const Quat b = rotation_of(ex, given, values.subspan(split), s.in, s.options);
-    const double dot = glm::dot(a, b);
+    const UnitQuat b = rotation_of(ex, given, values.subspan(split), s.in, s.options);
+    const double dot = glm::dot(a.quat(), b.quat());
     ex.line("as a quaternion: q2 = " + q4(b));
     ex.line("<q1, q2> = " + n(dot) + "; q and -q are the same rotation, so the angle between them is");
     ex.line("angle = 2 acos |<q1, q2>| = " + n(2 * libm::acos(std::min(1.0, std::abs(dot))) * 180 / kPi) + " degrees");

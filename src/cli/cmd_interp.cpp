@@ -116,7 +116,7 @@ class Interpolator {
   /// A keyframe at exact time `t`, written as `text`.
   void add(const Rational& t, const std::string& text, const Pose& p, const Vec3* given_angles,
            std::span<const double> extra, const io::Record& shape, Sink& out) {
-    const Quat& q = p.q;
+    const UnitQuat& q = p.q;
     if (!times_exact_.empty() && compare(t, times_exact_.back()) <= 0) {
       throw InvalidValue("times must strictly increase: " + text + " after " + texts_.back(), 0);
     }
@@ -130,7 +130,7 @@ class Interpolator {
     Keyframe k{to_double(*rel), q, q,
                given_angles != nullptr ? *given_angles : in_unit(quat_to_euler(conv_.order, q).angles), p.t,
                std::vector<double>(extra.begin(), extra.end())};
-    if (!window_.empty() && glm::dot(window_.back().aligned, q) < 0) k.aligned = -q;
+    if (!window_.empty() && glm::dot(window_.back().aligned.quat(), q.quat()) < 0) k.aligned = -q;
     // (A --columns group names its fields in its own layout.)
     set_layout(shape.layout != nullptr ? shape.layout : shape.groups.empty() ? nullptr : shape.groups.front().layout);
     window_.push_back(k);
@@ -277,7 +277,7 @@ class Interpolator {
     sample_.layout = &sample_layout_;
   }
 
-  void write(const Rational& t, const std::string* text, const Quat& q, const Vec3& pos,
+  void write(const Rational& t, const std::string* text, const UnitQuat& q, const Vec3& pos,
              const std::vector<double>& extra, Sink& out, std::optional<Vec3> angles = std::nullopt) {
     values_.clear();
     Notes notes;

@@ -30,10 +30,7 @@ int run_swing_twist(const SwingTwistOptions& o, const std::vector<std::string>& 
   // The axis is given in the input's frame; rotations are decoded into the reference frame,
   // where an axis of rotation is P a (the frame's proper part, as for the quaternion's v).
   Vec3 axis = parse_axis("--axis", o.axis, true);
-  if (conv.frame) {
-    const Quat a = to_reference(*conv.frame, Quat(0, axis.x, axis.y, axis.z));
-    axis = Vec3(a.x, a.y, a.z);
-  }
+  if (conv.frame) axis = conv.frame->proper * axis;
   const double unit = out_conv.unit == AngleUnit::degrees ? 180 / kPi : 1;
   Flow m;
   m.accepts = [&](std::size_t n, bool) { return takes_count(o.from, n, conv); };

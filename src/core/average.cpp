@@ -56,15 +56,14 @@ Eigen4 symmetric_eigen(const double in[4][4]) {
 
 namespace {
 
-Quat largest(const Eigen4& e) {
-  Quat q(e.vectors[0][0], e.vectors[1][0], e.vectors[2][0], e.vectors[3][0]);
-  q = normalize(q);
-  return q.w < 0 ? -q : q;
+UnitQuat largest(const Eigen4& e) {
+  const UnitQuat q = normalize({e.vectors[0][0], e.vectors[1][0], e.vectors[2][0], e.vectors[3][0]});
+  return q->w < 0 ? UnitQuat::assume(-q.quat()) : q;
 }
 
 }  // namespace
 
-void QuatMean::add(const Quat& q, double weight, const Vec3& t) {
+void QuatMean::add(const UnitQuat& q, double weight, const Vec3& t) {
   if (weight > scale_) {  // everything so far in units of the new largest weight
     const double r = scale_ / weight;
     for (auto& row : m_)
@@ -75,14 +74,14 @@ void QuatMean::add(const Quat& q, double weight, const Vec3& t) {
   }
   if (weight == 0) return;
   const double w = weight / scale_;  // (in (0, 1]: no sum can overflow)
-  const double c[4] = {q.w, q.x, q.y, q.z};
+  const double c[4] = {q->w, q->x, q->y, q->z};
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) m_[i][j] += w * c[i] * c[j];
   t_ += w * t;
   total_ += w;
 }
 
-Quat QuatMean::mean() const { return largest(symmetric_eigen(m_)); }
+UnitQuat QuatMean::mean() const { return largest(symmetric_eigen(m_)); }
 
 double QuatMean::definiteness() const {
   const Eigen4 e = symmetric_eigen(m_);
@@ -157,13 +156,13 @@ bool VectorAlign::unique() const {
   return scale > 0 && e.values[0] - e.values[1] > kAlignUndetermined * scale;
 }
 
-Quat VectorAlign::rotation() const {
+UnitQuat VectorAlign::rotation() const {
   if (!unique()) {  // the smallest rotation from the first a to the first b
     const Vec3 a = glm::normalize(first_a_), b = glm::normalize(first_b_);
     const double d = glm::dot(a, b);
     if (d < -1 + kOppositeDot) {  // opposite: a half turn about any axis perpendicular to a
       const Vec3 axis = glm::normalize(std::abs(a.x) > 0.9 ? glm::cross(a, Vec3(0, 1, 0)) : glm::cross(a, Vec3(1, 0, 0)));
-      return Quat(0, axis.x, axis.y, axis.z);
+      return UnitQuat::assume({0, axis.x, axis.y, axis.z});
     }
     const Vec3 c = glm::cross(a, b);
     return normalize(Quat(1 + d, c.x, c.y, c.z));
@@ -173,7 +172,7 @@ Quat VectorAlign::rotation() const {
   return largest(symmetric_eigen(n));
 }
 
-double VectorAlign::rms(const Quat& r) const {
+double VectorAlign::rms(const UnitQuat& r) const {
   // sum w |b - R a|^2 = sum w a^T R^T R a + sum w |b|^2 - 2 sum w b . R a
   //                   = tr(R^T R A) + sum w |b|^2 - 2 tr(R S),
   // for the R written (not exactly orthogonal: R^T R is kept, not taken as I).
@@ -199,12 +198,12 @@ double Random::uniform() {
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
-Quat Random::rotation() {
+UnitQuat Random::rotation() {
   const double u1 = uniform(), u2 = uniform(), u3 = uniform();
   const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
   const Quat q(a * libm::sin(2 * kPi * u2), a * libm::cos(2 * kPi * u2), b * libm::sin(2 * kPi * u3),
                b * libm::cos(2 * kPi * u3));
-  return q.w < 0 ? -q : q;
+  return UnitQuat::assume(q.w < 0 ? -q : q);
 }
 
 }  // namespace orient

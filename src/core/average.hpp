@@ -26,10 +26,10 @@ Eigen4 symmetric_eigen(const double m[4][4]);
 class QuatMean {
  public:
   /// Precondition: weight finite and >= 0.
-  void add(const Quat& q, double weight = 1, const Vec3& t = Vec3(0.0));
+  void add(const UnitQuat& q, double weight = 1, const Vec3& t = Vec3(0.0));
   bool empty() const { return total_ == 0; }
   /// The mean, with w >= 0. Precondition: !empty().
-  Quat mean() const;
+  UnitQuat mean() const;
   /// sum w_i t_i / sum w_i. Precondition: !empty().
   Vec3 translation() const { return t_ / total_; }
   /// How well the mean is determined: the gap between the two largest eigenvalues over
@@ -52,14 +52,14 @@ class VectorAlign {
   bool empty() const { return pairs_ == 0; }
   /// The rotation; for fewer than two independent pairs (unique() false), the smallest
   /// rotation taking the first a to the first b (three.js's setFromUnitVectors).
-  Quat rotation() const;
+  UnitQuat rotation() const;
   bool unique() const;
   /// sqrt(sum w |b - R a|^2 / sum w) for rotation R, exactly as from the pairs: the sum
   /// is tr(R^T R A) + sum w |b|^2 - 2 tr(R S) with A = sum w a a^T and S = sum w a b^T, all
   /// held in double-double (about 106 bits), so that the cancellation of the terms, which
   /// are about |a|^2 when the residual is tiny, loses nothing a double would show: exact
   /// pairs give their rounding (1e-16), not 1e-8. Constant memory, one pass.
-  double rms(const Quat& r) const;
+  double rms(const UnitQuat& r) const;
 
   /// A double-double, hi + lo (exact sums and products of doubles).
   struct Wide {
@@ -82,7 +82,7 @@ class Random {
   /// Uniform in [0, 1), 53 bits.
   double uniform();
   /// A rotation uniformly distributed over SO(3) (Shoemake 1992), w >= 0.
-  Quat rotation();
+  UnitQuat rotation();
 
  private:
   std::uint64_t state_;

@@ -20,26 +20,26 @@ Vec3 unit(const Vec3& axis, double n) {
 
 }  // namespace
 
-Quat axis_angle_to_quat(const Vec3& axis, double angle, AngleUnit unit_of_angle) {
+UnitQuat axis_angle_to_quat(const Vec3& axis, double angle, AngleUnit unit_of_angle) {
   const double n = length(axis);
   if (n == 0) {
-    if (angle == 0) return {1, 0, 0, 0};
+    if (angle == 0) return UnitQuat();
     throw InvalidValue("zero rotation axis with a non-zero angle", 0);
   }
   const SinCos h = sincos(angle / 2, unit_of_angle);
   const Vec3 v = h.sin * unit(axis, n);
-  return {h.cos, v.x, v.y, v.z};
+  return UnitQuat::assume({h.cos, v.x, v.y, v.z});
 }
 
-AxisAngle quat_to_axis_angle(const Quat& q) {
-  const Quat c = canonical(q);
+AxisAngle quat_to_axis_angle(const UnitQuat& q) {
+  const Quat c = canonical(q.quat());
   const Vec3 u(c.x, c.y, c.z);
   const double s = glm::length(u);
   if (s == 0) return {Vec3(1, 0, 0), 0};
   return {u / s, 2 * libm::atan2(s, c.w)};
 }
 
-Quat rotvec_to_quat(const Vec3& r) {
+UnitQuat rotvec_to_quat(const Vec3& r) {
   const double angle = length(r);
   if (!std::isfinite(angle)) {  // (|r| of components near DBL_MAX: no double holds the angle)
     throw InvalidValue("a rotation vector whose angle |r| is beyond the range of a double");
@@ -47,12 +47,12 @@ Quat rotvec_to_quat(const Vec3& r) {
   return axis_angle_to_quat(r, angle, AngleUnit::radians);
 }
 
-Vec3 quat_to_rotvec(const Quat& q) {
+Vec3 quat_to_rotvec(const UnitQuat& q) {
   const AxisAngle a = quat_to_axis_angle(q);
   return a.angle * a.axis;
 }
 
-Quat mrp_to_quat(const Vec3& p) {
+UnitQuat mrp_to_quat(const Vec3& p) {
   Vec3 s = p;
   double n2 = dot(s, s);
   if (n2 > 1) {  // the shadow, the same rotation, |s| < 1 (p/inf: the identity)
@@ -63,8 +63,8 @@ Quat mrp_to_quat(const Vec3& p) {
   return renormalize(Quat((1 - n2) / d, 2 * s.x / d, 2 * s.y / d, 2 * s.z / d));
 }
 
-Vec3 quat_to_mrp(const Quat& q) {
-  const Quat c = canonical(q);
+Vec3 quat_to_mrp(const UnitQuat& q) {
+  const Quat c = canonical(q.quat());
   return Vec3(c.x, c.y, c.z) / (1 + c.w);
 }
 

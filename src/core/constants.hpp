@@ -33,6 +33,11 @@ inline constexpr double kOrthogonalityLimit = 0.1;
 /// product (0.5000000000000001, ...) of R(90, 90, 0) has 1 + 4.4e-16) it is corrected.
 inline constexpr double kUnitSquaredNoise = 2.220446049250313e-16;
 
+/// How far from 1 the |q|^2 of a UnitQuat may be (core/types.hpp): rounding, a few ulps per
+/// operation since the last normalisation, with room for a chain of products; also
+/// renormalize()'s precondition.
+inline constexpr double kUnitAssumed = 1e-8;
+
 /// Below this |M^T M - I| a matrix is orthogonal to double precision and is not projected.
 inline constexpr double kOrthogonalEpsilon = 1e-13;
 

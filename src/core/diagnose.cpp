@@ -14,7 +14,7 @@ namespace orient {
 
 namespace {
 
-bool try_decode(Rep rep, std::span<const double> v, const Convention& c, Quat& q) {
+bool try_decode(Rep rep, std::span<const double> v, const Convention& c, UnitQuat& q) {
   Notes notes;
   try {
     q = decode(rep, v, c, notes);
@@ -96,7 +96,7 @@ std::vector<Reading> slips(Rep rep, std::span<const double> v, const Convention&
   std::vector<Reading> out;
   const std::vector<std::string> names = field_names(rep, conv, v.size());
   auto add = [&](const std::string& slip, const std::vector<double>& values) {
-    Quat q;
+    UnitQuat q;
     if (try_decode(rep, values, conv, q)) out.push_back({slip, q});
   };
   std::vector<double> w(v.begin(), v.end());
@@ -129,7 +129,7 @@ std::vector<Reading> slips(Rep rep, std::span<const double> v, const Convention&
   return out;
 }
 
-std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> v, const Quat& want,
+std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> v, const UnitQuat& want,
                                            const Convention& conv, double value_tolerance) {
   std::vector<double> e;
   Notes notes;
@@ -159,19 +159,19 @@ std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> v, c
   return field_names(rep, conv, v.size())[wrong] + " is wrong: expected " + buf;
 }
 
-double degrees_apart(const Quat& a, const Quat& b) {
+double degrees_apart(const UnitQuat& a, const UnitQuat& b) {
   return angle_between(a, b) * 180 / kPi;
 }
 
 std::vector<Reading> readings(Rep rep, std::span<const double> v, const Convention& conv) {
   std::vector<Reading> out;
   auto add = [&](const std::string& mistake, std::span<const double> values, const Convention& c) {
-    Quat q;
+    UnitQuat q;
     if (try_decode(rep, values, c, q)) out.push_back({mistake, q});
   };
   add("", v, conv);
   if (out.empty()) return out;
-  const Quat as_given = out[0].q;
+  const UnitQuat as_given = out[0].q;
   for (const Misreading& m : info(rep).misreadings(v, conv)) add(m.mistake, m.values, m.conv);
   // Last, as the most general: for a matrix it is the transpose again.
   out.push_back({"the inverse (conjugate) of the rotation", conjugate(as_given)});
@@ -191,7 +191,7 @@ Verdict judge(Rep expected_rep, std::span<const double> expected, Rep given_rep,
               std::span<const double> given, const Convention& conv, double tolerance) {
   const std::vector<Reading> answer = readings(given_rep, given, conv);
   const std::vector<Reading> question = readings(expected_rep, expected, conv);
-  const Quat want = question.at(0).q;
+  const UnitQuat want = question.at(0).q;
   Verdict v{answer.empty() ? 180 : degrees_apart(want, answer[0].q), false, "", 0};
   v.same = v.degrees <= tolerance;
   if (v.same) return v;
@@ -307,7 +307,7 @@ std::vector<std::vector<double>> equivalents(Rep rep, const std::vector<double>&
 
 }  // namespace
 
-RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decimals, const Quat& want,
+RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decimals, const UnitQuat& want,
                               const Convention& conv) {
   std::vector<double> e;
   Notes notes;

@@ -25,7 +25,7 @@ inline constexpr double kCheckToleranceDistance = 0.002;
 /// numbers as given), and the rotation they then are.
 struct Reading {
   std::string mistake;
-  Quat q;
+  UnitQuat q;
 };
 
 /// The numbers as given, then each single mistake of the list in SPEC's homework tools:
@@ -52,11 +52,11 @@ std::vector<Reading> slips(Rep rep, std::span<const double> values, const Conven
 /// When exactly one of the answer's values is off from `want` written as `rep` under
 /// `conv` (by more than `value_tolerance`; a quaternion compared with the sign nearer the
 /// answer's, Euler angles up to whole turns): "beta is wrong: expected 30".
-std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> values, const Quat& want,
+std::optional<std::string> one_value_wrong(Rep rep, std::span<const double> values, const UnitQuat& want,
                                            const Convention& conv, double value_tolerance);
 
 /// How many degrees apart two rotations are (q == -q).
-double degrees_apart(const Quat& a, const Quat& b);
+double degrees_apart(const UnitQuat& a, const UnitQuat& b);
 
 /// A bound, in degrees, on how far rounding to `decimals` places moves a rotation given in
 /// `rep` (0 decimals: integers, taken as exact). Used to say "consistent with rounding".
@@ -99,7 +99,7 @@ struct RoundingVerdict {
   std::vector<double> expected;    // as the answer lists them, in the form nearest the answer
   std::vector<std::size_t> wrong;  // the values more than a place off
 };
-RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decimals, const Quat& want,
+RoundingVerdict judge_rounded(Rep rep, std::span<const double> given, int decimals, const UnitQuat& want,
                               const Convention& conv);
 
 /// An interpretation of both sides of `identify`: command-line flags, and whether the

@@ -134,7 +134,7 @@ void apply_axis(double& w, double (&v)[3], SinCos h) {
 // instantiated per axis triple so that the axes are known to the compiler (with runtime
 // indices the quaternion lives in memory, and this is the hot path of euler2quat).
 template <std::size_t A, std::size_t B, std::size_t C>
-Quat extrinsic_product(SinCos a, SinCos b, SinCos c) {
+UnitQuat extrinsic_product(SinCos a, SinCos b, SinCos c) {
   double w = 1, v[3] = {0, 0, 0};
   apply_axis<A>(w, v, a);
   apply_axis<B>(w, v, b);
@@ -144,7 +144,7 @@ Quat extrinsic_product(SinCos a, SinCos b, SinCos c) {
   return renormalize(Quat(w, v[0], v[1], v[2]));
 }
 
-using ProductFn = Quat (*)(SinCos, SinCos, SinCos);
+using ProductFn = UnitQuat (*)(SinCos, SinCos, SinCos);
 template <std::size_t... I>
 constexpr std::array<ProductFn, sizeof...(I)> product_table(std::index_sequence<I...>) {
   return {&extrinsic_product<I / 9, (I / 3) % 3, I % 3>...};
@@ -153,7 +153,7 @@ constexpr auto kProducts = product_table(std::make_index_sequence<27>());
 
 }  // namespace
 
-Quat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit) {
+UnitQuat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit) {
   // Intrinsic (a, b, c) about i, j, k is extrinsic (c, b, a) about k, j, i: one product
   // order for both, so the two spellings give the same bits.
   const std::array<int, 3>& ax = order.axes;
@@ -166,7 +166,7 @@ Quat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit) 
   return kProducts[static_cast<std::size_t>(ax[0] * 9 + ax[1] * 3 + ax[2])](h0, h1, h2);
 }
 
-EulerAngles quat_to_euler(const EulerOrder& order, const Quat& q) {
+EulerAngles quat_to_euler(const EulerOrder& order, const UnitQuat& q) {
   if (!order.intrinsic) return extrinsic_angles(order.axes, q, /*zero_first=*/false);
   // Intrinsic (A, B, C) about i, j, k is extrinsic (C, B, A) about k, j, i. The written
   // third angle C is the extrinsic first, and that is the one set to 0 at gimbal lock.

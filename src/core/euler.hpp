@@ -35,7 +35,7 @@ std::optional<EulerOrder> parse_euler_order(std::string_view text);
 const std::array<EulerOrder, 24>& all_euler_orders();
 
 /// The rotation of the three angles, given in the order of the sequence letters.
-Quat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit);
+UnitQuat euler_to_quat(const EulerOrder& order, const Vec3& angles, AngleUnit unit);
 
 struct EulerAngles {
   Vec3 angles;       // radians, in the order of the sequence letters
@@ -57,6 +57,6 @@ EulerTerms euler_terms(std::array<int, 3> axes, const Quat& q);
 /// works for all 12 sequences with atan2 only (no asin/acos, precise everywhere).
 /// Ranges: first and third in (-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi]
 /// (proper Euler). Precondition: q is a unit quaternion.
-EulerAngles quat_to_euler(const EulerOrder& order, const Quat& q);
+EulerAngles quat_to_euler(const EulerOrder& order, const UnitQuat& q);
 
 }  // namespace orient

@@ -53,18 +53,18 @@ std::optional<Frame> parse_frame(std::string_view code) {
   return f;
 }
 
-Quat to_reference(const Frame& f, const Quat& q) {
+UnitQuat to_reference(const Frame& f, const UnitQuat& q) {
   // Conjugating (w, v) by a rotation P gives (w, P v); M R M^T = P R P^T.
-  const Vec3 v = f.proper * Vec3(q.x, q.y, q.z);
-  return {q.w, v.x, v.y, v.z};
+  const Vec3 v = f.proper * Vec3(q->x, q->y, q->z);
+  return UnitQuat::assume({q->w, v.x, v.y, v.z});
 }
 
-Quat from_reference(const Frame& f, const Quat& q) {
-  const Vec3 v = glm::transpose(f.proper) * Vec3(q.x, q.y, q.z);
-  return {q.w, v.x, v.y, v.z};
+UnitQuat from_reference(const Frame& f, const UnitQuat& q) {
+  const Vec3 v = glm::transpose(f.proper) * Vec3(q->x, q->y, q->z);
+  return UnitQuat::assume({q->w, v.x, v.y, v.z});
 }
 
-Quat change_frame(const Quat& q, const Frame& from, const Frame& to) {
+UnitQuat change_frame(const UnitQuat& q, const Frame& from, const Frame& to) {
   return from_reference(to, to_reference(from, q));
 }
 

@@ -31,13 +31,13 @@ std::span<const std::string_view> named_frames();
 
 /// Rotation q, given in this frame, in the reference frame: M R M^T, which for the
 /// quaternion (w, v) is (w, P v), exact (P permutes and negates).
-Quat to_reference(const Frame& f, const Quat& q);
+UnitQuat to_reference(const Frame& f, const UnitQuat& q);
 
 /// Rotation q, given in the reference frame, in this frame: M^T R M, (w, P^T v).
-Quat from_reference(const Frame& f, const Quat& q);
+UnitQuat from_reference(const Frame& f, const UnitQuat& q);
 
 /// Rotation q, given in frame `from`, in frame `to`: B R B^T with B = M_to^T M_from.
-Quat change_frame(const Quat& q, const Frame& from, const Frame& to);
+UnitQuat change_frame(const UnitQuat& q, const Frame& from, const Frame& to);
 
 /// Point p, given in frame `from`, in frame `to` (B p).
 Vec3 change_frame(const Vec3& p, const Frame& from, const Frame& to);

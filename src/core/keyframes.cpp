@@ -33,7 +33,7 @@ Segment::Segment(std::span<const Keyframe> window, std::size_t i, InterpMethod m
                                  : kb.aligned;
 }
 
-Quat Segment::rotation(double u) const {
+UnitQuat Segment::rotation(double u) const {
   const Keyframe& ka = a();
   const Keyframe& kb = b();
   switch (method_) {

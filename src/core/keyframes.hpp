@@ -21,8 +21,8 @@ std::optional<InterpMethod> parse_method(std::string_view name);
 
 struct Keyframe {
   double t = 0;  // (relative to the track's first keyframe: differences of them are accurate)
-  Quat given;    // as decoded, for output at the keyframe itself
-  Quat aligned;  // sign chosen for the shorter arc from the previous keyframe
+  UnitQuat given;    // as decoded, for output at the keyframe itself
+  UnitQuat aligned;  // sign chosen for the shorter arc from the previous keyframe
   Vec3 angles;   // Euler angles in sequence order, in the track's unit: as given, or of q
   Vec3 pos;      // a pose's translation (reference frame); else 0
   std::vector<double> extra;  // other values carried along (interp --lerp)
@@ -41,7 +41,7 @@ class Segment {
   /// The samples are at u, the segment's fraction: 0 at a(), 1 at b(), beyond them to
   /// extrapolate. (The caller computes u from the exact times: (t - a) / (b - a).)
   /// The rotation at u.
-  Quat rotation(double u) const;
+  UnitQuat rotation(double u) const;
   /// The translation at u: linear, or for squad a cubic Hermite whose tangent at each
   /// keyframe is the slope of the parabola through it and its neighbours (uneven spacing
   /// allowed), shared by the two segments that meet there: C1 through the keyframes; at
@@ -63,7 +63,7 @@ class Segment {
   InterpMethod method_;
   EulerOrder order_;
   AngleUnit unit_;
-  Quat sa_, sb_;  // squad's control points
+  UnitQuat sa_, sb_;  // squad's control points
 };
 
 }  // namespace orient

@@ -26,7 +26,7 @@ LookAt look_at(const Vec3& dir, const Vec3& up_hint, const Vec3& forward, const 
   Vec3 p = hint - glm::dot(hint, f) * f;
   if (length(p) <= kLookAtParallel) {
     const double c = glm::dot(forward, f);
-    if (1 + c <= kLookAtParallel) return {Quat(0, up.x, up.y, up.z), true};
+    if (1 + c <= kLookAtParallel) return {UnitQuat::assume({0, up.x, up.y, up.z}), true};
     const Vec3 v = glm::cross(forward, f);
     return {normalize(Quat(1 + c, v.x, v.y, v.z)), true};
   }
@@ -34,7 +34,7 @@ LookAt look_at(const Vec3& dir, const Vec3& up_hint, const Vec3& forward, const 
   p = glm::normalize(p - glm::dot(p, f) * f);  // once more: orthogonal to rounding
   const Mat3 target(f, p, glm::cross(f, p));  // columns
   const Mat3 object(forward, up, glm::cross(forward, up));
-  return {mat_to_quat(target * glm::transpose(object)), false};
+  return {UnitQuat::assume(mat_to_quat(target * glm::transpose(object))), false};
 }
 
 }  // namespace orient

@@ -16,7 +16,7 @@ namespace orient {
 /// Preconditions: forward and up perpendicular unit vectors. Throws InvalidValue when dir
 /// or up_hint is zero or not finite.
 struct LookAt {
-  Quat q;
+  UnitQuat q;
   bool parallel;
 };
 LookAt look_at(const Vec3& dir, const Vec3& up_hint, const Vec3& forward, const Vec3& up);

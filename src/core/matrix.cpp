@@ -6,8 +6,8 @@
 
 namespace orient {
 
-Mat3 quat_to_mat(const Quat& q) {
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
+Mat3 quat_to_mat(const UnitQuat& q) {
+  const double w = q->w, x = q->x, y = q->y, z = q->z;
   // The lecture's 2 is 2/|q|^2 for a unit q. Dividing by the computed |q|^2 gives the
   // matrix of the rotation q stands for, exactly: (sqrt 1/2, 0, 0, sqrt 1/2) rounded has
   // |q|^2 = 1 + 2e-16, and the plain formula would write 1 - 2z^2 = -2.2e-16, not 0.

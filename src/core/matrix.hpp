@@ -8,7 +8,7 @@ namespace orient {
 /// The lecture's matrix of a unit quaternion (1-2y^2-2z^2, 2xy-2wz, 2xz+2wy; ...), with
 /// 2 read as 2/|q|^2 so that the rounding of q's components does not show.
 /// Precondition: q is a unit quaternion to rounding (decode() guarantees it).
-Mat3 quat_to_mat(const Quat& q);
+Mat3 quat_to_mat(const UnitQuat& q);
 
 /// The unit quaternion of a rotation matrix by Shepperd's method: the largest of
 /// 4w^2, 4x^2, 4y^2, 4z^2 (read off the trace and the diagonal) is taken by a square root

@@ -11,7 +11,7 @@ namespace orient {
 Pose compose(const Pose& a, const Pose& b) { return {product(a.q, b.q), rotate(a.q, b.t) + a.t}; }
 
 Pose inverse(const Pose& p) {
-  const Quat c = conjugate(p.q);
+  const UnitQuat c = conjugate(p.q);
   return {c, -rotate(c, p.t)};
 }
 

@@ -10,7 +10,7 @@ namespace orient {
 
 /// The rotation q (unit) and the translation t of p' = R p + t.
 struct Pose {
-  Quat q;
+  UnitQuat q;
   Vec3 t{0, 0, 0};
 };
 

@@ -46,8 +46,16 @@ Quat product(const Quat& a, const Quat& b) {
   return {a.w * b.w - glm::dot(u1, u2), u.x, u.y, u.z};
 }
 
+UnitQuat product(const UnitQuat& a, const UnitQuat& b) {
+  return UnitQuat::assume(product(a.quat(), b.quat()));
+}
+
 Quat conjugate(const Quat& q) {
   return {q.w, -q.x, -q.y, -q.z};
+}
+
+UnitQuat conjugate(const UnitQuat& q) {
+  return UnitQuat::assume(conjugate(q.quat()));
 }
 
 double norm(const Quat& q) {
@@ -66,15 +74,19 @@ Quat inverse(const Quat& q) {
   return {c.w / n / n, c.x / n / n, c.y / n / n, c.z / n / n};
 }
 
-Quat normalize(const Quat& q) {
+UnitQuat inverse(const UnitQuat& q) {
+  return UnitQuat::assume(inverse(q.quat()));
+}
+
+UnitQuat normalize(const Quat& q) {
   const double n = norm(q);
   require_nonzero(n);
-  if (std::isfinite(n)) return {q.w / n, q.x / n, q.y / n, q.z / n};
+  if (std::isfinite(n)) return UnitQuat::assume({q.w / n, q.x / n, q.y / n, q.z / n});
   // |q| beyond the doubles (components near DBL_MAX): scaled by the largest first.
   const double big = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
   const Quat s{q.w / big, q.x / big, q.y / big, q.z / big};
   const double m = norm(s);
-  return {s.w / m, s.x / m, s.y / m, s.z / m};
+  return UnitQuat::assume({s.w / m, s.x / m, s.y / m, s.z / m});
 }
 
 Quat canonical(const Quat& q) {
@@ -88,14 +100,19 @@ Quat canonical(const Quat& q) {
               : Quat(q.w + 0.0, q.x + 0.0, q.y + 0.0, q.z + 0.0);
 }
 
-Quat axis_rotation(int axis, double angle, AngleUnit unit) {
+UnitQuat canonical(const UnitQuat& q) {
+  return UnitQuat::assume(canonical(q.quat()));
+}
+
+UnitQuat axis_rotation(int axis, double angle, AngleUnit unit) {
   const SinCos h = sincos(angle / 2, unit);
   Quat q(h.cos, 0, 0, 0);
   q[axis] = h.sin;  // GLM's operator[] indexes x, y, z, w in storage order.
-  return q;
+  return UnitQuat::assume(q);
 }
 
-Vec3 rotate(const Quat& q, const Vec3& v) {
+Vec3 rotate(const UnitQuat& unit, const Vec3& v) {
+  const Quat& q = unit;
   const Vec3 u = vec(q);
   const double s = q.w;
   // q^-1 = qbar / |q|^2: dividing by the computed |q|^2 keeps a rounded unit quaternion
@@ -105,20 +122,20 @@ Vec3 rotate(const Quat& q, const Vec3& v) {
          n2;
 }
 
-double angle_between(const Quat& a, const Quat& b) {
+double angle_between(const UnitQuat& a, const UnitQuat& b) {
   const Quat d = product(conjugate(a), b);
   // atan2 of the half-angle's sine and cosine: exact near 0 and near 180, unlike acos.
   return 2.0 * libm::atan2(glm::length(vec(d)), std::abs(d.w));
 }
 
-SwingTwist swing_twist(const Quat& q_in, const Vec3& axis) {
-  const Quat q = q_in.w < 0 ? -q_in : q_in;
-  const double along = q.x * axis.x + q.y * axis.y + q.z * axis.z;
-  const double t = libm::hypot(q.w, along);
-  if (t < kSwingTwistSingular) return {q, Quat(1, 0, 0, 0), 0, true};
+SwingTwist swing_twist(const UnitQuat& q_in, const Vec3& axis) {
+  const UnitQuat q = q_in->w < 0 ? UnitQuat::assume(-q_in.quat()) : q_in;
+  const double along = q->x * axis.x + q->y * axis.y + q->z * axis.z;
+  const double t = libm::hypot(q->w, along);
+  if (t < kSwingTwistSingular) return {q, UnitQuat(), 0, true};
   const double s = along / t;
-  const Quat twist(q.w / t, s * axis.x, s * axis.y, s * axis.z);
-  return {product(q, conjugate(twist)), twist, 2 * libm::atan2(along, q.w), false};
+  const UnitQuat twist = UnitQuat::assume({q->w / t, s * axis.x, s * axis.y, s * axis.z});
+  return {product(q, conjugate(twist)), twist, 2 * libm::atan2(along, q->w), false};
 }
 
 }  // namespace orient

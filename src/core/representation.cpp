@@ -101,10 +101,10 @@ void euler_list(const double* e, const Convention& c, double* v) {
 bool euler_as_own(const Convention& c) {
   return !c.xyz_angles && c.negated_axes == 0;
 }
-Quat euler_decode(const double* e, const Convention& c, Notes&) {
+UnitQuat euler_decode(const double* e, const Convention& c, Notes&) {
   return euler_to_quat(c.order, Vec3(e[0], e[1], e[2]), c.unit);
 }
-void euler_encode(const Quat& q, const Convention& c, double* e, Notes& notes) {
+void euler_encode(const UnitQuat& q, const Convention& c, double* e, Notes& notes) {
   const EulerAngles a = quat_to_euler(c.order, q);
   notes.gimbal_lock = notes.gimbal_lock || a.gimbal_lock;
   for (int n = 0; n < 3; ++n) e[n] = from_radians(a.angles[n], c.unit);
@@ -200,16 +200,16 @@ void quat_list(const double* q, const Convention& c, double* v) {
 bool quat_as_own(const Convention& c) {
   return !c.scalar_last && !c.canonical;
 }
-Quat quat_decode(const double* v, const Convention&, Notes& notes) {
+UnitQuat quat_decode(const double* v, const Convention&, Notes& notes) {
   const Quat q(v[0], v[1], v[2], v[3]);
   notes.quat_norm = norm(q);
   return normalize(q);
 }
-void quat_encode(const Quat& q, const Convention&, double* v, Notes&) {
-  v[0] = q.w;
-  v[1] = q.x;
-  v[2] = q.y;
-  v[3] = q.z;
+void quat_encode(const UnitQuat& q, const Convention&, double* v, Notes&) {
+  v[0] = q->w;
+  v[1] = q->x;
+  v[2] = q->y;
+  v[3] = q->z;
 }
 std::vector<std::string> quat_names(const Convention& c, std::size_t) {
   return c.scalar_last ? std::vector<std::string>{"x", "y", "z", "w"} : std::vector<std::string>{"w", "x", "y", "z"};
@@ -241,7 +241,7 @@ double quat_rounding(double half, const Convention&) {
 
 // ---- matrices: 9 (or 16) entries, row by row for column vectors ----
 
-Quat matrix_to_unit_quat(const Mat3& raw, Notes& notes) {
+UnitQuat matrix_to_unit_quat(const Mat3& raw, Notes& notes) {
   const double det = glm::determinant(raw);
   if (det < 0) {
     throw InvalidValue("matrix is a reflection, not a rotation: determinant " + number_text(det));
@@ -273,14 +273,14 @@ void mat_list(const double* m, const Convention& c, double* v) {
 bool mat_as_own(const Convention& c) {
   return !c.homogeneous && !c.row_vectors && !c.column_major;
 }
-Quat mat_decode(const double* v, const Convention&, Notes& notes) {
+UnitQuat mat_decode(const double* v, const Convention&, Notes& notes) {
   Mat3 m;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) element(m, i, j) = v[i * 3 + j];
   }
   return matrix_to_unit_quat(m, notes);
 }
-void mat_encode(const Quat& q, const Convention&, double* v, Notes&) {
+void mat_encode(const UnitQuat& q, const Convention&, double* v, Notes&) {
   const Mat3 m = quat_to_mat(q);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) v[i * 3 + j] = element(m, i, j);
@@ -337,10 +337,10 @@ void axis_list(const double* a, const Convention&, double* v) {
 bool always_own(const Convention&) {
   return true;
 }
-Quat axis_decode(const double* v, const Convention& c, Notes&) {
+UnitQuat axis_decode(const double* v, const Convention& c, Notes&) {
   return axis_angle_to_quat(Vec3(v[0], v[1], v[2]), v[3], c.unit);
 }
-void axis_encode(const Quat& q, const Convention& c, double* v, Notes&) {
+void axis_encode(const UnitQuat& q, const Convention& c, double* v, Notes&) {
   const AxisAngle a = quat_to_axis_angle(q);
   v[0] = a.axis.x;
   v[1] = a.axis.y;
@@ -374,10 +374,10 @@ double axis_rounding(double half, const Convention& c) {
 void rotvec_list(const double* r, const Convention&, double* v) {
   std::copy_n(r, 3, v);
 }
-Quat rotvec_decode(const double* v, const Convention&, Notes&) {
+UnitQuat rotvec_decode(const double* v, const Convention&, Notes&) {
   return rotvec_to_quat(Vec3(v[0], v[1], v[2]));
 }
-void rotvec_encode(const Quat& q, const Convention&, double* v, Notes&) {
+void rotvec_encode(const UnitQuat& q, const Convention&, double* v, Notes&) {
   const Vec3 r = quat_to_rotvec(q);
   v[0] = r.x;
   v[1] = r.y;
@@ -407,10 +407,10 @@ double rotvec_rounding(double half, const Convention&) {
 
 // ---- modified Rodrigues parameters: p = u tan(theta/4), written shortest (|p| <= 1) ----
 
-Quat mrp_decode(const double* v, const Convention&, Notes&) {
+UnitQuat mrp_decode(const double* v, const Convention&, Notes&) {
   return mrp_to_quat(Vec3(v[0], v[1], v[2]));
 }
-void mrp_encode(const Quat& q, const Convention&, double* v, Notes&) {
+void mrp_encode(const UnitQuat& q, const Convention&, double* v, Notes&) {
   const Vec3 p = quat_to_mrp(q);
   v[0] = p.x;
   v[1] = p.y;
@@ -778,22 +778,22 @@ namespace {
 // decode() and encode() of values listed otherwise than the representation's own order, or
 // in a --frame; encode() of Rep::all. (Out of line: the common record's call then saves
 // fewer registers and keeps a small frame.)
-[[gnu::noinline]] Quat decode_other(const RepInfo& r, std::span<const double> v, const Convention& conv,
+[[gnu::noinline]] UnitQuat decode_other(const RepInfo& r, std::span<const double> v, const Convention& conv,
                                     Notes& notes) {
   double c[kMaxListed];
   const bool own = v.size() == r.canonical_count && r.as_own(conv);  // (a 4x4 is listed otherwise)
   if (!own) r.unlist(v, conv, c);
-  const Quat q = r.decode(own ? v.data() : c, conv, notes);
+  const UnitQuat q = r.decode(own ? v.data() : c, conv, notes);
   return conv.frame ? to_reference(*conv.frame, q) : q;
 }
-[[gnu::noinline]] void encode_listed(const RepInfo& r, const Quat& q, const Convention& conv, double* out,
+[[gnu::noinline]] void encode_listed(const RepInfo& r, const UnitQuat& q, const Convention& conv, double* out,
                                      Notes& notes) {
   double c[kMaxListed];
   r.encode(q, conv, c, notes);
   r.list(c, conv, out);
 }
 // encode() of one representation, q in the output's frame (conv's frame is not looked at).
-inline void encode_one(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out, Notes& notes) {
+inline void encode_one(Rep rep, const UnitQuat& q, const Convention& conv, std::vector<double>& out, Notes& notes) {
   const RepInfo& r = info(rep);
   const std::size_t n = output_count(rep, conv);
   double c[kMaxListed];
@@ -804,9 +804,9 @@ inline void encode_one(Rep rep, const Quat& q, const Convention& conv, std::vect
   }
   for (std::size_t k = 0; k < n; ++k) out.push_back(c[k]);
 }
-[[gnu::noinline]] void encode_other(Rep rep, const Quat& in_reference, const Convention& conv,
+[[gnu::noinline]] void encode_other(Rep rep, const UnitQuat& in_reference, const Convention& conv,
                                     std::vector<double>& out, Notes& notes) {
-  const Quat q = conv.frame ? from_reference(*conv.frame, in_reference) : in_reference;
+  const UnitQuat q = conv.frame ? from_reference(*conv.frame, in_reference) : in_reference;
   if (rep != Rep::all) {
     encode_one(rep, q, conv, out, notes);
     return;
@@ -816,7 +816,7 @@ inline void encode_one(Rep rep, const Quat& q, const Convention& conv, std::vect
 
 }  // namespace
 
-Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
+UnitQuat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& notes) {
   const RepInfo& r = info(rep);
   if (r.decode == nullptr) throw InvalidValue("'all' is written, not read: give the representation of the input");
   check_values(r, v, conv);
@@ -824,7 +824,7 @@ Quat decode(Rep rep, std::span<const double> v, const Convention& conv, Notes& n
   return r.decode(v.data(), conv, notes);  // the common record: values in the own order
 }
 
-void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out, Notes& notes) {
+void encode(Rep rep, const UnitQuat& q, const Convention& conv, std::vector<double>& out, Notes& notes) {
   if (conv.frame || rep == Rep::all) {
     encode_other(rep, q, conv, out, notes);
     return;
@@ -837,7 +837,7 @@ namespace {
 // decode() of `values`, its errors' value indices moved by `index` (a value's place in
 // the record from its place in `values`).
 template <class Index>
-Quat decode_part(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes, Index index) {
+UnitQuat decode_part(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes, Index index) {
   try {
     return decode(rep, values, conv, notes);
   } catch (const InvalidValue& e) {

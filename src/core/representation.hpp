@@ -113,9 +113,9 @@ struct RepInfo {
   bool (*as_own)(const Convention& conv);
   /// The unit quaternion of the canonical values; throws InvalidValue for a zero
   /// quaternion, a reflection, a matrix far from orthogonal, a zero axis with an angle.
-  Quat (*decode)(const double* canonical, const Convention& conv, Notes& notes);
+  UnitQuat (*decode)(const double* canonical, const Convention& conv, Notes& notes);
   /// The canonical values of unit quaternion q.
-  void (*encode)(const Quat& q, const Convention& conv, double* canonical, Notes& notes);
+  void (*encode)(const UnitQuat& q, const Convention& conv, double* canonical, Notes& notes);
   /// The field names of `count` listed values (see field_names).
   std::vector<std::string> (*names)(const Convention& conv, std::size_t count);
   /// Other families of names tools give the same fields, each a full list in the same
@@ -227,10 +227,10 @@ std::vector<double> canonical_values(Rep rep, std::span<const double> values, co
 /// far from orthogonal (kOrthogonalityLimit) or a 4x4 matrix that is not a pure rotation.
 /// A non-unit quaternion is normalised and a slightly non-orthogonal matrix replaced by the
 /// nearest rotation; `notes` says by how much.
-Quat decode(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes);
+UnitQuat decode(Rep rep, std::span<const double> values, const Convention& conv, Notes& notes);
 
 /// Appends the values of unit quaternion q written as `rep` to `out`.
-void encode(Rep rep, const Quat& q, const Convention& conv, std::vector<double>& out,
+void encode(Rep rep, const UnitQuat& q, const Convention& conv, std::vector<double>& out,
             Notes& notes);
 
 /// The pose of `values`: without conv.pose, decode()'s rotation with t = 0; with it (its

@@ -5,14 +5,48 @@
 // GLM's dmat3 is column-major: m[col][row]. Use element() to speak the lecture's m_ij.
 #pragma once
 
+#include <cassert>
+#include <cmath>
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+
+#include "core/constants.hpp"
 
 namespace orient {
 
 using Quat = glm::dquat;
 using Vec3 = glm::dvec3;
 using Mat3 = glm::dmat3;
+
+/// A rotation: a quaternion of unit length to rounding (| |q|^2 - 1 | < kUnitAssumed), the
+/// invariant carried by the type as Sophus's SO3 carries it. Made by the functions that
+/// establish it (normalize, renormalize, the conversions from every representation, the
+/// product and conjugate of rotations, slerp), and by `assume` where a caller's closed form
+/// gives unit length; debug builds check it there. Reads as the const Quat it holds (q->w,
+/// or passed where a Quat is taken); there is no way to change it in place.
+class UnitQuat {
+ public:
+  /// The identity.
+  UnitQuat() = default;
+  /// q, which the caller vouches is unit to rounding (checked in debug builds).
+  static UnitQuat assume(const Quat& q) {
+    assert(std::abs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1) < kUnitAssumed);
+    return UnitQuat(q);
+  }
+  // (A copy, and quat() of a temporary too: `const Quat& q = f();` then extends the
+  // copy's life and never dangles.)
+  operator Quat() const { return q_; }
+  const Quat& quat() const& { return q_; }
+  Quat quat() const&& { return q_; }
+  const Quat* operator->() const { return &q_; }
+  /// -q, the same rotation.
+  friend UnitQuat operator-(const UnitQuat& q) { return UnitQuat(-q.q_); }
+
+ private:
+  explicit UnitQuat(const Quat& q) : q_(q) {}
+  Quat q_{1, 0, 0, 0};
+};
 
 enum class AngleUnit { radians, degrees };
 

@@ -48,20 +48,20 @@ TEST_CASE("quat_to_axis_angle: precise near 180 degrees, angle from 0 to 180") {
 }
 
 TEST_CASE("quat_to_axis_angle: the identity has the unit axis (1, 0, 0) and angle 0") {
-  const AxisAngle a = quat_to_axis_angle(Quat(1, 0, 0, 0));
+  const AxisAngle a = quat_to_axis_angle(test::unit(1, 0, 0, 0));
   CHECK(a.angle == 0);
   CHECK(a.axis.x == 1);
-  CHECK(quat_to_axis_angle(Quat(-1, 0, 0, 0)).angle == 0);
+  CHECK(quat_to_axis_angle(test::unit(-1, 0, 0, 0)).angle == 0);
 }
 
 TEST_CASE("rotvec: 90 degrees about z is (0, 0, pi/2), tiny vectors are exact, 0 is identity") {
   const Vec3 r = quat_to_rotvec(test::from_axis(Vec3(0, 0, 1), kPi / 2));
   CHECK(r.z == Approx(kPi / 2));
   CHECK(r.x == 0);
-  const Quat t = rotvec_to_quat(Vec3(1e-12, 0, 0));
-  CHECK(t.x == Approx(5e-13).epsilon(1e-15));
+  const UnitQuat t = rotvec_to_quat(Vec3(1e-12, 0, 0));
+  CHECK(t->x == Approx(5e-13).epsilon(1e-15));
   CHECK(quat_to_rotvec(t).x == Approx(1e-12).epsilon(1e-14));
-  CHECK(rotvec_to_quat(Vec3(0, 0, 0)).w == 1);
+  CHECK(rotvec_to_quat(Vec3(0, 0, 0))->w == 1);
 }
 
 TEST_CASE("mrp: p = u tan(theta/4), the shortest (|p| <= 1), and its shadow read as the same rotation") {
@@ -69,7 +69,7 @@ TEST_CASE("mrp: p = u tan(theta/4), the shortest (|p| <= 1), and its shadow read
   using orient::quat_to_mrp;
   const double r = std::sqrt(0.5);
   // 90 degrees about z: tan(22.5 degrees) = sqrt(2) - 1, correctly rounded 0.41421356237309503.
-  const orient::Vec3 p = quat_to_mrp(orient::Quat(r, 0, 0, r));
+  const orient::Vec3 p = quat_to_mrp(orient::test::unit(r, 0, 0, r));
   CHECK(p.x == 0);
   CHECK(p.y == 0);
   CHECK(p.z == Approx(0.41421356237309503).margin(1e-16));
@@ -78,13 +78,13 @@ TEST_CASE("mrp: p = u tan(theta/4), the shortest (|p| <= 1), and its shadow read
   CHECK(q.w == Approx(0.6).margin(1e-16));
   CHECK(q.z == Approx(0.8).margin(1e-16));
   // The shadow -p/|p|^2 of (0, 0, 2) is (0, 0, -1/2): the same rotation, written shortest.
-  const orient::Quat s = mrp_to_quat({0, 0, 2});
-  CHECK(s.w == Approx(0.6).margin(1e-16));
-  CHECK(s.z == Approx(-0.8).margin(1e-16));
+  const orient::UnitQuat s = mrp_to_quat({0, 0, 2});
+  CHECK(s->w == Approx(0.6).margin(1e-16));
+  CHECK(s->z == Approx(-0.8).margin(1e-16));
   CHECK(quat_to_mrp(s).z == Approx(-0.5).margin(1e-16));
   // Half turn about x: |p| = 1, the canonical quaternion's (1, 0, 0) whatever the sign given.
-  CHECK(quat_to_mrp(orient::Quat(0, -1, 0, 0)).x == 1);
-  CHECK(quat_to_mrp(orient::Quat(-1, 0, 0, 0)) == orient::Vec3(0, 0, 0));  // the identity
+  CHECK(quat_to_mrp(orient::test::unit(0, -1, 0, 0)).x == 1);
+  CHECK(quat_to_mrp(orient::test::unit(-1, 0, 0, 0)) == orient::Vec3(0, 0, 0));  // the identity
   // A huge p tends to a full turn: the identity, never an overflow.
   const orient::Quat huge = mrp_to_quat({1e300, 1e300, 0});
   CHECK(std::abs(huge.w) == Approx(1).margin(1e-15));

@@ -12,7 +12,7 @@ namespace {
 const EulerOrder kXYZ = *parse_euler_order("xyz");
 // The rotation every wrong answer below is a wrong answer for: R(10, 20, 30), built from
 // the standard matrices (reference.hpp), independent of the code under test.
-Quat expected() {
+UnitQuat expected() {
   return euler_to_quat(kXYZ, Vec3(10, 20, 30), AngleUnit::degrees);
 }
 // The mistakes whose readings of `values` give back the expected rotation.
@@ -64,7 +64,7 @@ TEST_CASE("readings: radians read as degrees, and degrees as radians") {
 }
 
 TEST_CASE("readings: another sequence, intrinsic and extrinsic swapped, angles reversed") {
-  const Quat q = expected();
+  const UnitQuat q = expected();
   for (const char* name : {"zyx", "yzx", "XZY", "zxz"}) {
     const EulerOrder o = *parse_euler_order(name);
     const Vec3 a = quat_to_euler(o, q).angles * (180 / test::kPi);

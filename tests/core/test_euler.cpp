@@ -9,7 +9,7 @@ using orient::test::kPi;
 
 namespace {
 // The matrix of q by its action on the basis vectors (rotate() is tested on its own).
-Mat3 action(const Quat& q) {
+Mat3 action(const UnitQuat& q) {
   Mat3 m;
   for (int c = 0; c < 3; ++c) {
     Vec3 e(0.0);
@@ -51,7 +51,7 @@ TEST_CASE("euler_to_quat: all 24 conventions are the products of the standard ma
     for (int n = 0; n < 20; ++n) {
       const Vec3 t(angle(rng), angle(rng), angle(rng));
       INFO(o.name() << " " << t.x << " " << t.y << " " << t.z);
-      const Quat q = euler_to_quat(o, t, AngleUnit::radians);
+      const UnitQuat q = euler_to_quat(o, t, AngleUnit::radians);
       CHECK(test::mat_gap(action(q), test::euler_matrix(o, t)) < 1e-14);
     }
   }
@@ -87,7 +87,7 @@ TEST_CASE("quat_to_euler: first and third angles over 180 exclusive to 180, midd
   std::mt19937_64 rng(9);
   for (const EulerOrder& o : all_euler_orders()) {
     for (int n = 0; n < 100; ++n) {
-      const Quat q = test::random_quat(rng);
+      const UnitQuat q = test::random_quat(rng);
       const EulerAngles e = quat_to_euler(o, q);
       INFO(o.name());
       CHECK(e.angles.x > -kPi);
@@ -113,7 +113,7 @@ TEST_CASE("quat_to_euler: at gimbal lock the third angle is 0 and the rotation i
     for (double mid : singular) {
       const Vec3 t(30, mid, 20);
       INFO(o.name() << " middle " << mid);
-      const Quat q = euler_to_quat(o, t, AngleUnit::degrees);
+      const UnitQuat q = euler_to_quat(o, t, AngleUnit::degrees);
       const EulerAngles e = quat_to_euler(o, q);
       CHECK(e.gimbal_lock);
       CHECK(e.angles.z == 0);
@@ -138,7 +138,7 @@ TEST_CASE("quat_to_euler: 180 degrees about an axis in every sequence") {
     for (int axis = 0; axis < 3; ++axis) {
       Vec3 u(0.0);
       u[axis] = 1;
-      const Quat q = test::from_axis(u, kPi);
+      const UnitQuat q = test::from_axis(u, kPi);
       INFO(o.name() << " axis " << axis);
       const EulerAngles e = quat_to_euler(o, q);
       CHECK(test::quat_gap(euler_to_quat(o, e.angles, AngleUnit::radians), q) < 1e-12);

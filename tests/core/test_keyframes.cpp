@@ -8,12 +8,12 @@
 using namespace orient;
 
 namespace {
-const double kPi = 3.14159265358979323846;
-Keyframe key(double t, const Quat& q, Vec3 pos = Vec3(0.0), std::vector<double> extra = {}, Vec3 angles = Vec3(0.0)) {
+// (kPi: orient's, 3.14159265358979323846 rounded, visible through core/types.hpp.)
+Keyframe key(double t, const UnitQuat& q, Vec3 pos = Vec3(0.0), std::vector<double> extra = {}, Vec3 angles = Vec3(0.0)) {
   return Keyframe{t, q, q, angles, pos, std::move(extra)};
 }
-const Quat kIdentity(1, 0, 0, 0);
-const Quat kZ90(std::cos(kPi / 4), 0, 0, std::sin(kPi / 4));
+const UnitQuat kIdentity = UnitQuat::assume(Quat(1, 0, 0, 0));
+const UnitQuat kZ90 = UnitQuat::assume(Quat(std::cos(kPi / 4), 0, 0, std::sin(kPi / 4)));
 }  // namespace
 
 TEST_CASE("keyframes: slerp halfway between the identity and 90 about z is 45 about z, positions linearly") {
@@ -34,8 +34,8 @@ TEST_CASE("keyframes: step holds each keyframe until the next, angles and transl
   const std::vector<Keyframe> w = {key(0, kIdentity, Vec3(1, 1, 1), {}, Vec3(0, 0, 5)),
                                    key(1, kZ90, Vec3(2, 2, 2), {}, Vec3(0, 0, 90))};
   const Segment s(w, 0, InterpMethod::step, EulerOrder{}, AngleUnit::degrees);
-  CHECK(s.rotation(0.999) == kIdentity);
-  CHECK(s.rotation(1) == kZ90);
+  CHECK(s.rotation(0.999).quat() == kIdentity.quat());
+  CHECK(s.rotation(1).quat() == kZ90.quat());
   CHECK(s.position(0.5) == Vec3(1, 1, 1));
   CHECK(*s.angles(0.5) == Vec3(0, 0, 5));
 }

@@ -39,7 +39,7 @@ TEST_CASE("look_at: forward onto the direction, up as near the up vector as it c
         const Vec3 p = up - glm::dot(up, d) * d;
         CHECK(gap(turn(l.q, f), d) < 1e-15);
         CHECK(gap(turn(l.q, u), p / std::sqrt(glm::dot(p, p))) < 1e-14);
-        CHECK(std::abs(l.q.w * l.q.w + l.q.x * l.q.x + l.q.y * l.q.y + l.q.z * l.q.z - 1) < 1e-15);
+        CHECK(std::abs(l.q->w * l.q->w + l.q->x * l.q->x + l.q->y * l.q->y + l.q->z * l.q->z - 1) < 1e-15);
       }
     }
   }
@@ -68,9 +68,9 @@ TEST_CASE("look_at: a direction parallel to up takes the shortest turn from forw
     const Vec3 d = dir / std::sqrt(glm::dot(dir, dir));
     CHECK(gap(turn(l.q, f), d) < 1e-15);
     // The shortest turn: about f x d (the vector part is along it), by the angle between.
-    const Vec3 axis = glm::cross(f, d), v(l.q.x, l.q.y, l.q.z);
+    const Vec3 axis = glm::cross(f, d), v(l.q->x, l.q->y, l.q->z);
     CHECK(glm::length(glm::cross(v, axis)) < 1e-15);
-    CHECK(std::abs(2 * std::atan2(glm::length(v), l.q.w) - std::acos(glm::dot(f, d))) < 1e-12);
+    CHECK(std::abs(2 * std::atan2(glm::length(v), l.q->w) - std::acos(glm::dot(f, d))) < 1e-12);
   }
   // Straight up: Rx(90); straight back along up: a half turn about up.
   CHECK(orient::test::quat_gap(look_at({0, 0, 1}, u, f, u).q, orient::test::from_axis({1, 0, 0}, kPi / 2)) < 1e-15);

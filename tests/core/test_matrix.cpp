@@ -41,11 +41,11 @@ TEST_CASE("mat2quat: every branch of Shepperd's method recovers random rotations
     const Vec3 u = test::random_unit(rng);
     // Angles near 180 degrees make x, y or z the largest component.
     const double angle = n % 2 == 0 ? kPi - 1e-7 * (n % 7) : std::fmod(0.37 * n, kPi);
-    const Quat q = test::from_axis(u, angle);
+    const UnitQuat q = test::from_axis(u, angle);
     const Quat back = mat_to_quat(quat_to_mat(q));
-    const double big = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)),
-                                 std::fmax(std::abs(q.y), std::abs(q.z)));
-    for (int c = 0; c < 4; ++c) branch_hits[c] += std::abs(q[c]) == big ? 1 : 0;
+    const double big = std::fmax(std::fmax(std::abs(q->w), std::abs(q->x)),
+                                 std::fmax(std::abs(q->y), std::abs(q->z)));
+    for (int c = 0; c < 4; ++c) branch_hits[c] += std::abs(q.quat()[c]) == big ? 1 : 0;
     CHECK(test::quat_gap(back, q) < test::kFewUlps);
   }
   for (int c = 0; c < 4; ++c) CHECK(branch_hits[c] > 0);

@@ -71,13 +71,13 @@ Convention preset(const char* name) {
   return c;
 }
 
-std::vector<double> enc(Rep rep, const Quat& q, const Convention& c) {
+std::vector<double> enc(Rep rep, const UnitQuat& q, const Convention& c) {
   std::vector<double> out;
   Notes notes;
   encode(rep, q, c, out, notes);
   return out;
 }
-Quat dec(Rep rep, const std::vector<double>& v, const Convention& c) {
+UnitQuat dec(Rep rep, const std::vector<double>& v, const Convention& c) {
   Notes notes;
   return decode(rep, v, c, notes);
 }
@@ -123,7 +123,7 @@ template <class F>
 void check_euler(const Convention& c, int middle, F rotation) {
   for (const auto& a : cases(middle)) {
     INFO("angles " << a[0] << " " << a[1] << " " << a[2]);
-    const Quat want = rotation(a[0], a[1], a[2]);
+    const UnitQuat want = UnitQuat::assume(rotation(a[0], a[1], a[2]));
     same_rotation(dec(Rep::euler, {a[0], a[1], a[2]}, c), want);
     const std::vector<double> back = enc(Rep::euler, want, c);
     same_rotation(rotation(back[0], back[1], back[2]), want);
@@ -143,8 +143,8 @@ TEST_CASE("preset unity: Quaternion.Euler(x, y, z) turns z about z, then x about
   const Convention c = in_radians(preset("unity"));
   check_euler(c, 0, [](double x, double y, double z) { return qy(y) * qx(x) * qz(z); });
   // x y z w, and the matrix row by row for column vectors: Ry Rx Rz.
-  const Quat q = qy(0.4) * qx(-1.2) * qz(2.5);
-  same_values(enc(Rep::quat, q, c), {q.x, q.y, q.z, q.w});
+  const UnitQuat q = UnitQuat::assume(qy(0.4) * qx(-1.2) * qz(2.5));
+  same_values(enc(Rep::quat, q, c), {q->x, q->y, q->z, q->w});
   same_values(enc(Rep::mat, q, c), rows(mul(ry(0.4), mul(rx(-1.2), rz(2.5)))));
   same_rotation(dec(Rep::mat, rows(mul(ry(0.4), mul(rx(-1.2), rz(2.5)))), c), q);
 }
@@ -179,7 +179,7 @@ TEST_CASE("preset unreal: FRotator(pitch, yaw, roll) is FRotator::Quaternion() b
   for (int n = 0; n < 300; ++n) {
     const double pitch = half(rng), yaw = any(rng), roll = any(rng);
     INFO("FRotator(" << pitch << ", " << yaw << ", " << roll << ")");
-    const Quat want = unreal_quaternion(pitch, yaw, roll);
+    const UnitQuat want = UnitQuat::assume(unreal_quaternion(pitch, yaw, roll));
     same_rotation(dec(Rep::euler, {pitch, yaw, roll}, c), want);
     // Written back as FQuat::Rotator() gives them (away from its pitch = +-90 branch):
     // the same three angles, in the same places.
@@ -195,8 +195,8 @@ TEST_CASE("preset unreal: FQuat::Rotator() on quaternions, and FQuat::ToMatrix()
   std::mt19937_64 rng(28);
   std::normal_distribution<double> g;
   for (int n = 0; n < 300; ++n) {
-    const Quat q = glm::normalize(Quat(g(rng), g(rng), g(rng), g(rng)));
-    const double w = q.w, x = q.x, y = q.y, z = q.z, d = 180 / kPi;
+    const UnitQuat q = UnitQuat::assume(glm::normalize(Quat(g(rng), g(rng), g(rng), g(rng))));
+    const double w = q->w, x = q->x, y = q->y, z = q->z, d = 180 / kPi;
     // FQuat::Rotator(), its general branch: SingularityTest = Z*X - W*Y.
     const double test = z * x - w * y;
     if (std::abs(test) < 0.49) {
@@ -219,7 +219,7 @@ TEST_CASE("preset unreal: Blender's yaw to the left is Unreal's yaw of -90 (left
   Convention blender, unreal;
   apply_preset(*find_preset("blender"), blender);
   apply_preset(*find_preset("unreal"), unreal);
-  const Quat q = dec(Rep::euler, {0, 0, 90}, blender);
+  const UnitQuat q = dec(Rep::euler, {0, 0, 90}, blender);
   same_values(enc(Rep::euler, q, unreal), {0, -90, 0});
   // Blender's +30 about x (right) raises forward toward up: nose up, which Unreal's
   // FRotator::Vector() = (cp cy, cp sy, sp) calls pitch +30.
@@ -236,10 +236,10 @@ TEST_CASE("preset godot: Basis::from_euler in the default order YXZ is ymat * xm
   const Convention c = in_radians(preset("godot"));
   check_euler(c, 0, [](double x, double y, double z) { return qy(y) * qx(x) * qz(z); });
   const M3 basis = mul(ry(-0.3), mul(rx(0.8), rz(1.9)));
-  const Quat q = dec(Rep::euler, {0.8, -0.3, 1.9}, c);
+  const UnitQuat q = dec(Rep::euler, {0.8, -0.3, 1.9}, c);
   same_values(enc(Rep::mat, q, c), columns(basis));
   same_rotation(dec(Rep::mat, columns(basis), c), q);
-  same_values(enc(Rep::quat, q, c), {q.x, q.y, q.z, q.w});
+  same_values(enc(Rep::quat, q, c), {q->x, q->y, q->z, q->w});
 }
 
 TEST_CASE("preset ros: tf2 setRPY(roll, pitch, yaw), fixed axes x, y, z") {
@@ -254,17 +254,17 @@ TEST_CASE("preset ros: tf2 setRPY(roll, pitch, yaw), fixed axes x, y, z") {
   };
   const Convention c = in_radians(preset("ros"));
   check_euler(c, 1, set_rpy);
-  const Quat q = set_rpy(0.1, 0.2, 0.3);
-  same_values(enc(Rep::quat, q, c), {q.x, q.y, q.z, q.w});
+  const UnitQuat q = UnitQuat::assume(set_rpy(0.1, 0.2, 0.3));
+  same_values(enc(Rep::quat, q, c), {q->x, q->y, q->z, q->w});
   CHECK(field_names(Rep::euler, c, 3) == std::vector<std::string>{"roll", "pitch", "yaw"});
 }
 
 TEST_CASE("preset aerospace: yaw, pitch, roll, R = Rz(yaw) Ry(pitch) Rx(roll), body to NED") {
   const Convention c = in_radians(preset("aerospace"));
   check_euler(c, 1, [](double yaw, double pitch, double roll) { return qz(yaw) * qy(pitch) * qx(roll); });
-  const Quat q = dec(Rep::euler, {0.5, -0.2, 0.1}, c);
+  const UnitQuat q = dec(Rep::euler, {0.5, -0.2, 0.1}, c);
   same_values(enc(Rep::mat, q, c), rows(mul(rz(0.5), mul(ry(-0.2), rx(0.1)))));
-  same_values(enc(Rep::quat, q, c), {q.w, q.x, q.y, q.z});
+  same_values(enc(Rep::quat, q, c), {q->w, q->x, q->y, q->z});
   CHECK(field_names(Rep::euler, c, 3) == std::vector<std::string>{"yaw", "pitch", "roll"});
 }
 
@@ -276,11 +276,11 @@ TEST_CASE("preset maya: rotate order xyz, matrices post-multiplied (p' = p M)") 
   auto rz_row = [](double t) { return transpose(rz(t)); };
   const Convention c = in_radians(preset("maya"));
   check_euler(c, 1, [](double x, double y, double z) { return qz(z) * qy(y) * qx(x); });
-  const Quat q = dec(Rep::euler, {0.7, 0.2, -2.1}, c);
+  const UnitQuat q = dec(Rep::euler, {0.7, 0.2, -2.1}, c);
   const M3 m = mul(rx_row(0.7), mul(ry_row(0.2), rz_row(-2.1)));
   same_values(enc(Rep::mat, q, c), rows(m));
   same_rotation(dec(Rep::mat, rows(m), c), q);
-  same_values(enc(Rep::quat, q, c), {q.x, q.y, q.z, q.w});
+  same_values(enc(Rep::quat, q, c), {q->x, q->y, q->z, q->w});
 }
 
 TEST_CASE("presets gltf and opengl: matrices column by column for column vectors") {
@@ -291,12 +291,13 @@ TEST_CASE("presets gltf and opengl: matrices column by column for column vectors
   for (const char* name : {"gltf", "opengl"}) {
     const Convention c = preset(name);
     for (int n = 0; n < 200; ++n) {
-      const Quat q = glm::normalize(Quat(g(rng), g(rng), g(rng), n < 10 ? 0 : g(rng)));
+      const UnitQuat q =
+          UnitQuat::assume(glm::normalize(Quat(g(rng), g(rng), g(rng), n < 10 ? 0 : g(rng))));
       same_values(enc(Rep::mat, q, c), columns(matrix_of(q)));
       same_rotation(dec(Rep::mat, columns(matrix_of(q)), c), q);
     }
   }
-  const Quat q(0.5, 0.5, -0.5, 0.5);
+  const UnitQuat q = UnitQuat::assume(Quat(0.5, 0.5, -0.5, 0.5));
   same_values(enc(Rep::quat, q, preset("gltf")), {0.5, -0.5, 0.5, 0.5});
 }
 

@@ -19,7 +19,7 @@ constexpr double kRoundTrip = 1e-12;  // the contract: every round trip at 1e-12
 
 struct Case {
   std::string name;
-  Quat q;
+  UnitQuat q;
 };
 
 // Rotations that stress each conversion: identity, tiny, random, near and at 180 degrees,
@@ -27,7 +27,7 @@ struct Case {
 std::vector<Case> cases(const EulerOrder& order) {
   std::vector<Case> all;
   std::mt19937_64 rng(42);
-  all.push_back({"identity", Quat(1, 0, 0, 0)});
+  all.push_back({"identity", test::unit(1, 0, 0, 0)});
   for (double tiny : {1e-15, 1e-9, 1e-5}) {
     all.push_back({"tiny " + std::to_string(tiny), test::from_axis(test::random_unit(rng), tiny)});
   }
@@ -121,7 +121,7 @@ TEST_CASE("properties: rotate keeps lengths and angles between points") {
     CHECK(glm::length(ra) == Approx(glm::length(a)).epsilon(1e-14));
     CHECK(glm::dot(ra, rb) == Approx(glm::dot(a, b)).epsilon(1e-14));
     // Composition: rotating by q'q is rotating by q, then by q'.
-    const Quat q2 = test::random_quat(rng);
+    const UnitQuat q2 = test::random_quat(rng);
     const Vec3 twice = rotate(q2, ra), once = rotate(product(q2, c.q), a);
     CHECK(glm::length(twice - once) < 1e-13);
   }

@@ -76,7 +76,7 @@ TEST_CASE("canonical: w >= 0, and at w = 0 the first non-zero component positive
 }
 
 TEST_CASE("rotate: 90 degrees about z takes x to y, and y to -x") {
-  const Quat q = test::from_axis(Vec3(0, 0, 1), kPi / 2);
+  const UnitQuat q = test::from_axis(Vec3(0, 0, 1), kPi / 2);
   const Vec3 a = rotate(q, Vec3(1, 0, 0));
   CHECK(a.x == Approx(0).margin(1e-15));
   CHECK(a.y == Approx(1));
@@ -88,7 +88,7 @@ TEST_CASE("rotate: 90 degrees about z takes x to y, and y to -x") {
 TEST_CASE("rotate: equals the vector part of q p q^-1 with p = (0, v)") {
   std::mt19937_64 rng(11);
   for (int n = 0; n < 100; ++n) {
-    const Quat q = test::random_quat(rng);
+    const UnitQuat q = test::random_quat(rng);
     const Vec3 v(1.5, -2, 0.25);
     const Quat p = lecture_product(lecture_product(q, Quat(0, v.x, v.y, v.z)), conjugate(q));
     const Vec3 r = rotate(q, v);
@@ -100,10 +100,11 @@ TEST_CASE("rotate: equals the vector part of q p q^-1 with p = (0, v)") {
 }
 
 TEST_CASE("angle_between: q and -q are 0 apart, and tiny and 180-degree gaps are exact") {
-  const Quat a = test::from_axis(Vec3(1, 2, 3), 0.7);
+  const UnitQuat a = test::from_axis(Vec3(1, 2, 3), 0.7);
   CHECK(angle_between(a, -a) == 0);
-  CHECK(angle_between(ONE, test::from_axis(Vec3(0, 1, 0), 1e-9)) == Approx(1e-9).epsilon(1e-12));
-  CHECK(angle_between(ONE, I) == Approx(kPi));
+  CHECK(angle_between(test::unit(1, 0, 0, 0), test::from_axis(Vec3(0, 1, 0), 1e-9)) ==
+        Approx(1e-9).epsilon(1e-12));
+  CHECK(angle_between(test::unit(1, 0, 0, 0), test::unit(0, 1, 0, 0)) == Approx(kPi));
   CHECK(angle_between(a, product(a, test::from_axis(Vec3(0, 0, 1), 0.25))) == Approx(0.25));
 }
 
@@ -147,25 +148,25 @@ TEST_CASE("swing_twist: R = swing twist, the twist about the axis, the swing per
   // the angle returned; swing's vector part perpendicular to u, and w >= 0 on both.
   std::mt19937_64 rng(19);
   for (int n = 0; n < 2000; ++n) {
-    const Quat q = orient::test::random_quat(rng);
+    const UnitQuat q = orient::test::random_quat(rng);
     const Vec3 u = orient::test::random_unit(rng);
     const SwingTwist st = swing_twist(q, u);
-    INFO("q " << q.w << " " << q.x << " " << q.y << " " << q.z << ", axis " << u.x << " " << u.y << " " << u.z);
+    INFO("q " << q->w << " " << q->x << " " << q->y << " " << q->z << ", axis " << u.x << " " << u.y << " " << u.z);
     REQUIRE_FALSE(st.singular);
-    const Quat want = q.w < 0 ? -q : q;
+    const Quat want = q->w < 0 ? -q : q;
     const Quat back = lecture_product(st.swing, st.twist);
     CHECK(std::abs(back.w - want.w) < 1e-15);
     CHECK(std::abs(back.x - want.x) < 1e-15);
     CHECK(std::abs(back.y - want.y) < 1e-15);
     CHECK(std::abs(back.z - want.z) < 1e-15);
     const double c = std::cos(st.angle / 2), s = std::sin(st.angle / 2);
-    CHECK(std::abs(st.twist.w - c) < 1e-15);
-    CHECK(std::abs(st.twist.x - s * u.x) < 1e-15);
-    CHECK(std::abs(st.twist.y - s * u.y) < 1e-15);
-    CHECK(std::abs(st.twist.z - s * u.z) < 1e-15);
-    CHECK(std::abs(st.swing.x * u.x + st.swing.y * u.y + st.swing.z * u.z) < 1e-15);
-    CHECK(st.swing.w >= 0);
-    CHECK(st.twist.w >= 0);
+    CHECK(std::abs(st.twist->w - c) < 1e-15);
+    CHECK(std::abs(st.twist->x - s * u.x) < 1e-15);
+    CHECK(std::abs(st.twist->y - s * u.y) < 1e-15);
+    CHECK(std::abs(st.twist->z - s * u.z) < 1e-15);
+    CHECK(std::abs(st.swing->x * u.x + st.swing->y * u.y + st.swing->z * u.z) < 1e-15);
+    CHECK(st.swing->w >= 0);
+    CHECK(st.twist->w >= 0);
     CHECK(std::abs(st.angle) <= kPi);
   }
 }
@@ -174,7 +175,7 @@ TEST_CASE("swing_twist: closed forms about z") {
   const Vec3 z(0, 0, 1);
   auto close = [](const Quat& a, const Quat& b) { return orient::test::quat_gap(a, b) < 1e-15; };
   // A turn about z is all twist, a turn about x all swing.
-  const Quat rz = orient::test::from_axis({0, 0, 1}, 0.7), rx = orient::test::from_axis({1, 0, 0}, -1.1);
+  const UnitQuat rz = orient::test::from_axis({0, 0, 1}, 0.7), rx = orient::test::from_axis({1, 0, 0}, -1.1);
   SwingTwist st = swing_twist(rz, z);
   CHECK(close(st.twist, rz));
   CHECK(close(st.swing, ONE));
@@ -183,26 +184,28 @@ TEST_CASE("swing_twist: closed forms about z") {
   CHECK(close(st.twist, ONE));
   CHECK(close(st.swing, rx));
   // Ry(b) Rz(c) with |b| < 180: the swing Ry(b), the twist Rz(c).
-  const Quat ry = orient::test::from_axis({0, 1, 0}, 0.4), rz2 = orient::test::from_axis({0, 0, 1}, -2.5);
-  st = swing_twist(lecture_product(ry, rz2), z);
+  const UnitQuat ry = orient::test::from_axis({0, 1, 0}, 0.4), rz2 = orient::test::from_axis({0, 0, 1}, -2.5);
+  st = swing_twist(UnitQuat::assume(lecture_product(ry, rz2)), z);
   CHECK(close(st.swing, ry));
   CHECK(close(st.twist, rz2));
   CHECK(std::abs(st.angle + 2.5) < 1e-15);
   // 120 degrees about (1, 1, 1) (x -> y -> z -> x) is Ry(90) after Rz(90).
-  st = swing_twist(Quat(0.5, 0.5, 0.5, 0.5), z);
+  st = swing_twist(orient::test::unit(0.5, 0.5, 0.5, 0.5), z);
   CHECK(close(st.swing, orient::test::from_axis({0, 1, 0}, kPi / 2)));
   CHECK(close(st.twist, orient::test::from_axis({0, 0, 1}, kPi / 2)));
   // A half turn about z is a twist of +-180; -q is the same rotation and the same answer.
-  st = swing_twist(Quat(0, 0, 0, -1), z);
+  st = swing_twist(orient::test::unit(0, 0, 0, -1), z);
   CHECK(std::abs(std::abs(st.angle) - kPi) < 1e-15);
   CHECK(close(st.swing, ONE));
-  const SwingTwist neg = swing_twist(Quat(-0.6, 0, 0, 0.8), z);
+  const SwingTwist neg = swing_twist(orient::test::unit(-0.6, 0, 0, 0.8), z);
   CHECK(std::abs(neg.angle - 2 * std::atan2(-0.8, 0.6)) < 1e-15);  // as (0.6, 0, 0, -0.8)
 }
 
 TEST_CASE("swing_twist: a half-turn swing takes the identity twist, and says so") {
   // Half turns about x and about (1, 1, 0)/sqrt 2: perpendicular to z, every twist fits.
-  for (const Quat& q : {I, Quat(0, std::sqrt(0.5), std::sqrt(0.5), 0), Quat(1e-13, 1, 0, 0)}) {
+  for (const UnitQuat& q : {orient::test::unit(0, 1, 0, 0),
+                            orient::test::unit(0, std::sqrt(0.5), std::sqrt(0.5), 0),
+                            orient::test::unit(1e-13, 1, 0, 0)}) {
     const SwingTwist st = swing_twist(q, Vec3(0, 0, 1));
     CHECK(st.singular);
     CHECK(same(st.twist, ONE));
@@ -210,5 +213,5 @@ TEST_CASE("swing_twist: a half-turn swing takes the identity twist, and says so"
     CHECK(st.angle == 0);
   }
   // Just outside the tolerance the twist is computed: a swing 1e-11 short of a half turn.
-  CHECK_FALSE(swing_twist(Quat(1e-11, 1, 0, 0), Vec3(0, 0, 1)).singular);
+  CHECK_FALSE(swing_twist(orient::test::unit(1e-11, 1, 0, 0), Vec3(0, 0, 1)).singular);
 }

@@ -5,24 +5,25 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/quaternion.hpp"
 #include "core/representation.hpp"
 #include "support/reference.hpp"
 
 using namespace orient;
 
 namespace {
-std::vector<double> enc(Rep rep, const Quat& q, const Convention& c = {}) {
+std::vector<double> enc(Rep rep, const UnitQuat& q, const Convention& c = {}) {
   std::vector<double> out;
   Notes notes;
   encode(rep, q, c, out, notes);
   return out;
 }
-Quat dec(Rep rep, std::vector<double> v, const Convention& c = {}) {
+UnitQuat dec(Rep rep, std::vector<double> v, const Convention& c = {}) {
   Notes notes;
   return decode(rep, v, c, notes);
 }
 // 90 degrees about z: p' = M p with M = [[0,-1,0],[1,0,0],[0,0,1]].
-const Quat kRz90(std::sqrt(0.5), 0, 0, std::sqrt(0.5));
+const UnitQuat kRz90 = test::unit(std::sqrt(0.5), 0, 0, std::sqrt(0.5));
 }  // namespace
 
 TEST_CASE("encode mat: row-major, column vectors, --row-vectors and --column-major transpose") {
@@ -72,8 +73,9 @@ TEST_CASE("decode quat: scalar first by default, x y z w with --scalar-last") {
   sl.scalar_last = true;
   CHECK(test::quat_gap(dec(Rep::quat, {0, 0, 0, 1}, sl), Quat(1, 0, 0, 0)) == 0);
   CHECK(test::quat_gap(dec(Rep::quat, {0, 0, 0, 1}), Quat(0, 0, 0, 1)) == 0);
-  const std::vector<double> out = enc(Rep::quat, Quat(0.5, 0.1, 0.2, 0.3), sl);
-  CHECK(out == std::vector<double>{0.1, 0.2, 0.3, 0.5});
+  // A rotation of four distinct components (0.48^2 + 0.8^2 + 0.36^2 = 1), listed x y z w.
+  const std::vector<double> out = enc(Rep::quat, test::unit(0.48, 0.8, 0, 0.36), sl);
+  CHECK(out == std::vector<double>{0.8, 0, 0.36, 0.48});
 }
 
 TEST_CASE("decode quat: normalised, with the norm noted, rounding alone is not renormalised") {
@@ -186,7 +188,7 @@ TEST_CASE("value_scales: angles at a half turn, unit values at 1, a translation 
       k.scalar_last = (flags & 16) != 0;
       std::vector<double> v;
       Notes notes;
-      encode_pose(rep, Pose{Quat(1, 0, 0, 0), Vec3(7, 7, 7)}, k, v, notes);  // 7: only in t
+      encode_pose(rep, Pose{test::unit(1, 0, 0, 0), Vec3(7, 7, 7)}, k, v, notes);  // 7: only in t
       const std::vector<Scale> s = value_scales(rep, k);
       INFO(rep_name(rep) << " flags " << flags);
       REQUIRE(s.size() == v.size());

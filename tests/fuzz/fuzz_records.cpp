@@ -123,7 +123,7 @@ Stop pump(io::Reader& reader, Lane& lane, std::string& errors, const io::InputSp
                           ? rep_of_layout[static_cast<std::size_t>(rec.layout - spec.layouts.data())]
                           : positional_rep(count);
       Notes notes;
-      Quat q;
+      UnitQuat q;
       const io::Layout* named = rec.groups.empty() ? rec.layout : nullptr;
       if (count == 7 && named != nullptr && named->out.size() == 7) {  // the pose by name: t, then the quaternion
         Convention pose = conv;

@@ -54,7 +54,7 @@ TEST_CASE("lecture, Quaternions: conjugate, |q|^2 = q qbar = s^2 + |u|^2, q^-1 =
 
 TEST_CASE("lecture, Quaternion and Rotation: R_q(p) = (s^2 - u.u)v + 2u(u.v) + 2s(u x v)") {
   // q = (cos 60, sin 60 (0,0,1)) rotates by 120 degrees about z: x -> (cos 120, sin 120, 0).
-  const Quat q(std::cos(kPi / 3), 0, 0, std::sin(kPi / 3));
+  const UnitQuat q = test::unit(std::cos(kPi / 3), 0, 0, std::sin(kPi / 3));
   const Vec3 r = rotate(q, Vec3(1, 0, 0));
   CHECK(r.x == Approx(-0.5).margin(kExact));
   CHECK(r.y == Approx(std::sqrt(3.0) / 2).margin(kExact));
@@ -62,8 +62,8 @@ TEST_CASE("lecture, Quaternion and Rotation: R_q(p) = (s^2 - u.u)v + 2u(u.v) + 2
 }
 
 TEST_CASE("lecture, Composing Rotations: q followed by q' is q'' = q'q") {
-  const Quat q = test::from_axis(Vec3(1, 0, 0), kPi / 2);
-  const Quat qp = test::from_axis(Vec3(0, 0, 1), kPi / 2);
+  const UnitQuat q = test::from_axis(Vec3(1, 0, 0), kPi / 2);
+  const UnitQuat qp = test::from_axis(Vec3(0, 0, 1), kPi / 2);
   const Vec3 p(0, 1, 0);
   const Vec3 step = rotate(qp, rotate(q, p));  // x-rotation takes y to z; z-rotation keeps z
   const Vec3 once = rotate(product(qp, q), p);
@@ -74,7 +74,7 @@ TEST_CASE("lecture, Composing Rotations: q followed by q' is q'' = q'q") {
 TEST_CASE("lecture, Matrices and Quaternions: the matrix formula is the column-vector form") {
   std::mt19937_64 rng(29);
   for (int n = 0; n < 50; ++n) {
-    const Quat q = test::random_quat(rng);
+    const UnitQuat q = test::random_quat(rng);
     const Mat3 m = quat_to_mat(q);
     const Vec3 v(0.3, -1.2, 2.0);
     CHECK(glm::length(m * v - rotate(q, v)) < 1e-14);  // p' = M p
@@ -82,15 +82,15 @@ TEST_CASE("lecture, Matrices and Quaternions: the matrix formula is the column-v
 }
 
 TEST_CASE("lecture, Matrices and Quaternions: trace(M) = 4w^2, x = (m32 - m23)/4w where w is large") {
-  const Quat q = test::from_axis(glm::normalize(Vec3(1, 2, 2)), 1.0);
+  const UnitQuat q = test::from_axis(glm::normalize(Vec3(1, 2, 2)), 1.0);
   const Mat3 m = quat_to_mat(q);
   const double trace4 = element(m, 0, 0) + element(m, 1, 1) + element(m, 2, 2) + 1;  // 4x4 trace
-  CHECK(trace4 == Approx(4 * q.w * q.w));
+  CHECK(trace4 == Approx(4 * q->w * q->w));
   const double w = std::sqrt(trace4) / 2;
-  CHECK((element(m, 2, 1) - element(m, 1, 2)) / (4 * w) == Approx(q.x));
-  CHECK((element(m, 0, 2) - element(m, 2, 0)) / (4 * w) == Approx(q.y));
-  CHECK((element(m, 1, 0) - element(m, 0, 1)) / (4 * w) == Approx(q.z));
-  check_quat(mat_to_quat(m), q.w, q.x, q.y, q.z, kExact);
+  CHECK((element(m, 2, 1) - element(m, 1, 2)) / (4 * w) == Approx(q->x));
+  CHECK((element(m, 0, 2) - element(m, 2, 0)) / (4 * w) == Approx(q->y));
+  CHECK((element(m, 1, 0) - element(m, 0, 1)) / (4 * w) == Approx(q->z));
+  check_quat(mat_to_quat(m), q->w, q->x, q->y, q->z, kExact);
 }
 
 TEST_CASE("lecture, Matrices and Quaternions: the trace path fails at 180 degrees, Shepperd's does not") {
@@ -130,7 +130,7 @@ TEST_CASE("lecture, Euler Angles: the printed 4x4 R(theta) is the row-vector for
 }
 
 TEST_CASE("lecture, airplane: glRotatef x, y, z by 45 is M = Rx Ry Rz = intrinsic XYZ") {
-  const Quat q = euler_to_quat(kIntrinsicXYZ, Vec3(45, 45, 45), AngleUnit::degrees);
+  const UnitQuat q = euler_to_quat(kIntrinsicXYZ, Vec3(45, 45, 45), AngleUnit::degrees);
   check_quat(q, 0.7325378163287418, 0.46193976625564337, 0.1913417161825449,
              0.46193976625564337, kExact);
   const Mat3 expected = test::rows(0.5, -0.5, 0.707106781186548,  //
@@ -147,7 +147,7 @@ TEST_CASE("lecture, airplane printout: the printed quaternion's matrix is the pr
   Convention sl;
   sl.scalar_last = true;
   Notes notes;
-  const Quat q = decode(Rep::quat, std::vector<double>{-0.46, -0.21, -0.41, 0.75}, sl, notes);
+  const UnitQuat q = decode(Rep::quat, std::vector<double>{-0.46, -0.21, -0.41, 0.75}, sl, notes);
   const Mat3 m = quat_to_mat(q);
   const Mat3 formula = test::rows(0.5697, 0.8194, 0.0631, -0.4277, 0.2301, 0.8742,  //
                                   0.7018, -0.525, 0.4815);
@@ -174,7 +174,7 @@ TEST_CASE("lecture, airplane printout: inverse quaternion and column-major layou
   // The demo was not exactly at 45/45/45, so the print is only near M's values: the vector
   // part has the sign of M's inverse (conjugate), and the printed rows are M's columns
   // (OpenGL's column-major memory). Checked at 0.1, the size of the demo's offset.
-  const Quat m = euler_to_quat(kIntrinsicXYZ, Vec3(45, 45, 45), AngleUnit::degrees);
+  const UnitQuat m = euler_to_quat(kIntrinsicXYZ, Vec3(45, 45, 45), AngleUnit::degrees);
   const Quat inv = conjugate(m);
   check_quat(inv, 0.7325378163287418, -0.46193976625564337, -0.1913417161825449,
              -0.46193976625564337, kExact);
@@ -204,17 +204,17 @@ TEST_CASE("lecture, Pitch Yaw Roll: axis (1,0,0), (0,1,0), (0,0,1) by +-pi/4") {
 }
 
 TEST_CASE("lecture, Smooth Interpolation: slerp from (0,0,0) to (90,90,0) at t = 0.5") {
-  const Quat a = euler_to_quat(kXYZ, Vec3(0, 0, 0), AngleUnit::degrees);
-  const Quat b = euler_to_quat(kXYZ, Vec3(90, 90, 0), AngleUnit::degrees);
+  const UnitQuat a = euler_to_quat(kXYZ, Vec3(0, 0, 0), AngleUnit::degrees);
+  const UnitQuat b = euler_to_quat(kXYZ, Vec3(90, 90, 0), AngleUnit::degrees);
   check_quat(slerp(a, b, 0.5), 0.8660254037844387, 0.28867513459481287, 0.28867513459481287,
              -0.2886751345948128, kExact);
 }
 
 TEST_CASE("lecture, Smooth Interpolation: interpolated angles (45,45,0) are 19.47 degrees from slerp") {
-  const Quat e = euler_to_quat(kXYZ, Vec3(45, 45, 0), AngleUnit::degrees);
+  const UnitQuat e = euler_to_quat(kXYZ, Vec3(45, 45, 0), AngleUnit::degrees);
   check_quat(e, 0.8535533905932737, 0.3535533905932738, 0.3535533905932738,
              -0.14644660940672624, kExact);
-  const Quat s = slerp(euler_to_quat(kXYZ, Vec3(0, 0, 0), AngleUnit::degrees),
-                       euler_to_quat(kXYZ, Vec3(90, 90, 0), AngleUnit::degrees), 0.5);
+  const UnitQuat s = slerp(euler_to_quat(kXYZ, Vec3(0, 0, 0), AngleUnit::degrees),
+                           euler_to_quat(kXYZ, Vec3(90, 90, 0), AngleUnit::degrees), 0.5);
   CHECK(angle_between(e, s) * 180 / kPi == Approx(19.47).margin(0.005));
 }

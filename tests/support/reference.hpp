@@ -65,25 +65,30 @@ inline Mat3 rows(double m11, double m12, double m13, double m21, double m22, dou
 
 /// Unit quaternion from a unit axis and an angle, written out from the lecture's
 /// q = (cos(theta/2), sin(theta/2) u).
-inline Quat from_axis(Vec3 u, double angle) {
+inline UnitQuat from_axis(Vec3 u, double angle) {
   u = u / std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
   const double s = std::sin(angle / 2);
-  return {std::cos(angle / 2), s * u.x, s * u.y, s * u.z};
+  return UnitQuat::assume({std::cos(angle / 2), s * u.x, s * u.y, s * u.z});
+}
+
+/// A quaternion the test writes down as unit (a closed form, a lecture value).
+inline UnitQuat unit(double w, double x, double y, double z) {
+  return UnitQuat::assume(Quat(w, x, y, z));
 }
 
 /// Uniformly random unit quaternions (normalised Gaussian 4-vectors), seeded.
-inline Quat random_quat(std::mt19937_64& rng) {
+inline UnitQuat random_quat(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
   for (;;) {
     const Quat q(g(rng), g(rng), g(rng), g(rng));
     const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-    if (n > 1e-3) return {q.w / n, q.x / n, q.y / n, q.z / n};
+    if (n > 1e-3) return UnitQuat::assume({q.w / n, q.x / n, q.y / n, q.z / n});
   }
 }
 
 inline Vec3 random_unit(std::mt19937_64& rng) {
-  const Quat q = random_quat(rng);
-  return glm::normalize(Vec3(q.x, q.y, q.z));
+  const UnitQuat q = random_quat(rng);
+  return glm::normalize(Vec3(q->x, q->y, q->z));
 }
 
 }  // namespace orient::test
