@@ -31,16 +31,13 @@ EulerOrder euler_order(const std::string& flag, const std::string& text) {
   return *o;
 }
 
-// " blender maya ...": every preset's name, each after a space.
-std::string preset_names() {
-  std::string names;
-  for (const Preset& p : presets()) names.append(" ").append(p.name);
-  return names;
-}
+std::vector<std::string> preset_list();  // (the value lists, below)
+std::string join(const std::vector<std::string>& words, const char* between);
 
 const Preset& preset_of(const std::string& flag, const std::string& name) {
   if (const Preset* p = find_preset(name)) return *p;
-  throw UsageError(flag + " " + name + ": expected one of" + preset_names() + " (orient presets says what each sets)");
+  throw UsageError(flag + " " + name + ": expected one of " + join(preset_list(), " ") +
+                   " (orient presets says what each sets)");
 }
 
 std::optional<Frame> frame_of(const std::string& flag, const std::string& code) {
