@@ -40,7 +40,6 @@ enum class Output { rotation, angle, velocity };
 struct Plan {
   Output what = Output::rotation;
   Rep to;
-  Rational per_second;
   bool timed = false;  // (a time is read only where it is needed: angular velocity)
   std::optional<Pose> fixed;  // --reference VALUES
   bool first_reference = false;
@@ -63,11 +62,9 @@ Plan plan_of(const DeltaOptions& o, const Convention& conv, const Convention& ou
     to = *r;
   }
   if (what != Output::rotation && out_conv.pose && !conv.pose) throw UsageError("--pose: give it for the input");
-  const std::optional<TimeUnit> unit = parse_time_unit(o.common.time_unit);
-  if (!unit || *unit == TimeUnit::frames) {
+  if (!o.common.time_unit.empty() && time_unit_of(o.common, "") == TimeUnit::frames) {
     throw UsageError("--time-unit " + o.common.time_unit + ": delta takes s, ms, us or ns (frames need interp's --fps)");
   }
-  plan.per_second = orient::per_second(*unit, {});
   plan.timed = what == Output::velocity;
   std::optional<Pose>& fixed = plan.fixed;
   const bool first_reference = plan.first_reference = o.reference == "first";
@@ -136,7 +133,12 @@ void add_layouts(Flow& flow, const DeltaOptions& o, const Plan& plan, const Conv
     }
     time.position = time_position;
   }
-  const std::vector<std::string> velocity = {"wx", "wy", "wz"}, angle = {"angle"};
+  // Quantities orient names itself carry their unit in the name, as EuRoC's do: degrees
+  // are the default, and ROS and scipy users expect rad/s.
+  const bool degrees = out_conv.unit == AngleUnit::degrees;
+  const std::string per = degrees ? " [deg/s]" : " [rad/s]";
+  const std::vector<std::string> velocity = {"wx" + per, "wy" + per, "wz" + per},
+                                 angle = {degrees ? "angle [deg]" : "angle [rad]"};
   for (std::size_t count : value_counts(o.from, conv)) {
     std::vector<io::Family> in;
     if (plan.timed) in.push_back(time);
@@ -155,6 +157,17 @@ void add_layouts(Flow& flow, const DeltaOptions& o, const Plan& plan, const Conv
   flow.lead_flag = "--time-column " + o.common.time_column;
 }
 
+// How many of record `in`'s time units a second holds: --time-unit's, or its time field's.
+Rational per_second(const CommonOptions& o, const io::Record& in) {
+  const io::Layout* l = in.layout != nullptr ? in.layout : in.groups.empty() ? nullptr : in.groups.front().layout;
+  const TimeUnit unit = time_unit_of(o, l != nullptr ? l->time_unit : std::string());
+  if (unit == TimeUnit::frames) {
+    throw InvalidValue("the time field " + (l != nullptr && !l->out.empty() ? l->out.front() : std::string("")) +
+                           " counts frames: delta needs times (--time-unit s reads the numbers as seconds)", 0);
+  }
+  return orient::per_second(unit, {});
+}
+
 // The relative motion from `a` to `b`: local a^-1 b, or global b a^-1.
 Pose relative(bool global, const Pose& a, const Pose& b) {
   const Pose d = global ? compose(b, inverse(a)) : compose(inverse(a), b);
@@ -169,7 +182,8 @@ void motion_values(const Plan& plan, const Convention& out_conv, const Pose& d, 
   if (plan.what == Output::angle) {
     values.push_back(angle_between(UnitQuat(), d.q) * unit);
   } else if (plan.what == Output::velocity) {
-    const Vec3 w = quat_to_rotvec(d.q) / seconds * unit;
+    // An axial vector in the output's frame, as a rotation vector there is (P^T w).
+    const Vec3 w = quat_to_rotvec(out_conv.frame ? from_reference(*out_conv.frame, d.q) : d.q) / seconds * unit;
     values.insert(values.end(), {w.x, w.y, w.z});
   } else {
     encode_pose(plan.to, d, out_conv, values, notes);
@@ -236,9 +250,11 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
       rethrow_at(e, static_cast<int>(time_values));
     }
     std::optional<Rational> t;
+    Rational per_unit{1, 1};
     if (timed) {
       t = parse_time(in.time);
       if (!t) throw InvalidValue("not a time: " + io::shown(in.time) + " (a decimal or an integer)", 0);
+      per_unit = per_second(o.common, in);
     }
     const std::optional<Pose> base = fixed ? fixed : first_reference ? (previous ? previous : std::optional<Pose>(p)) : previous;
     if (!first_reference || !previous) previous = p;
@@ -253,7 +269,7 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
       if (!dt || dt->num <= 0) {
         throw InvalidValue("times must strictly increase: " + in.time + " after " + previous_text, 0);
       }
-      seconds = to_double(*quotient(*dt, plan.per_second));
+      seconds = to_double(*quotient(*dt, per_unit));
     }
     values.clear();
     motion_values(plan, out_conv, relative(o.global, *base, p), seconds, values, notes);

@@ -330,8 +330,10 @@ struct TimeUnits {
 };
 
 // A time option's value in the time field's units: a decimal or a fraction, in seconds
-// unless it carries a unit (10ms) or the field counts frames (then frames).
-Rational time_value(const std::string& flag, const std::string& text, const TimeUnits& u, int* decimals = nullptr) {
+// unless it carries a unit (10ms), the field counts frames (then frames), or it is a
+// point of the field's own clock (`in_field`: --start, --end, --at, copied from the file).
+Rational time_value(const std::string& flag, const std::string& text, const TimeUnits& u, int* decimals = nullptr,
+                    bool in_field = false) {
   const std::optional<Quantity> q = parse_quantity(text);
   if (!q && io::parse_number(text)) {  // a number, but none exact arithmetic holds (1e-300)
     throw UsageError(flag + " " + text + ": times are exact: give a decimal of at most 18 digits without an exponent, or a fraction p/q");
@@ -339,11 +341,14 @@ Rational time_value(const std::string& flag, const std::string& text, const Time
   if (!q) throw UsageError(flag + " " + text + ": give a decimal (0.04) or a fraction (1/25), in seconds or with a unit (10ms, 1000000ns)");
   if (decimals != nullptr) *decimals = q->unit ? -1 : q->decimals;
   std::optional<Rational> v;
+  if (q->unit && u.unit == TimeUnit::frames && u.fps.num == 0) {
+    throw UsageError(flag + " " + text + ": the time field counts frames: give their rate with --fps to read a time in seconds");
+  }
   if (q->unit) {  // (of the unit written) -> seconds -> the field's units
     const std::optional<Rational> seconds = quotient(q->value, per_second(*q->unit, {}));
     v = seconds ? product(*seconds, u.per_second) : std::nullopt;
   } else {
-    v = u.unit == TimeUnit::frames ? std::optional<Rational>(q->value) : product(q->value, u.per_second);
+    v = u.unit == TimeUnit::frames || in_field ? std::optional<Rational>(q->value) : product(q->value, u.per_second);
   }
   if (!v) throw UsageError(flag + " " + text + ": beyond exact arithmetic in " + std::string(time_unit_name(u.unit)));
   return *v;
@@ -362,7 +367,7 @@ Times sampling_times(const InterpOptions& o, const TimeUnits& u) {
       item = list.substr(from, comma - from);
       from = comma + 1;
       if (item.empty()) continue;
-      at.push_back(time_value("--at", item, u));
+      at.push_back(time_value("--at", item, u, nullptr, true));
       if (at.size() > 1 && compare(at.back(), at[at.size() - 2]) < 0) {
         throw UsageError("--at times are sampled in the order given, which must not decrease: " + item +
                          " after " + time_text(at[at.size() - 2]));
@@ -397,26 +402,28 @@ Times sampling_times(const InterpOptions& o, const TimeUnits& u) {
     dt = Rational{1, 1};  // frames at --fps: every frame
   }
   std::optional<Rational> start, end;
-  if (!o.start.empty()) start = time_value("--start", o.start, u);
-  if (!o.end.empty()) end = time_value("--end", o.end, u);
+  if (!o.start.empty()) start = time_value("--start", o.start, u, nullptr, true);
+  if (!o.end.empty()) end = time_value("--end", o.end, u, nullptr, true);
   if (start && end && compare(*end, *start) < 0) throw UsageError("--end " + o.end + " is before --start " + o.start);
   return Times(dt, start, end, fraction);
 }
 
 // What the time field counts (seconds, ms, us, ns, or frames at --fps), and the one
 // sampling given: --at, --dt, --fps (for frames, --to-fps; every frame when none), --steps.
-TimeUnits time_units(const InterpOptions& o) {
+// `written`: the unit the time field's name says (io::Layout::time_unit), for time_unit_of.
+TimeUnits time_units(const InterpOptions& o, const std::string& written) {
   // What the time field counts: seconds, ms, us, ns, or frames at --fps.
   TimeUnits units;
-  const std::optional<TimeUnit> unit = parse_time_unit(o.common.time_unit).value();  // (checked when parsed)
-  units.unit = *unit;
+  units.unit = time_unit_of(o.common, written);
   const bool frames = units.unit == TimeUnit::frames;
-  if (frames) {
+  if (frames) {  // the rate, where a time in seconds or --to-fps needs it
     const std::optional<Quantity> fps = parse_quantity(o.fps);
-    if (o.fps.empty() || !fps || fps->unit || fps->value.num <= 0) {
-      throw UsageError("--time-unit frames: give the frames' rate with --fps (24, 30000/1001)");
+    const std::string counted = o.common.time_unit.empty() ? "the time field counts frames" : "--time-unit frames";
+    if (!o.fps.empty() && (!fps || fps->unit || fps->value.num <= 0)) {
+      throw UsageError("--fps " + o.fps + ": give the frames' rate (24, 30000/1001)");
     }
-    units.fps = fps->value;
+    if (o.fps.empty() && !o.to_fps.empty()) throw UsageError(counted + ": give the frames' rate with --fps (24, 30000/1001)");
+    if (fps) units.fps = fps->value;
   } else if (!o.to_fps.empty()) {
     throw UsageError("--to-fps " + o.to_fps + " resamples frame numbers: give --time-unit frames and their --fps");
   }
@@ -484,8 +491,17 @@ void add_layouts(Flow& flow, const InterpOptions& o, const Convention& conv, con
 int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   const Convention conv = o.common.convention();
   const Convention out_conv = o.common.output_convention();
-  const TimeUnits units = time_units(o);
-  Interpolator interp(o, conv, out_conv, sampling_times(o, units), o.dt);
+  // The time field's unit is --time-unit's, or its name's (known with the first keyframe):
+  // the options are checked now when it cannot change, and the sampling made with it.
+  if (!o.common.time_unit.empty()) sampling_times(o, time_units(o, ""));
+  std::optional<TimeUnits> units;
+  std::optional<Interpolator> interp;
+  auto start = [&](const std::string& written) {
+    units = time_units(o, written);
+    interp.emplace(o, conv, out_conv, sampling_times(o, *units), o.dt);
+    return written;
+  };
+  std::string written_unit;  // the first keyframe's, which every later one must share
 
   Flow flow;
   const std::size_t n_extra = o.lerp.size();
@@ -530,10 +546,11 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     if (in.line == 0) {  // A B on the command line: keyframes at 0 and 1
       const std::size_t n = v.size() / 2;
       if (n_extra != 0) throw UsageError("--lerp takes keyframe records with named fields");
+      if (!interp) start("");
       const Pose a = decode_at(v.first(n), 0, notes, angles);
-      interp.add(Rational{0, 1}, "0", a, given, {}, in, out);
+      interp->add(Rational{0, 1}, "0", a, given, {}, in, out);
       const Pose b = decode_at(v.subspan(n), n, notes, angles);
-      interp.add(Rational{1, 1}, "1", b, given, {}, in, out);
+      interp->add(Rational{1, 1}, "1", b, given, {}, in, out);
       return;
     }
     const io::Layout* named = in.layout != nullptr ? in.layout : in.groups.empty() ? nullptr : in.groups.front().layout;
@@ -542,18 +559,28 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     }
     // The time exactly as written (the reader keeps its text: a double would round
     // 1403636579758555392 and 1700000000.123456789).
+    const std::string& written = named != nullptr ? named->time_unit : std::string();
+    if (!interp) {
+      written_unit = start(written);
+    } else if (written != written_unit && o.common.time_unit.empty()) {
+      throw InvalidValue("the time field's name says " + (written.empty() ? std::string("no unit") : written) +
+                         ", where the first keyframe's said " + (written_unit.empty() ? std::string("none") : written_unit));
+    }
     const std::optional<Rational> t = parse_time(in.time);
     if (!t) throw InvalidValue("not a time: " + io::shown(in.time) + " (a decimal or an integer)", 0);
     const Pose p = decode_at(v.subspan(1, v.size() - 1 - n_extra), 1, notes, angles);
-    interp.add(*t, in.time, p, given, v.last(n_extra), in, out);
+    interp->add(*t, in.time, p, given, v.last(n_extra), in, out);
   };
-  flow.end = [&](Sink& out) { interp.finish(out); };
+  flow.end = [&](Sink& out) {
+    if (!interp) start("");
+    interp->finish(out);
+  };
   flow.explain = [&](std::span<const double> v) {
     const std::string method(method_names()[static_cast<std::size_t>(o.method)]);
     if (o.at.empty() || o.at.find_first_of(", ") != std::string::npos || o.method == Method::squad) {
       throw UsageError("explain interp shows one time between two rotations: give --at T (slerp, nlerp, euler, step)");
     }
-    return explain_interp(o.from, o.to, {o.common, conv, out_conv}, v, to_double(time_value("--at", o.at, units)), method);
+    return explain_interp(o.from, o.to, {o.common, conv, out_conv}, v, to_double(time_value("--at", o.at, time_units(o, ""))), method);
   };
 
   add_layouts(flow, o, conv, out_conv, time_name, time_position);

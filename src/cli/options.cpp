@@ -224,6 +224,15 @@ std::string check_format(const std::string& v) {
   if (io::parse_format(v)) return "";
   return "unknown format '" + v + "'; one of " + join(format_list(), ", ") + did_you_mean(v, format_list());
 }
+}  // namespace
+
+TimeUnit time_unit_of(const CommonOptions& o, const std::string& written) {
+  const std::string& name = !o.time_unit.empty() ? o.time_unit : written;
+  return name.empty() ? TimeUnit::s : parse_time_unit(name).value_or(TimeUnit::s);  // (both checked)
+}
+
+namespace {
+
 std::string check_time_unit(const std::string& v) {
   if (parse_time_unit(v)) return "";
   return "unknown time unit '" + v + "'; one of " + join(time_unit_list(), ", ") + did_you_mean(v, time_unit_list());
@@ -495,11 +504,10 @@ or a
 values. Without it, a field named t, time or timestamp is the time, and a positional
 record gives it first.)man"},
     {.name = "--time-unit", .groups = kTime, .type = "UNIT",
-     .doc = "What the time field counts (default s; frames: interp at its --fps); times given as options are in seconds unless they carry a unit (10ms) or the field counts frames",
+     .doc = "What the time field counts (default: the unit its name says, timestamp [ns], t_ms, frame; else s; frames: interp at its --fps); --dt is in seconds, --start --end --at in the field's unit, unless they carry one (10ms)",
      .field = &O::time_unit, .check = check_time_unit, .section = "times",
      .man = R"man(Says what the time field counts:
-.B s
-(the default),
+.BR s ,
 .BR ms ,
 .BR us ,
 .B ns
@@ -507,19 +515,39 @@ or
 .B frames
 (at the rate
 .B \-\-fps
-gives). The options
+gives). Without it, the time field's name says the unit when it carries one, as
+EuRoC's
+.B "#timestamp [ns]"
+does: in brackets or parentheses
+.RB ( "t[s]" ,
+.BR "time (ms)" ),
+or after an underscore
+.RB ( timestamp_ns ,
+.BR t_us );
+a field named
+.B frame
+counts frames, and ROS's
+.B rostopic echo \-p
+column
+.B %time
+nanoseconds. Otherwise times are seconds. A duration,
 .BR \-\-dt ,
+is read in seconds and turned into the field's unit; the points of the file's clock,
 .BR \-\-start ,
 .B \-\-end
 and
-.B \-\-at
-are read in seconds and turned into the field's unit, unless they carry a unit of their
-own
+.BR \-\-at ,
+are in the field's own unit, as copied from the file
+.RB ( "\-\-start 1403636580258555392"
+under
+.BR "#timestamp [ns]" );
+either may carry a unit of its own
 .RB ( 10ms ,
 .BR 0.5s ,
 .BR 1000000ns ,
-.BR 1/12s )
-or the field counts frames (then they are frames).
+.BR 1/12s ),
+and a field of frames takes frames (a time in seconds there needs the rate,
+.BR \-\-fps ).
 .B "\-\-time\-unit ns \-\-fps 100"
 samples a nanosecond log every 10^7 ns;
 .B "\-\-time\-unit frames \-\-fps 24 \-\-to\-fps 12"

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/representation.hpp"
+#include "core/times.hpp"
 #include "io/format.hpp"
 #include "io/number.hpp"
 
@@ -58,7 +59,7 @@ struct CommonOptions {
   bool explain = false;       // orient explain COMMAND: the worked steps, then the output
   // Times (interp, delta).
   std::string time_column;     // --time-column: a name, or a 1-based position (time_column_of)
-  std::string time_unit = "s";  // --time-unit: what the time field counts (parse_time_unit)
+  std::string time_unit;       // --time-unit: what the time field counts; empty: time_unit_of
 
   /// The input's Convention: the --preset's, then the flags. Throws UsageError for a bad
   /// --order, --preset or --frame, or for two flags that contradict each other.
@@ -136,6 +137,10 @@ std::string man_entries(std::string_view section);
 /// --time-column's value: its 1-based position (all digits), 0 for a name, nullopt for a
 /// position that is 0 or too large.
 std::optional<std::size_t> time_column_of(const std::string& text);
+
+/// What a record's time counts: --time-unit when given; else the unit its field's name
+/// says (`written`, io::Layout::time_unit: "#timestamp [ns]", t_ms, frame); else seconds.
+TimeUnit time_unit_of(const CommonOptions& o, const std::string& written);
 
 /// Adds the shared options of `capabilities` to a command; `opts` must outlive the parse.
 void add_options(CLI::App& cmd, CommonOptions& opts, unsigned capabilities);

@@ -594,9 +594,8 @@ class CsvReader : public Reader {
     }
     detail::check_output_names(match->out, header_, match->fields);
     layout_ = match->layout;
-    if (!match->exact) {  // a family's names: the output keeps their prefix and suffix
-      matched_ = *layout_;
-      matched_.out = match->out;
+    if (!match->exact) {  // a family's names (the output keeps their prefix and suffix), a time unit
+      matched_ = detail::resolved(*match);
       layout_ = &matched_;
     }
     slot_of_field_.assign(header_.size(), -1);

@@ -62,6 +62,54 @@ std::string family_key(std::string_view name) {
   return key;
 }
 
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  return s;
+}
+
+// A time unit's spellings in names, and the unit (core/times' names).
+struct UnitWord {
+  std::string_view word, unit;
+};
+constexpr UnitWord kTimeUnitWords[] = {
+    {"s", "s"},       {"sec", "s"},         {"secs", "s"},         {"second", "s"},        {"seconds", "s"},
+    {"ms", "ms"},     {"msec", "ms"},       {"millisecond", "ms"}, {"milliseconds", "ms"}, {"us", "us"},
+    {"\u00b5s", "us"}, {"usec", "us"},     {"microsecond", "us"}, {"microseconds", "us"}, {"ns", "ns"},
+    {"nsec", "ns"},   {"nanosecond", "ns"}, {"nanoseconds", "ns"},
+};
+
+// Where the unit written in a name starts (a bracket, a parenthesis, an underscore), and
+// the unit; npos and empty when there is none.
+std::pair<std::size_t, std::string_view> unit_part(std::string_view name) {
+  const std::string_view n = trimmed(name);
+  auto unit_of = [](std::string_view word) -> std::string_view {
+    const std::string w = lower(trimmed(word));
+    for (const UnitWord& u : kTimeUnitWords) {
+      if (w == u.word) return u.unit;
+    }
+    return {};
+  };
+  if (!n.empty() && (n.back() == ']' || n.back() == ')')) {
+    const std::size_t at = n.rfind(n.back() == ']' ? '[' : '(');
+    if (at == std::string_view::npos) return {std::string_view::npos, {}};
+    const std::string_view unit = unit_of(n.substr(at + 1, n.size() - at - 2));
+    return unit.empty() ? std::pair{std::string_view::npos, std::string_view{}} : std::pair{at, unit};
+  }
+  const std::size_t at = n.rfind('_');
+  if (at == std::string_view::npos || at == 0) return {std::string_view::npos, {}};
+  const std::string_view unit = unit_of(n.substr(at + 1));
+  return unit.empty() ? std::pair{std::string_view::npos, std::string_view{}} : std::pair{at, unit};
+}
+
 bool separator(char c) {
   return c == '.' || c == '_' || c == ' ';
 }
@@ -108,7 +156,8 @@ std::vector<Candidate> candidates(const Family& f, const std::vector<std::string
         const std::string& key = keys[n];
         std::string prefix;
         if (!f.prefixed) {
-          if (key != fk) continue;
+          // (a time's name may carry its unit: timestamp_ns is timestamp)
+          if (key != fk && (f.role != Family::Role::time || family_key(without_time_unit(names[n])) != fk)) continue;
         } else {
           if (key.size() < fk.size() || key.compare(key.size() - fk.size(), fk.size(), fk) != 0) continue;
           prefix = key.substr(0, key.size() - fk.size());
@@ -204,6 +253,26 @@ bool resolve(const Layout& l, const std::vector<std::string>& names, const std::
 
 }  // namespace
 
+std::string written_time_unit(std::string_view name) {
+  if (const auto [at, unit] = unit_part(name); at != std::string_view::npos) return std::string(unit);
+  const std::string n = lower(trimmed(name));
+  if (n == "frame" || n == "frames") return "frames";
+  if (n == "%time") return "ns";  // rostopic echo -p: the receipt time in nanoseconds
+  return {};
+}
+
+std::string_view without_time_unit(std::string_view name) {
+  const std::size_t at = unit_part(name).first;
+  return at == std::string_view::npos ? name : trimmed(trimmed(name).substr(0, at));
+}
+
+Layout resolved(const LayoutMatch& m) {
+  Layout l = *m.layout;
+  l.out = m.out;
+  l.time_unit = m.time_unit;
+  return l;
+}
+
 const std::string* repeated_name(const std::vector<std::string>& names) {
   for (std::size_t a = 1; a < names.size(); ++a) {
     for (std::size_t b = 0; b < a; ++b) {
@@ -220,12 +289,15 @@ std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector
   for (const Layout& l : spec.layouts) {
     if (l.nested || l.families.empty()) continue;
     if (!resolve(l, names, keys, chosen)) continue;
-    LayoutMatch m{&l, {}, {}, true};
+    LayoutMatch m{&l, {}, {}, true, {}};
     for (const Candidate& c : chosen) {
       m.fields.insert(m.fields.end(), c.fields.begin(), c.fields.end());
       m.exact = m.exact && c.exact;
     }
     if (every && m.fields.size() != names.size()) continue;
+    for (std::size_t k = 0; k < l.families.size(); ++k) {
+      if (l.families[k].role == Family::Role::time) m.time_unit = written_time_unit(names[chosen[k].fields.front()]);
+    }
     for (const OutNames& o : l.outs) {
       if (o.source < 0) {
         m.out.insert(m.out.end(), o.forms.front().begin(), o.forms.front().end());
@@ -247,7 +319,7 @@ std::optional<LayoutMatch> match_layout(const InputSpec& spec, const std::vector
               : group_output_names(matched, same_kind ? o.forms[c.form] : o.forms.front());
       m.out.insert(m.out.end(), out.begin(), out.end());
     }
-    m.exact = m.exact && m.out == l.out;
+    m.exact = m.exact && m.out == l.out && m.time_unit.empty();
     return m;
   }
   return std::nullopt;

@@ -83,8 +83,23 @@ struct LayoutMatch {
   /// The output names: layout->out when `exact`, else each OutNames resolved against the
   /// family it keeps the prefix and spelling of.
   std::vector<std::string> out;
-  bool exact = true;                // the layout's own names, as they are
+  bool exact = true;                // the layout's own names, as they are (and no time unit)
+  std::string time_unit;            // the time field's unit, from its name (written_time_unit)
 };
+
+/// The layout a reader gives records of a match that is not exact: the layout with the
+/// match's output names and time unit.
+Layout resolved(const LayoutMatch& m);
+
+/// The unit a time field's name says it counts, decided once for every reader: a unit in
+/// brackets or parentheses ("#timestamp [ns]", "t[s]", "time (ms)") or after an underscore
+/// ("timestamp_ns", "t_us"): s, sec, ms, msec, us, µs, usec, ns, nsec and the words
+/// (seconds, nanoseconds ...); "frames" for a field named frame (a frame number);
+/// ROS's rostopic echo -p "%time" counts nanoseconds. Empty when the name says nothing.
+std::string written_time_unit(std::string_view name);
+
+/// The name without the unit written_time_unit read from it ("timestamp_ns" -> "timestamp").
+std::string_view without_time_unit(std::string_view name);
 
 /// Which flat layout of `spec` the field names `names` hold (a CSV header, a JSON object's
 /// keys, the names given to --columns): the first each of whose families is there (see

@@ -287,8 +287,7 @@ class RecordParser {
     for (const OutNames& o : l.outs) counts[o.source < 0 ? 0 : static_cast<std::size_t>(o.source)] += o.forms.front().size();
     std::vector<Nested> nested(1);
     nested.front() = nested_group(paths, runs, counts, source, line, column0);
-    family_ = *match->layout;
-    family_.out = match->out;
+    family_ = detail::resolved(*match);
     std::vector<ColumnGroup> group(1);
     group.front().positions.push_back(nested.front().top + 1);
     place(std::move(group), {&family_}, nested, rec);
@@ -546,8 +545,7 @@ class RecordParser {
       if (cached_) {
         detail::check_output_names(cached_->out, keys_, cached_->fields);
         if (!cached_->exact) {
-          resolved_ = *cached_->layout;
-          resolved_.out = cached_->out;
+          resolved_ = detail::resolved(*cached_);
         }
       }
     }

@@ -78,6 +78,9 @@ struct Layout {
   /// Several representations (--to all): JSON writes one member each, text one labelled
   /// line each (a matrix as its rows), CSV the `out` names.
   std::vector<Part> parts = {};
+  /// The unit the input's time field says it counts, as a reader resolved its name
+  /// (written_time_unit): "s", "ms", "us", "ns", "frames", or empty when the name says none.
+  std::string time_unit = {};
 
   /// Fields read by name, written under `outs`.
   static Layout flat(std::vector<Family> families, std::vector<OutNames> outs);

@@ -47,7 +47,7 @@ TEST_CASE("delta --to angle and --to angular-velocity: degrees, and degrees per 
   // 90 degrees in 0.5 s: 180 degrees a second about z; the time and other fields kept.
   const Result r = run_orient(words("delta --to angular-velocity"),
                               "t,w,x,y,z,note\n0,1,0,0,0,a\n0.5,0.7071067811865476,0,0,0.7071067811865476,b\n1.5,0,0,0,1,c\n");
-  CHECK(r.out == "t,wx,wy,wz,note\n0.5,0,0,180,b\n1.5,0,0,90,c\n");
+  CHECK(r.out == "t,wx [deg/s],wy [deg/s],wz [deg/s],note\n0.5,0,0,180,b\n1.5,0,0,90,c\n");
   // Nanoseconds: 1 ms apart, 0.09 degrees (pi/2000 rad about z is 90 degrees a second).
   const Result ns = run_orient(words("delta --to angular-velocity --time-unit ns --radians --from euler"),
                                "t,alpha,beta,gamma\n1403636579758555392,0,0,0\n1403636579759555392,0,0,0.0015707963267948966\n");
@@ -55,7 +55,29 @@ TEST_CASE("delta --to angle and --to angular-velocity: degrees, and degrees per 
   REQUIRE(w.size() == 4);
   CHECK(ns.out.find("1403636579759555392,") != std::string::npos);  // the stamp, digit for digit
   CHECK(std::abs(w[3] - 1.5707963267948966) < 1e-9);
+  CHECK(run_orient(words("delta --to angle"), "w,x,y,z\n1,0,0,0\n0,0,0,1\n").out == "angle [deg]\n180\n");
+  CHECK(run_orient(words("delta --to angle --radians"), "w,x,y,z\n1,0,0,0\n1,0,0,0\n").out == "angle [rad]\n0\n");
   // Times must increase; angular velocity needs times.
   CHECK(run_orient(words("delta --to angular-velocity"), "t,w,x,y,z\n1,1,0,0,0\n1,1,0,0,0\n").status == 3);
   CHECK(run_orient(words("delta --to angular-velocity --reference first"), "").status == 2);
+}
+
+TEST_CASE("delta --to angular-velocity: the vector in the output's frame, the preset's axes") {
+  // 0.2 rad in 1 s about the frame's own x (ROS: forward; aerospace: the nose) and y (Unity:
+  // up): q = (cos 0.1, sin 0.1 e) as the preset lists it. The velocity comes out about the
+  // same axis of the same frame, 0.2 rad/s, whatever the reference frame orient works in.
+  const std::string s = "0.09983341664682815", c = "0.9950041652780258";
+  const Result ros = run_orient(words("delta --preset ros --radians --to angular-velocity"),
+                                "t,x,y,z,w\n0,0,0,0,1\n1," + s + ",0,0," + c + "\n");
+  CHECK(ros.out == "t,wx [rad/s],wy [rad/s],wz [rad/s]\n1,0.2,0,0\n");
+  const Result aero = run_orient(words("delta --preset aerospace --radians --to angular-velocity"),
+                                 "t,w,x,y,z\n0,1,0,0,0\n1," + c + "," + s + ",0,0\n");
+  CHECK(aero.out == "t,wx [rad/s],wy [rad/s],wz [rad/s]\n1,0.2,0,0\n");
+  const Result unity = run_orient(words("delta --preset unity --radians --to angular-velocity"),
+                                  "t,x,y,z,w\n0,0,0,0,1\n1,0," + s + ",0," + c + "\n");
+  CHECK(unity.out == "t,wx [rad/s],wy [rad/s],wz [rad/s]\n1,0,0.2,0\n");
+  // Read in ROS's FLU, written in Blender's RFU: ROS's x (forward) is RFU's y.
+  const Result moved = run_orient(words("delta --frame FLU --to-frame RFU --scalar-last --radians --to angular-velocity"),
+                                  "t,x,y,z,w\n0,0,0,0,1\n1," + s + ",0,0," + c + "\n");
+  CHECK(moved.out == "t,wx [rad/s],wy [rad/s],wz [rad/s]\n1,0,0.2,0\n");
 }

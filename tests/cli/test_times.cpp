@@ -14,6 +14,7 @@ using orient::test::has;
 using orient::test::Result;
 using orient::test::run_orient;
 using orient::test::words;
+using orient::test::numbers;
 
 namespace {
 
@@ -60,8 +61,11 @@ TEST_CASE("times: nanosecond stamps resample at 100 Hz on the exact integer grid
   REQUIRE(t.size() == 102);  // the header, then 101 samples
   CHECK(t[0] == "timestamp [ns]");
   for (int k = 0; k <= 100; ++k) CHECK(t[static_cast<std::size_t>(k + 1)] == std::to_string(t0 + 10000000LL * k));
-  // The same grid given in the field's own numbers (seconds taken as its unit).
-  CHECK(times(run_orient(words("interp --dt 10000000"), in).out) == t);
+  // The header says [ns]: the same grid without --time-unit; and in the field's own
+  // numbers when --time-unit s says they are seconds.
+  CHECK(times(run_orient(words("interp --fps 100"), in).out) == t);
+  CHECK(times(run_orient(words("interp --dt 10ms"), in).out) == t);
+  CHECK(times(run_orient(words("interp --time-unit s --dt 10000000"), in).out) == t);
   CHECK(times(run_orient(words("interp --time-unit ns --dt 10ms"), in).out) == t);
   // Halfway in time, halfway in angle (90 about z): slerp on the exact difference.
   CHECK(has(r.out, std::to_string(t0 + 500000000) + ",0.7071067811865476,0,0,0.7071067811865475\n"));
@@ -123,7 +127,55 @@ TEST_CASE("times: frame numbers at 24 fps, resampled at 12: frames 1, 3, 5, and 
   // Milliseconds in the field, the grid in seconds: 0.25 s is 250 ms.
   CHECK(times(run_orient(words("interp --time-unit ms --dt 0.25"), "0 1 0 0 0\n1000 0 0 0 1\n").out) ==
         std::vector<std::string>{"0", "250", "500", "750", "1000"});
-  CHECK(run_orient(words("interp --time-unit frames --dt 2"), in).status == 2);  // (no rate)
-  CHECK(run_orient(words("interp --to-fps 12 --dt 1"), in).status == 2);       // (no frames)
+  // Frames sampled in frames need no rate; a time in seconds does.
+  CHECK(times(run_orient(words("interp --time-unit frames --dt 2"), in).out) ==
+        std::vector<std::string>{"frame", "1", "3", "5", "7", "9"});
+  CHECK(run_orient(words("interp --time-unit frames --dt 1/12s"), in).status == 2);  // (no rate)
+  CHECK(run_orient(words("interp --time-unit s --to-fps 12 --dt 1"), in).status == 2);  // (no frames)
+  // The field named frame counts frames without --time-unit: every second frame, and
+  // --to-fps at half the rate.
+  CHECK(times(run_orient(words("interp --dt 2"), in).out) == std::vector<std::string>{"frame", "1", "3", "5", "7", "9"});
+  CHECK(times(run_orient(words("interp --fps 24 --to-fps 12"), in).out) ==
+        std::vector<std::string>{"frame", "1", "3", "5", "7", "9"});
+  CHECK(run_orient(words("interp --to-fps 12"), in).status == 2);  // (no rate)
   CHECK(run_orient(words("interp --time-unit hours --dt 1"), in).status == 2);
+}
+
+TEST_CASE("times: the unit the time field's name says, unless --time-unit says otherwise") {
+  // pi/2000 rad about z in 1 ms: 90 degrees a second.
+  const std::string q = ",0.9999996915748783,0,0,0.0007853980826519387\n";
+  const std::string euroc = "#timestamp [ns],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []\n1403636579758555392,1,0,0,0\n"
+                            "1403636579759555392" + q;
+  auto wz = [](const Result& r) { return numbers(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1)).back(); };
+  const Result ns = run_orient(words("delta --to angular-velocity"), euroc);
+  REQUIRE(ns.status == 0);
+  CHECK(std::abs(wz(ns) - 90) < 1e-9);
+  CHECK(std::abs(wz(run_orient(words("delta --to angular-velocity"), "t_ms,w,x,y,z\n0,1,0,0,0\n1" + q)) - 90) < 1e-9);
+  CHECK(std::abs(wz(run_orient(words("delta --to angular-velocity"), "time (us),w,x,y,z\n0,1,0,0,0\n1000" + q)) - 90) < 1e-9);
+  CHECK(std::abs(wz(run_orient(words("delta --to angular-velocity"), "t[s],w,x,y,z\n0,1,0,0,0\n0.001" + q)) - 90) < 1e-9);
+  // --time-unit overrides the name: the stamps read as seconds, 1e-3 s read as 1e6 s apart.
+  CHECK(std::abs(wz(run_orient(words("delta --to angular-velocity --time-unit s"), euroc)) - 90e-9) < 1e-15);
+  // JSON keys alike; a frame number is no time for delta.
+  CHECK(std::abs(wz(run_orient(words("delta --to angular-velocity --output-format csv"),
+                               "{\"timestamp_ns\":0,\"w\":1,\"x\":0,\"y\":0,\"z\":0}\n"
+                               "{\"timestamp_ns\":1000000,\"w\":0.9999996915748783,\"x\":0,\"y\":0,\"z\":0.0007853980826519387}\n")) -
+                 90) < 1e-9);
+  CHECK(run_orient(words("delta --to angular-velocity"), "frame,w,x,y,z\n1,1,0,0,0\n2,1,0,0,0\n").status == 3);
+}
+
+TEST_CASE("times: --start, --end and --at are points of the file's clock, --dt and --fps durations") {
+  const std::int64_t t0 = 1403636579758555392;
+  const std::string in = "#timestamp [ns],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []\n" + std::to_string(t0) +
+                         ",1,0,0,0\n" + std::to_string(t0 + 1000000000) + ",0,0,0,1\n";
+  // From half a second in, at 4 Hz: t0 + 0.5 s and t0 + 0.75 s, then the last keyframe.
+  const Result r = run_orient(words("interp --fps 4 --start " + std::to_string(t0 + 500000000)), in);
+  CHECK(times(r.out) == std::vector<std::string>{"timestamp [ns]", std::to_string(t0 + 500000000),
+                                                 std::to_string(t0 + 750000000), std::to_string(t0 + 1000000000)});
+  CHECK(times(run_orient(words("interp --at " + std::to_string(t0 + 250000000)), in).out) ==
+        std::vector<std::string>{"timestamp [ns]", std::to_string(t0 + 250000000)});
+  // A keyframe whose time field's name says another unit than the first's: refused.
+  const Result mixed = run_orient(words("interp --dt 1"), "{\"t_ms\":0,\"w\":1,\"x\":0,\"y\":0,\"z\":0}\n"
+                                                         "{\"t_s\":1,\"w\":1,\"x\":0,\"y\":0,\"z\":0}\n");
+  CHECK(mixed.status == 3);
+  CHECK(mixed.err.find("first keyframe's said ms") != std::string::npos);
 }

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/helpers.hpp"
+#include "io/fields.hpp"
 #include "io/text.hpp"
 
 using namespace orient;
@@ -191,4 +192,23 @@ TEST_CASE("formats: binary garbage is an error, never a crash or a hang") {
   }
   const auto deep = convert(std::string(100000, '[') + "\n", quat_spec(), Format::jsonl);
   CHECK(deep.errors.find("nested too deeply") != std::string::npos);
+}
+
+TEST_CASE("fields: a time field's name says its unit, in brackets, parentheses or after an underscore") {
+  using io::detail::written_time_unit;
+  CHECK(written_time_unit("timestamp [ns]") == "ns");  // EuRoC
+  CHECK(written_time_unit("t[s]") == "s");
+  CHECK(written_time_unit("time (ms)") == "ms");
+  CHECK(written_time_unit("timestamp_ns") == "ns");
+  CHECK(written_time_unit("t_us") == "us");
+  CHECK(written_time_unit("T_USEC") == "us");
+  CHECK(written_time_unit("time [seconds]") == "s");
+  CHECK(written_time_unit("frame") == "frames");
+  CHECK(written_time_unit("%time") == "ns");  // rostopic echo -p
+  CHECK(written_time_unit("t").empty());
+  CHECK(written_time_unit("time [m]").empty());  // a unit, but not of time
+  CHECK(written_time_unit("my_field").empty());
+  CHECK(io::detail::without_time_unit("timestamp_ns") == "timestamp");
+  CHECK(io::detail::without_time_unit("time (ms)") == "time");
+  CHECK(io::detail::without_time_unit("t") == "t");
 }
