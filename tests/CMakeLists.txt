@@ -73,7 +73,7 @@ add_test(NAME "docs: every elementary function is orient's own, as the web page'
 # The presets and poses against the tools themselves (Blender as bpy, three.js, SciPy, evo), in
 # build/oracles by scripts/oracles.sh; skipped with a message when they are missing.
 set(ORIENT_ORACLES ${PROJECT_SOURCE_DIR}/build/oracles CACHE PATH "Where scripts/oracles.sh installs the oracle tools")
-foreach(oracle blender blender_swing_twist three scipy_presets scipy_fields scipy_delta scipy_resample evo_poses evo_delta transforms3d_axes scipy_mrp scipy_lookat)
+foreach(oracle blender blender_swing_twist three scipy_presets scipy_fields scipy_delta scipy_resample evo_poses evo_delta evo_euroc transforms3d_axes scipy_mrp scipy_lookat)
   add_test(NAME "oracle: ${oracle}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oracles/run.sh ${ORIENT_ORACLES} ${oracle} $<TARGET_FILE:orient>)
   set_tests_properties("oracle: ${oracle}" PROPERTIES LABELS oracle SKIP_RETURN_CODE 77)

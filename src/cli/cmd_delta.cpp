@@ -158,9 +158,11 @@ void add_layouts(Flow& flow, const DeltaOptions& o, const Plan& plan, const Conv
 }
 
 // How many of record `in`'s time units a second holds: --time-unit's, or its time field's.
-Rational per_second(const CommonOptions& o, const io::Record& in) {
+Rational per_second(const CommonOptions& o, const io::Record& in, Notes& notes) {
   const io::Layout* l = in.layout != nullptr ? in.layout : in.groups.empty() ? nullptr : in.groups.front().layout;
-  const TimeUnit unit = time_unit_of(o, l != nullptr ? l->time_unit : std::string());
+  bool inferred = false;
+  const TimeUnit unit = time_unit_of(o, l != nullptr ? l->time_unit : std::string(), in.time, &inferred);
+  if (inferred) notes.caveat = kNanosecondsInferred;
   if (unit == TimeUnit::frames) {
     throw InvalidValue("the time field " + (l != nullptr && !l->out.empty() ? l->out.front() : std::string("")) +
                            " counts frames: delta needs times (--time-unit s reads the numbers as seconds)", 0);
@@ -254,7 +256,7 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
     if (timed) {
       t = parse_time(in.time);
       if (!t) throw InvalidValue("not a time: " + io::shown(in.time) + " (a decimal or an integer)", 0);
-      per_unit = per_second(o.common, in);
+      per_unit = per_second(o.common, in, notes);
     }
     const std::optional<Pose> base = fixed ? fixed : first_reference ? (previous ? previous : std::optional<Pose>(p)) : previous;
     if (!first_reference || !previous) previous = p;

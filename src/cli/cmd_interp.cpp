@@ -411,10 +411,11 @@ Times sampling_times(const InterpOptions& o, const TimeUnits& u) {
 // What the time field counts (seconds, ms, us, ns, or frames at --fps), and the one
 // sampling given: --at, --dt, --fps (for frames, --to-fps; every frame when none), --steps.
 // `written`: the unit the time field's name says (io::Layout::time_unit), for time_unit_of.
-TimeUnits time_units(const InterpOptions& o, const std::string& written) {
+TimeUnits time_units(const InterpOptions& o, const std::string& written, std::string_view time = {},
+                     bool* inferred = nullptr) {
   // What the time field counts: seconds, ms, us, ns, or frames at --fps.
   TimeUnits units;
-  units.unit = time_unit_of(o.common, written);
+  units.unit = time_unit_of(o.common, written, time, inferred);
   const bool frames = units.unit == TimeUnit::frames;
   if (frames) {  // the rate, where a time in seconds or --to-fps needs it
     const std::optional<Quantity> fps = parse_quantity(o.fps);
@@ -496,8 +497,10 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   if (!o.common.time_unit.empty()) sampling_times(o, time_units(o, ""));
   std::optional<TimeUnits> units;
   std::optional<Interpolator> interp;
-  auto start = [&](const std::string& written) {
-    units = time_units(o, written);
+  auto start = [&](const std::string& written, std::string_view time = {}, Notes* notes = nullptr) {
+    bool inferred = false;
+    units = time_units(o, written, time, &inferred);
+    if (inferred && notes != nullptr) notes->caveat = kNanosecondsInferred;
     interp.emplace(o, conv, out_conv, sampling_times(o, *units), o.dt);
     return written;
   };
@@ -561,7 +564,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     // 1403636579758555392 and 1700000000.123456789).
     const std::string& written = named != nullptr ? named->time_unit : std::string();
     if (!interp) {
-      written_unit = start(written);
+      written_unit = start(written, in.time, &notes);
     } else if (written != written_unit && o.common.time_unit.empty()) {
       throw InvalidValue("the time field's name says " + (written.empty() ? std::string("no unit") : written) +
                          ", where the first keyframe's said " + (written_unit.empty() ? std::string("none") : written_unit));

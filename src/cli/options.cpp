@@ -226,9 +226,15 @@ std::string check_format(const std::string& v) {
 }
 }  // namespace
 
-TimeUnit time_unit_of(const CommonOptions& o, const std::string& written) {
+TimeUnit time_unit_of(const CommonOptions& o, const std::string& written, std::string_view time, bool* inferred) {
   const std::string& name = !o.time_unit.empty() ? o.time_unit : written;
-  return name.empty() ? TimeUnit::s : parse_time_unit(name).value_or(TimeUnit::s);  // (both checked)
+  if (!name.empty()) return parse_time_unit(name).value_or(TimeUnit::s);  // (both checked)
+  const std::string_view digits = time.starts_with('-') || time.starts_with('+') ? time.substr(1) : time;
+  if (digits.size() >= 18 && digits.find_first_not_of("0123456789") == std::string_view::npos) {
+    if (inferred != nullptr) *inferred = true;
+    return TimeUnit::ns;
+  }
+  return TimeUnit::s;
 }
 
 namespace {
@@ -530,7 +536,10 @@ counts frames, and ROS's
 .B rostopic echo \-p
 column
 .B %time
-nanoseconds. Otherwise times are seconds. A duration,
+nanoseconds. A name that says no unit over times of 18 or more digits, which no clock in
+seconds reaches (EuRoC's ground truth,
+.BR #timestamp ),
+reads them as nanoseconds, with a warning. Otherwise times are seconds. A duration,
 .BR \-\-dt ,
 is read in seconds and turned into the field's unit; the points of the file's clock,
 .BR \-\-start ,

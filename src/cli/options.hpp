@@ -139,8 +139,17 @@ std::string man_entries(std::string_view section);
 std::optional<std::size_t> time_column_of(const std::string& text);
 
 /// What a record's time counts: --time-unit when given; else the unit its field's name
-/// says (`written`, io::Layout::time_unit: "#timestamp [ns]", t_ms, frame); else seconds.
-TimeUnit time_unit_of(const CommonOptions& o, const std::string& written);
+/// says (`written`, io::Layout::time_unit: "#timestamp [ns]", t_ms, frame); else, for a
+/// `time` (its text) of 18 or more digits and no point, which no clock in seconds reaches
+/// (3e10 years), nanoseconds (EuRoC's ground truth names its stamps #timestamp), and
+/// `*inferred` is set; else seconds.
+TimeUnit time_unit_of(const CommonOptions& o, const std::string& written, std::string_view time = {},
+                      bool* inferred = nullptr);
+
+/// What a record's caveat says when time_unit_of inferred nanoseconds.
+inline constexpr const char* kNanosecondsInferred =
+    "the time field's name gives no unit and its times have 18 or more digits: read as nanoseconds "
+    "(EuRoC, ROS stamps); --time-unit s reads them as seconds";
 
 /// Adds the shared options of `capabilities` to a command; `opts` must outlive the parse.
 void add_options(CLI::App& cmd, CommonOptions& opts, unsigned capabilities);

@@ -187,8 +187,19 @@ class CsvReader : public Reader {
       split(comment_, comment_.find('"') != std::string::npos, d_, names);
       if (names.size() == fields_.size() && names.size() > 1 && is_header(names)) {
         read_header(names, comment_line_);
-        // The output header is a comment too, as the tools that write one read it.
-        if (!grouped_ && slot_of_field_[0] < 0) header_[0].insert(0, "#");
+        // The output header is a comment too, as the tools that write one read it (evo
+        // skips the # line of a EuRoC file, and reads the line without it as numbers): the
+        // first field's name gets the #, a pass-through's or a value's kept by name (a time).
+        if (!grouped_ && slot_of_field_[0] < 0) {
+          header_[0].insert(0, "#");
+        } else if (!grouped_ && layout_ != nullptr) {
+          const auto kept = std::find(layout_->out.begin(), layout_->out.end(), header_[0]);
+          if (kept != layout_->out.end()) {
+            if (layout_ != &matched_) matched_ = *layout_;
+            matched_.out[static_cast<std::size_t>(kept - layout_->out.begin())].insert(0, "#");
+            layout_ = &matched_;
+          }
+        }
       }
     }
     return true;

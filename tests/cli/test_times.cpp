@@ -59,7 +59,7 @@ TEST_CASE("times: nanosecond stamps resample at 100 Hz on the exact integer grid
   REQUIRE(r.status == 0);
   const std::vector<std::string> t = times(r.out);
   REQUIRE(t.size() == 102);  // the header, then 101 samples
-  CHECK(t[0] == "timestamp [ns]");
+  CHECK(t[0] == "#timestamp [ns]");  // (a comment still: evo skips it, and reads the line without as numbers)
   for (int k = 0; k <= 100; ++k) CHECK(t[static_cast<std::size_t>(k + 1)] == std::to_string(t0 + 10000000LL * k));
   // The header says [ns]: the same grid without --time-unit; and in the field's own
   // numbers when --time-unit s says they are seconds.
@@ -161,6 +161,13 @@ TEST_CASE("times: the unit the time field's name says, unless --time-unit says o
                                "{\"timestamp_ns\":1000000,\"w\":0.9999996915748783,\"x\":0,\"y\":0,\"z\":0.0007853980826519387}\n")) -
                  90) < 1e-9);
   CHECK(run_orient(words("delta --to angular-velocity"), "frame,w,x,y,z\n1,1,0,0,0\n2,1,0,0,0\n").status == 3);
+  // EuRoC's ground truth names its stamps #timestamp: 19 digits are no seconds (4e11 years).
+  const std::string gt = "#timestamp,q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []\n1403636579758555392,1,0,0,0\n"
+                         "1403636579759555392" + q;
+  const Result inferred = run_orient(words("delta --to angular-velocity"), gt);
+  CHECK(std::abs(wz(inferred) - 90) < 1e-9);
+  CHECK(inferred.err.find("read as nanoseconds") != std::string::npos);
+  CHECK(std::abs(wz(run_orient(words("delta --to angular-velocity --time-unit s"), gt)) - 90e-9) < 1e-15);
 }
 
 TEST_CASE("times: --start, --end and --at are points of the file's clock, --dt and --fps durations") {
@@ -169,10 +176,10 @@ TEST_CASE("times: --start, --end and --at are points of the file's clock, --dt a
                          ",1,0,0,0\n" + std::to_string(t0 + 1000000000) + ",0,0,0,1\n";
   // From half a second in, at 4 Hz: t0 + 0.5 s and t0 + 0.75 s, then the last keyframe.
   const Result r = run_orient(words("interp --fps 4 --start " + std::to_string(t0 + 500000000)), in);
-  CHECK(times(r.out) == std::vector<std::string>{"timestamp [ns]", std::to_string(t0 + 500000000),
+  CHECK(times(r.out) == std::vector<std::string>{"#timestamp [ns]", std::to_string(t0 + 500000000),
                                                  std::to_string(t0 + 750000000), std::to_string(t0 + 1000000000)});
   CHECK(times(run_orient(words("interp --at " + std::to_string(t0 + 250000000)), in).out) ==
-        std::vector<std::string>{"timestamp [ns]", std::to_string(t0 + 250000000)});
+        std::vector<std::string>{"#timestamp [ns]", std::to_string(t0 + 250000000)});
   // A keyframe whose time field's name says another unit than the first's: refused.
   const Result mixed = run_orient(words("interp --dt 1"), "{\"t_ms\":0,\"w\":1,\"x\":0,\"y\":0,\"z\":0}\n"
                                                          "{\"t_s\":1,\"w\":1,\"x\":0,\"y\":0,\"z\":0}\n");
