@@ -128,7 +128,8 @@ class Interpolator {
     const std::optional<Rational> rel = difference(t, origin_);
     if (!rel) throw InvalidValue("the time " + text + " is beyond exact arithmetic from the first, " + first_text_, 0);
     Keyframe k{to_double(*rel), q, q,
-               given_angles != nullptr ? *given_angles : in_unit(quat_to_euler(conv_.order, q).angles), p.t,
+               given_angles != nullptr ? *given_angles
+                                       : in_unit(quat_to_euler(conv_.order, conv_.frame ? from_reference(*conv_.frame, q) : q).angles), p.t,
                std::vector<double>(extra.begin(), extra.end())};
     if (!window_.empty() && glm::dot(window_.back().aligned.quat(), q.quat()) < 0) k.aligned = -q;
     // (A --columns group names its fields in its own layout.)
@@ -158,7 +159,7 @@ class Interpolator {
  private:
   // Samples of the segment from window_[i] to window_[i + 1].
   void segment(std::size_t i, bool last, Sink& out) {
-    const Segment seg(window_, i, o_.method, conv_.order, conv_.unit);
+    const Segment seg(window_, i, o_.method, conv_.order, conv_.unit, conv_.frame ? &*conv_.frame : nullptr);
     const Keyframe& a = seg.a();
     const Keyframe& b = seg.b();
     const Rational &ta = times_exact_[i], &tb = times_exact_[i + 1];
@@ -233,8 +234,18 @@ class Interpolator {
     if (o_.to != Rep::euler || (o_.method == Method::step && o_.from != Rep::euler)) return std::nullopt;
     return seg.angles(u);
   }
+  // A keyframe's angles as given, when that is the branch its samples are on: --method
+  // euler and step write the input's angles (190 to 350 passes 270); the others write the
+  // rotation's, in the written ranges, so a keyframe of 200 between samples of -164 and
+  // -154 is written -160 (and one already in range as given, byte for byte).
   std::optional<Vec3> given(const Keyframe& k) const {
     if (o_.from != Rep::euler || o_.to != Rep::euler) return std::nullopt;
+    if (o_.method == Method::euler || o_.method == Method::step) return k.angles;
+    const Vec3 own = in_unit(quat_to_euler(conv_.order, conv_.frame ? from_reference(*conv_.frame, k.given) : k.given).angles);
+    const double degrees = conv_.unit == AngleUnit::degrees ? 1 : 180 / kPi;
+    for (glm::length_t n = 0; n < 3; ++n) {
+      if (std::abs(own[n] - k.angles[n]) * degrees > kSameReadingDegrees) return std::nullopt;
+    }
     return k.angles;
   }
   Vec3 in_unit(const Vec3& radians) const {
@@ -282,7 +293,10 @@ class Interpolator {
     values_.clear();
     Notes notes;
     encode_pose(o_.to, Pose{q, pos}, to_, values_, notes);
-    if (angles && to_.order == conv_.order) {  // the angles themselves (input unit), last
+    // The angles themselves (input unit), last, when the output's are the input's kind:
+    // the same sequence about the same axes.
+    const bool same_frame = (to_.frame ? to_.frame->code : "") == (conv_.frame ? conv_.frame->code : "");
+    if (angles && to_.order == conv_.order && same_frame && to_.negated_axes == conv_.negated_axes) {
       const double k = to_.unit == conv_.unit ? 1 : to_.unit == AngleUnit::degrees ? 180 / kPi : kPi / 180;
       const std::size_t base = values_.size() - 3;
       for (std::size_t n = 0; n < 3; ++n) {

@@ -85,7 +85,8 @@ inline constexpr double kOppositeDot = 1e-15;
 /// this has reached double precision.
 inline constexpr double kPolarConverged = 1e-15;
 /// check and identify: readings of an answer whose rotations are within this (degrees) are
-/// the same reading found twice, and two interpretations within it are equally close.
+/// the same reading found twice, and two interpretations within it are equally close;
+/// interp: a keyframe's Euler angles within it of its rotation's are on the samples' branch.
 inline constexpr double kSameReadingDegrees = 1e-9;
 /// check's rounding verdict: a given value within (1 + this) of a rounding unit of the
 /// expected one rounded is rounded correctly (the unit 10^-k is not exact in binary).

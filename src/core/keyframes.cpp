@@ -20,8 +20,8 @@ std::optional<InterpMethod> parse_method(std::string_view name) {
 }
 
 Segment::Segment(std::span<const Keyframe> window, std::size_t i, InterpMethod method, const EulerOrder& order,
-                 AngleUnit unit)
-    : w_(window), i_(i), method_(method), order_(order), unit_(unit) {
+                 AngleUnit unit, const Frame* frame)
+    : w_(window), i_(i), method_(method), order_(order), unit_(unit), frame_(frame) {
   const Keyframe& ka = a();
   const Keyframe& kb = b();
   const Keyframe* prev = i > 0 ? &w_[i - 1] : nullptr;
@@ -39,7 +39,10 @@ UnitQuat Segment::rotation(double u) const {
   switch (method_) {
     case InterpMethod::slerp: return slerp(ka.aligned, kb.aligned, u);
     case InterpMethod::nlerp: return nlerp(ka.aligned, kb.aligned, u);
-    case InterpMethod::euler: return euler_to_quat(order_, ka.angles + u * (kb.angles - ka.angles), unit_);
+    case InterpMethod::euler: {  // the angles are the frame's, as the keyframes were given
+      const UnitQuat q = euler_to_quat(order_, ka.angles + u * (kb.angles - ka.angles), unit_);
+      return frame_ != nullptr ? to_reference(*frame_, q) : q;
+    }
     case InterpMethod::step: return u < 1 ? ka.given : kb.given;  // (u = 1 is b itself)
     case InterpMethod::squad: return squad(ka.aligned, kb.aligned, sa_, sb_, u);
   }

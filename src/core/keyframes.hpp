@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/euler.hpp"
+#include "core/frame.hpp"
 #include "core/types.hpp"
 
 namespace orient {
@@ -33,7 +34,10 @@ struct Keyframe {
 /// Precondition: the window's times strictly increase; its keyframes are aligned.
 class Segment {
  public:
-  Segment(std::span<const Keyframe> window, std::size_t i, InterpMethod method, const EulerOrder& order, AngleUnit unit);
+  /// `frame`: the keyframes' Euler angles are in it (the rotations are in the reference
+  /// frame, core/frame), for --method euler's rotations; nullptr: the reference frame.
+  Segment(std::span<const Keyframe> window, std::size_t i, InterpMethod method, const EulerOrder& order, AngleUnit unit,
+          const Frame* frame = nullptr);
 
   const Keyframe& a() const { return w_[i_]; }
   const Keyframe& b() const { return w_[i_ + 1]; }
@@ -63,6 +67,7 @@ class Segment {
   InterpMethod method_;
   EulerOrder order_;
   AngleUnit unit_;
+  const Frame* frame_;
   UnitQuat sa_, sb_;  // squad's control points
 };
 

@@ -183,14 +183,14 @@ TEST_CASE("keyframes: --method step holds each keyframe until the next") {
         "t,alpha,beta,gamma\n0.5,0,0,190\n");
 }
 
-TEST_CASE("keyframes: Euler keyframes come out as given, --method euler's samples are not wrapped") {
+TEST_CASE("keyframes: Euler keyframes come out on their samples' branch, --method euler's samples are not wrapped") {
   // 190 to 350 about z: halfway 270, each keyframe as given (not -170 and -10).
   CHECK(run_orient(words("interp --from euler --method euler --steps 2"), "t,alpha,beta,gamma\n0,0,0,190\n1,0,0,350\n").out ==
         "t,alpha,beta,gamma\n0,0,0,190\n0.5,0,0,270\n1,0,0,350\n");
-  // slerp goes through the rotation: its sample is written in the usual range (270 is -90);
-  // the keyframes are still as given.
+  // slerp goes through the rotation: its sample is written in the usual range (270 is -90),
+  // and so are the keyframes, on the same branch (190 is -170, 350 is -10; issue 37).
   CHECK(run_orient(words("interp --from euler --steps 2"), "t,alpha,beta,gamma\n0,0,0,190\n1,0,0,350\n").out ==
-        "t,alpha,beta,gamma\n0,0,0,190\n0.5,0,0,-90\n1,0,0,350\n");
+        "t,alpha,beta,gamma\n0,0,0,-170\n0.5,0,0,-90\n1,0,0,-10\n");
 }
 
 TEST_CASE("keyframes: --lerp carries other fields along the rotation's curve") {

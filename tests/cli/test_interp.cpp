@@ -149,3 +149,30 @@ TEST_CASE("interp: usage errors: no sampling, two samplings, bad --dt or --metho
   CHECK(run_orient(words("interp 1 0 0 0  0 0 0 1 --at 0.5 --method cubic")).status == 2);
   CHECK(run_orient(words("interp 1 0 0 0 --at 0.5")).status == 2);
 }
+
+TEST_CASE("interp: Euler output on one branch, keyframes included") {
+  // slerp's samples are written in the ranges (-180, 180]: so is a keyframe given as 200
+  // (-160), while one given in range stays byte for byte.
+  CHECK(run_orient(words("interp --from euler --dt 0.5"), "t,alpha,beta,gamma\n0,0,0,-164\n1,0,0,200\n2,0,0,-154\n").out ==
+        "t,alpha,beta,gamma\n0,0,0,-164\n0.5,0,0,-162\n1,0,0,-160\n1.5,0,0,-157\n2,0,0,-154\n");
+  // The Euler method's samples are the given angles interpolated, on the input's branch:
+  // its keyframes stay as given (190 to 350 passes 270).
+  CHECK(run_orient(words("interp --from euler --method euler --dt 0.5"), "t,alpha,beta,gamma\n0,0,0,190\n1,0,0,350\n").out ==
+        "t,alpha,beta,gamma\n0,0,0,190\n0.5,0,0,270\n1,0,0,350\n");
+}
+
+TEST_CASE("interp --method euler: the angles in the input's frame and preset, as the other methods read them") {
+  // ROS roll (about x, forward) from 0 to 90: halfway, 45 degrees about ROS's x.
+  const std::string in = "t,roll,pitch,yaw\n0,0,0,0\n1,90,0,0\n";
+  const std::string want = "t,x,y,z,w\n0.5,0.3826834323650898,0,0,0.9238795325112867\n";
+  CHECK(run_orient(words("interp --preset ros --from euler --to quat --method euler --at 0.5"), in).out == want);
+  // Quaternions read under the preset, interpolated by their angles in its frame.
+  CHECK(run_orient(words("interp --preset ros --method euler --at 0.5"),
+                   "t,x,y,z,w\n0,0,0,0,1\n1,0.7071067811865476,0,0,0.7071067811865476\n")
+            .out == want);
+  // Written in another frame, the angles are the rotation's there (45 about FLU's x is
+  // 45 about RFU's y), not the input's angles copied.
+  CHECK(run_orient(words("interp --frame FLU --to-frame RFU --from euler --method euler --at 0.5"),
+                   "t,alpha,beta,gamma\n0,0,0,0\n1,90,0,0\n")
+            .out == "t,alpha,beta,gamma\n0.5,0,45,0\n");
+}
