@@ -82,9 +82,11 @@ void setup_lookat(CLI::App& app, Context& ctx) {
               kConventions | kOutputConventions | kOutputFrame | kRecordsIn | kRecordsOut | kErrors | kContinuity);
   cmd->footer(
       "Values: a direction DX DY DZ, then optionally an up vector UX UY UZ (default: the frame's\n"
-      "up), in the input's frame (--frame, --preset: ROS's FLU looks along +x with +z up, the\n"
-      "OpenGL, three.js and glTF camera RUB along -z with +y up, Unity's RUF along +z with +y\n"
-      "up; without a frame, RFU: +y forward, +z up, Blender's track Y, up Z). Records: fields\n"
+      "up), in the input's frame (--frame, --preset: an asset's front, ROS's FLU along +x with\n"
+      "+z up, glTF's, three.js's Object3D and Godot's LUF along +z with +y up, Unity's RUF along\n"
+      "+z, Blender's LBU along -y with +z up; a camera of OpenGL, three.js, glTF or Godot looks\n"
+      "along -z: --frame RUB or --forward-axis -z; without a frame, RFU: +y forward, +z up).\n"
+      "Records: fields\n"
       "dx dy dz (dir_x ..., direction_x ...) and ux uy uz (up_x ...). When the direction is\n"
       "parallel to up, the shortest turn from forward to it is taken, with a warning.\n\n"
       "Example (ROS: look left, +y):\n"

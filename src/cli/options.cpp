@@ -352,23 +352,38 @@ fields are then x y z.)man"},
      .doc = "Coordinate frame of the values: where +x +y +z point, a letter each of R/L U/D F/B or E/W N/S U/D; common ones",
      .field = &O::frame, .section = "conventions",
      .man = R"man(The coordinate frame the values are given in, named by where +x, +y and +z point, one
-letter each of R/L (right, left), U/D (up, down), F/B (forward, back):
+letter each of R/L (right, left), U/D (up, down), F/B (forward, back), as an asset sees
+itself (its right, its up, the way its front faces):
+.B LUF
+an asset of glTF, three.js, Godot or Maya (its front faces +z, \-x is its right),
 .B RUB
-OpenGL's camera,
+their cameras and OpenGL's (looking down \-z),
+.B RUF
+Unity's (the asset and the camera face +z),
+.B FRU
+Unreal's,
+.B LBU
+a Blender asset (it faces \-y, as Blender's Front view sees it),
 .B RDF
-OpenCV's,
+OpenCV's camera,
 .B FLU
 a ROS body,
 .B FRD
-an aircraft's body,
-.B RUF
-Unity's,
-.B RFU
-Blender's; or of E/W, N/S, U/D for world frames
+an aircraft's body; or of E/W, N/S, U/D for world frames
 .RB ( ENU ,
 .BR NED ),
 read as a viewer facing north sees them (east is right, north ahead), so that ENU is
-RFU. With
+RFU. The presets' frames are the asset's, as the importers between the tools map them:
+glTF to Unity negates x (UnityGLTF's CoordinateSpaceConversionScale (\-1, 1, 1),
+glTFast), glTF to Blender is (x, \-z, y) (Blender's importer), glTF to three.js and
+Godot is the identity, ROS to Unity (\-y, z, x) (Unity Robotics' ROS\-TCP\-Connector).
+Where importers disagree, the other is a frame by name: UniGLTF and UniVRM read glTF's
+front as \-z, a camera's (ReverseZ: negate z):
+.BR "\-\-preset gltf \-\-frame RUB" ;
+Unreal's glTF exporter swaps y and z (GLTFCoreUtilities::ConvertVector), which turns the
+asset's front to glTF's \-x side:
+.BR "\-\-to\-preset gltf \-\-to\-frame FUR" .
+With
 .BR \-\-to\-frame ,
 rotations are re\-expressed in the output's frame, handedness included: R\(aq = B R B\(haT
 for the signed permutation B between the frames (exact: only signs and places of

@@ -25,7 +25,7 @@ const std::array<Direction, 10> kDirections = {{
 }  // namespace
 
 std::span<const std::string_view> named_frames() {
-  static constexpr std::string_view kNamed[] = {"RFU", "RUF", "RUB", "RDF", "FLU", "FRD", "FRU", "LUF", "ENU", "NED"};
+  static constexpr std::string_view kNamed[] = {"LUF", "RUB", "RUF", "LBU", "RFU", "RDF", "FLU", "FRD", "FRU", "ENU", "NED"};
   return kNamed;
 }
 

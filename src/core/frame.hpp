@@ -12,9 +12,11 @@
 namespace orient {
 
 /// A frame named by where its axes point, one letter each: of R/L (right, left), U/D
-/// (up, down), F/B (forward, back) — RUB the OpenGL camera, RDF OpenCV's, FLU a ROS
-/// body, FRD an aircraft's, RUF Unity's, RFU Blender's — or of E/W, N/S, U/D for world
-/// frames (ENU, NED), read as a viewer facing north sees them (east right, north ahead).
+/// (up, down), F/B (forward, back), as an asset sees itself (its right, its up, the way its
+/// front faces) — LUF a glTF, three.js or Godot asset, RUB their cameras (and OpenGL's),
+/// RUF Unity's, FRU Unreal's, LBU a Blender asset (facing -y), RDF OpenCV's camera, FLU a
+/// ROS body, FRD an aircraft's — or of E/W, N/S, U/D for world frames (ENU, NED), read as
+/// a viewer facing north sees them (east right, north ahead).
 struct Frame {
   std::string code;
   Mat3 to_reference;  // M: coordinates in this frame -> in the reference RFU frame
@@ -25,8 +27,9 @@ struct Frame {
 /// family naming three different axes.
 std::optional<Frame> parse_frame(std::string_view code);
 
-/// The frames of the tools orient knows (RFU Blender, RUF Unity, RUB OpenGL, RDF OpenCV, FLU
-/// ROS, FRD and NED aircraft, ENU ROS's world...): what completions and help offer.
+/// The frames of the tools orient knows (LUF glTF, RUB a camera, RUF Unity, FRU Unreal, LBU
+/// Blender, RDF OpenCV, FLU ROS, FRD and NED aircraft, ENU ROS's world...): what
+/// completions and help offer.
 std::span<const std::string_view> named_frames();
 
 /// Rotation q, given in this frame, in the reference frame: M R M^T, which for the

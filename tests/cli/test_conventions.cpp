@@ -145,16 +145,17 @@ TEST_CASE("presets: euler2quat --preset unity 30 45 60 is Unity's Quaternion.Eul
 }
 
 TEST_CASE("presets: the frames of two tools, derived by hand") {
-  // Unity RUF to Blender RFU: x stays x, Unity's up y is Blender's z and forward z is y,
-  // a change of handedness (det -1), so an axis v becomes -(x, z, y). Unity's (0, 90, 0)
-  // turns forward to the right; in Blender forward +y to right +x is -90 about z.
+  // An asset's own directions: Unity RUF (it faces +z) to Blender LBU (it faces -y, as
+  // Blender's Front view sees it): its right +x is Blender's -x, up +y is +z, front +z is
+  // -y, a change of handedness (det -1). Unity's (0, 90, 0) turns its front to its right;
+  // in Blender -y to -x, which is -90 about z.
   check_close(numbers(run_orient(words("convert --from euler --to euler --preset unity --to-preset blender 0 90 0")).out),
               {0, 0, -90});
-  // Unity's (90, 0, 0) tips up (+y) to forward (+z); in Blender up +z to forward +y is -90
-  // about x.
+  // Unity's (90, 0, 0) tips up (+y) to the front (+z); in Blender up +z to the front -y is
+  // +90 about x.
   check_close(numbers(run_orient(words("convert --from euler --to euler --preset unity --to-preset blender 90 0 0")).out),
-              {-90, 0, 0});
-  // Blender RFU to three.js RUB: x stays, up z is y, forward y is -z (det +1): a turn
+              {90, 0, 0});
+  // Blender LBU to three.js LUF: x stays, up z is y, back y is -z (det +1): a turn
   // about Blender's up is the same turn about three's y.
   check_close(numbers(run_orient(words("convert --from euler --to euler --preset blender --to-preset three 0 0 90")).out),
               {0, 90, 0});
@@ -162,6 +163,30 @@ TEST_CASE("presets: the frames of two tools, derived by hand") {
   // Yaw left (+90 about up) is -90 about down; roll stays, pitch changes sign.
   check_close(numbers(run_orient(words("convert --from euler --to euler --preset ros --to-preset aerospace 30 20 90")).out),
               {-90, -20, 30});
+}
+
+TEST_CASE("presets: glTF to Unity as UnityGLTF and glTFast import it, UniGLTF's variant by name") {
+  // UnityGLTF, Runtime/Scripts/Extensions/SchemaExtensions.cs: CoordinateSpaceConversionScale
+  // = (-1, 1, 1) ("glTF: +Y up, +Z forward, -X right"), so a position (x, y, z) becomes
+  // (-x, y, z) and a rotation's axis (x, y, z), flipped for the handedness, (x, -y, -z)
+  // about the same w (ToUnityQuaternionConvert). glTFast does the same.
+  CHECK(run_orient(words("convert --from quat --to quat --preset gltf --to-preset unity 0.5 0.5 0.5 0.5")).out ==
+        "0.5 -0.5 -0.5 0.5\n");
+  CHECK(run_orient(words("convert --pose --from quat --to quat --preset gltf --to-preset unity 1 2 3 0.5 0.5 0.5 0.5")).out ==
+        "-1 2 3 0.5 -0.5 -0.5 0.5\n");
+  // And back.
+  CHECK(run_orient(words("convert --from quat --to quat --preset unity --to-preset gltf 0.5 -0.5 -0.5 0.5")).out ==
+        "0.5 0.5 0.5 0.5\n");
+  // UniGLTF and UniVRM (UnityExtensions.ReverseZ: the axis (x, y, -z), the angle negated,
+  // so the quaternion (-x, -y, z, w)) read glTF's front as -Z, a camera's: --frame RUB.
+  CHECK(run_orient(words("convert --from quat --to quat --preset gltf --frame RUB --to-preset unity 0.5 0.5 0.5 0.5")).out ==
+        "-0.5 -0.5 0.5 0.5\n");
+  // Blender through its glTF exporter (x, z, -y) and UnityGLTF: (-x, z, -y), a position.
+  CHECK(run_orient(words("convert --pose --from quat --to quat --preset blender --to-preset unity 1 2 3 1 0 0 0")).out ==
+        "-1 3 -2 0 0 0 1\n");
+  // ROS to Unity as Unity Robotics' ROS-TCP-Connector (FLU to RUF: (x, y, z) is (-y, z, x)).
+  CHECK(run_orient(words("convert --pose --from quat --to quat --preset ros --to-preset unity 1 2 3 0 0 0 1")).out ==
+        "-2 3 1 0 0 0 1\n");
 }
 
 TEST_CASE("presets: flags override a preset, --to- flags the --to-preset") {
@@ -266,8 +291,8 @@ TEST_CASE("presets: --to-preset unreal from every preset is the same turn in Unr
   }
   const Mat3 unreal = frame_axes("FRU");
   for (const auto& [name, frame] : std::vector<std::pair<std::string, std::string>>{
-           {"blender", "RFU"}, {"maya", "RUB"}, {"three", "RUB"}, {"unity", "RUF"}, {"unreal", "FRU"},
-           {"godot", "RUB"}, {"ros", "FLU"}, {"aerospace", "NED"}, {"gltf", "RUB"}, {"opengl", "RUB"},
+           {"blender", "LBU"}, {"maya", "LUF"}, {"three", "LUF"}, {"unity", "RUF"}, {"unreal", "FRU"},
+           {"godot", "LUF"}, {"ros", "FLU"}, {"aerospace", "NED"}, {"gltf", "LUF"}, {"opengl", "LUF"},
            {"scipy", "FRU"}}) {  // scipy names no frame: the numbers are taken as Unreal's
     INFO("--preset " << name);
     const auto r = run_orient(words("convert --from mat --to euler --preset " + name +

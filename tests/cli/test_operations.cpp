@@ -91,8 +91,11 @@ TEST_CASE("lookat: forward and up from the frame, as each tool names them") {
   // ROS (FLU, quaternions x y z w): looking left (+y) is a quarter turn about +z.
   check_close(values(run_orient(words("lookat --preset ros 0 1 0")).out), {0, 0, h, h});
   check_close(values(run_orient(words("lookat --preset ros --to euler 0 1 0")).out), {0, 0, 90});
-  // three.js's camera (RUB) looks along -z: to look along +x it turns -90 about +y.
-  check_close(values(run_orient(words("lookat --preset three 1 0 0")).out), {0, -h, 0, h});
+  // three.js's Object3D.lookAt turns an object's front, +z (LUF), to the direction: to
+  // +x it turns +90 about +y. Its camera looks along -z: to +x, -90 about +y.
+  check_close(values(run_orient(words("lookat --preset three 1 0 0")).out), {0, h, 0, h});
+  check_close(values(run_orient(words("lookat --preset three --forward-axis -z 1 0 0")).out), {0, -h, 0, h});
+  check_close(values(run_orient(words("lookat --preset three --frame RUB 1 0 0")).out), {0, -h, 0, h});
   // Unity (RUF, left-handed) looks along +z: along +x is +90 about +y in its numbers.
   check_close(values(run_orient(words("lookat --preset unity 1 0 0")).out), {0, h, 0, h});
   // Without a frame, RFU: +y forward, +z up; --forward-axis and --up-axis change them.

@@ -214,20 +214,21 @@ TEST_CASE("preset unreal: FQuat::Rotator() on quaternions, and FQuat::ToMatrix()
 }
 
 TEST_CASE("preset unreal: Blender's yaw to the left is Unreal's yaw of -90 (left-handed, X forward)") {
-  // Blender (RFU, right-handed) turning 90 degrees about up takes right to forward;
-  // Unreal (FRU, left-handed, yaw turns X toward Y: forward to right) calls that -90.
+  // Blender (LBU: an asset's left +x, back +y, up +z, right-handed; it faces -y) turning
+  // 90 degrees about up takes its front (-y) to its left (+x); Unreal (FRU, left-handed,
+  // yaw turns X toward Y: front to right) calls that -90.
   Convention blender, unreal;
   apply_preset(*find_preset("blender"), blender);
   apply_preset(*find_preset("unreal"), unreal);
   const UnitQuat q = dec(Rep::euler, {0, 0, 90}, blender);
   same_values(enc(Rep::euler, q, unreal), {0, -90, 0});
-  // Blender's +30 about x (right) raises forward toward up: nose up, which Unreal's
-  // FRotator::Vector() = (cp cy, cp sy, sp) calls pitch +30.
-  same_values(enc(Rep::euler, dec(Rep::euler, {30, 0, 0}, blender), unreal), {30, 0, 0});
-  // Blender's +30 about y (forward) takes up toward right and right down. In Unreal's
-  // axes that is the right-handed turn by -30 about X, which the formula's X = -SR (roll
-  // alone) calls roll +30.
-  same_values(enc(Rep::euler, dec(Rep::euler, {0, 30, 0}, blender), unreal), {0, 0, 30});
+  // Blender's +30 about x (the asset's left) takes back (+y) toward up: its front down,
+  // nose down, which Unreal's FRotator::Vector() = (cp cy, cp sy, sp) calls pitch -30.
+  same_values(enc(Rep::euler, dec(Rep::euler, {30, 0, 0}, blender), unreal), {-30, 0, 0});
+  // Blender's +30 about y (the asset's back) takes up toward its left and its left down:
+  // the right-handed turn by +30 about Unreal's X (front), which the formula's X = -SR
+  // (roll alone) calls roll -30.
+  same_values(enc(Rep::euler, dec(Rep::euler, {0, 30, 0}, blender), unreal), {0, 0, -30});
 }
 
 TEST_CASE("preset godot: Basis::from_euler in the default order YXZ is ymat * xmat * zmat") {
@@ -304,7 +305,7 @@ TEST_CASE("presets gltf and opengl: matrices column by column for column vectors
 TEST_CASE("presets: what each sets, in words, and names found in any case") {
   CHECK(describe_preset(*find_preset("unity")) ==
         "euler zxy listed x y z, quaternion x y z w, matrix row by row for column vectors, frame RUF");
-  CHECK(describe_preset(*find_preset("opengl")) == "matrix column by column for column vectors, frame RUB");
+  CHECK(describe_preset(*find_preset("opengl")) == "matrix column by column for column vectors, frame LUF");
   CHECK(find_preset("Blender") == find_preset("blender"));
   CHECK(find_preset("houdini") == nullptr);
   CHECK(describe_preset(*find_preset("unreal")) ==

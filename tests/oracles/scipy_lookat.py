@@ -44,13 +44,15 @@ for fname, f in AXES.items():
         for r, q in zip(rows, got):
             check_rotation(f"lookat --forward-axis {fname} --up-axis {uname} {r}", q, want(r[:3], r[3:], f, u), TOL)
 
-# The frames' own axes: ROS's FLU looks along +x with +z up (quaternions x y z w), the
-# OpenGL camera RUB along -z with +y up; UP defaults to the frame's up.
+# The frames' own axes: ROS's FLU looks along +x with +z up (quaternions x y z w), an
+# asset of three.js or glTF (LUF) along +z with +y up, and the OpenGL camera (RUB, by name)
+# along -z with +y up; UP defaults to the frame's up.
 dirs = [gauss3() for _ in range(100)]
-for preset, f, u in (("ros", [1, 0, 0], [0, 0, 1]), ("opengl", [0, 0, -1], [0, 1, 0])):
-    got = orient(ORIENT, ["lookat", "--preset", preset, "--to-scalar-first"], dirs)
+for args, f, u in ((["--preset", "ros"], [1, 0, 0], [0, 0, 1]), (["--preset", "three"], [0, 0, 1], [0, 1, 0]),
+                   (["--preset", "opengl", "--frame", "RUB"], [0, 0, -1], [0, 1, 0])):
+    got = orient(ORIENT, ["lookat", *args, "--to-scalar-first"], dirs)
     for d, q in zip(dirs, got):
-        check_rotation(f"lookat --preset {preset} {d}", q, want(d, u, f, u), TOL)
+        check_rotation(f"lookat {' '.join(args)} {d}", q, want(d, u, f, u), TOL)
 
 # Parallel to up: the shortest turn from forward (+y) to the direction. scipy turns about
 # the direction by the angle of up's part perpendicular to it, which is exactly zero only
