@@ -291,7 +291,8 @@ int run_delta(const DeltaOptions& o, const std::vector<std::string>& args) {
   } else {
     flow.scales.assign(what == Output::angle ? 1 : 3, Scale{Scale::Kind::own, 0.0});
   }
-  return run_flow(o.common, args, flow);
+  // (--columns with --time-column: the time first, as interp takes it)
+  return run_flow(timed ? time_first_in_columns(o.common) : o.common, args, flow);
 }
 
 }  // namespace

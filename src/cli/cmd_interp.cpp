@@ -610,11 +610,9 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   flow.scales.insert(flow.scales.end(), n_extra, Scale{Scale::Kind::own, 0.0});
   // --columns with --time-column: the time first, then the rotation's fields, then
   // --lerp's (added when the group does not list them).
-  CommonOptions common = o.common;
+  CommonOptions common = time_first_in_columns(o.common);
   if (!common.columns.empty()) {
     std::string& g = common.columns.front();
-    const std::string first = g.substr(0, g.find(','));
-    if (!o.common.time_column.empty() && first != o.common.time_column) g.insert(0, o.common.time_column + ",");
     for (const std::string& f : o.lerp) {
       if (("," + g + ",").find("," + f + ",") == std::string::npos) g.append(",").append(f);
     }

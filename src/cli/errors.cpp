@@ -51,7 +51,33 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
   return best;
 }
 
+namespace {
+
+// What users type from other tools, and orient's word for it (its first word must be one
+// of the candidates: --rate is --fps only where --fps is taken).
+struct OtherTool {
+  std::string_view word;
+  std::string_view orient;
+};
+constexpr OtherTool kOtherTools[] = {
+    {"quat2rpy", "quat2euler --preset ros"},      {"rpy2quat", "euler2quat --preset ros"},
+    {"quat2ypr", "quat2euler --preset aerospace"}, {"ypr2quat", "euler2quat --preset aerospace"},
+    {"--rate", "--fps"},                          {"--hz", "--fps"},
+    {"--frequency", "--fps"},                     {"--framerate", "--fps"},
+    {"--file", "--input"},                        {"--in", "--input"},
+    {"--out", "--output"},                        {"--rad", "--radians"},
+    {"--xyzw", "--scalar-last"},
+};
+
+}  // namespace
+
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  for (const OtherTool& t : kOtherTools) {
+    const std::string_view first = t.orient.substr(0, t.orient.find(' '));
+    if (word == t.word && std::find(candidates.begin(), candidates.end(), first) != candidates.end()) {
+      return "; orient's word for it is " + std::string(t.orient);
+    }
+  }
   const std::string n = nearest(word, candidates);
   return n.empty() ? std::string() : "; did you mean " + n + "?";
 }

@@ -237,6 +237,15 @@ TimeUnit time_unit_of(const CommonOptions& o, const std::string& written, std::s
   return TimeUnit::s;
 }
 
+CommonOptions time_first_in_columns(const CommonOptions& o) {
+  CommonOptions common = o;
+  if (!common.columns.empty() && !o.time_column.empty()) {
+    std::string& g = common.columns.front();
+    if (g.substr(0, g.find(',')) != o.time_column) g.insert(0, o.time_column + ",");
+  }
+  return common;
+}
+
 namespace {
 
 std::string check_time_unit(const std::string& v) {

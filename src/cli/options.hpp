@@ -146,6 +146,11 @@ std::optional<std::size_t> time_column_of(const std::string& text);
 TimeUnit time_unit_of(const CommonOptions& o, const std::string& written, std::string_view time = {},
                       bool* inferred = nullptr);
 
+/// The options with --time-column's name put first in --columns' first group (unless it is
+/// there already): the reader then takes the time with the rotation's fields, and the time
+/// is written back as it was (interp and delta).
+CommonOptions time_first_in_columns(const CommonOptions& o);
+
 /// What a record's caveat says when time_unit_of inferred nanoseconds.
 inline constexpr const char* kNanosecondsInferred =
     "the time field's name gives no unit and its times have 18 or more digits: read as nanoseconds "

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <string_view>
 
@@ -13,6 +14,23 @@
 #include "io/number.hpp"
 
 namespace orient::io {
+
+namespace {
+
+// A value on the command line that names a file (a path, a data file's extension, or a file
+// there is): orient reads files with --input or from standard input.
+std::string file_hint(std::string_view arg) {
+  std::error_code ignored;
+  const bool data_name = arg.find('/') != std::string_view::npos ||
+                         std::filesystem::is_regular_file(std::filesystem::path(std::string(arg)), ignored);
+  static constexpr std::string_view kExtensions[] = {".csv", ".json", ".jsonl", ".txt", ".tum", ".gltf", ".glb"};
+  bool extension = false;
+  for (std::string_view e : kExtensions) extension = extension || arg.ends_with(e);
+  if (!data_name && !extension) return {};
+  return " (a file? give it as --input " + std::string(arg) + ", or on standard input: orient ... < " + std::string(arg) + ")";
+}
+
+}  // namespace
 
 namespace {
 
@@ -518,7 +536,7 @@ void append_argument(Record& record, const std::string& arg, std::size_t& value_
     }
     ++value_number;
     const std::optional<double> v = parse_value(field, unit);
-    if (!v) throw InputError({"command line", 0, value_number}, "not a number: " + shown(field));
+    if (!v) throw InputError({"command line", 0, value_number}, "not a number: " + shown(field) + file_hint(arg));
     if (const std::string why = out_of_range(field, *v); !why.empty()) throw InputError({"command line", 0, value_number}, why);
     record.values.push_back(*v);
     record.columns.push_back(value_number);

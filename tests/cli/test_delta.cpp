@@ -81,3 +81,11 @@ TEST_CASE("delta --to angular-velocity: the vector in the output's frame, the pr
                                   "t,x,y,z,w\n0,0,0,0,1\n1," + s + ",0,0," + c + "\n");
   CHECK(moved.out == "t,wx [rad/s],wy [rad/s],wz [rad/s]\n1,0,0.2,0\n");
 }
+
+TEST_CASE("delta --time-column with --columns: the time is read with the group, written back first") {
+  // 90 degrees about z in 1 s; the field a passes through.
+  const Result r = run_orient(words("delta --to angular-velocity --time-column stamp --columns qw,qx,qy,qz"),
+                              "stamp,a,qw,qx,qy,qz\n0,5,1,0,0,0\n1,6,0.7071067811865476,0,0,0.7071067811865476\n");
+  CHECK(r.status == 0);
+  CHECK(r.out == "stamp,wx [deg/s],wy [deg/s],wz [deg/s],a\n1,0,0,90,6\n");
+}

@@ -146,3 +146,17 @@ TEST_CASE("errors: a closed pipe ends quietly (orient ... | head -1)") {
   CHECK(r.out == run_orient(words("euler2quat 10 20 30")).out);  // the first record, whole
   CHECK(r.err.empty());
 }
+
+TEST_CASE("errors: other tools' words point to orient's, a file given as a value to --input") {
+  const auto rpy = run_orient(words("quat2rpy 0 0 0 1"));
+  CHECK(rpy.status == 2);
+  CHECK(has(rpy.err, "orient's word for it is quat2euler --preset ros"));
+  const auto rate = run_orient(words("interp --rate 30"), "");
+  CHECK(rate.status == 2);
+  CHECK(has(rate.err, "orient's word for it is --fps"));
+  // Only where orient's word is taken: convert has no --fps.
+  CHECK_FALSE(has(run_orient(words("convert --hz 30"), "").err, "--fps"));
+  const auto file = run_orient(words("quat2euler data/poses.csv"));
+  CHECK(file.status == 3);
+  CHECK(has(file.err, "give it as --input data/poses.csv"));
+}
