@@ -38,7 +38,7 @@ if p.returncode != 0:
     sys.exit(f"orient interp exited {p.returncode}: {p.stderr}")
 out = p.stdout.splitlines()
 header, rows = out[0], out[1:]
-check("header", [float(header.startswith("timestamp [ns],"))], [1.0], 0)
+check("header, a # comment as EuRoC writes it", [float(header.startswith("#timestamp [ns],"))], [1.0], 0)
 expected_count = (stamps[-1] - t0) // 10000000 + 1
 check("sample count", [len(rows)], [expected_count], 0)
 times = [int(r.split(",", 1)[0]) for r in rows]
