@@ -511,14 +511,14 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
   if (!o.common.time_unit.empty()) sampling_times(o, time_units(o, ""));
   std::optional<TimeUnits> units;
   std::optional<Interpolator> interp;
+  std::string written_unit;  // the first keyframe's, which every later one must share
   auto start = [&](const std::string& written, std::string_view time = {}, Notes* notes = nullptr) {
     bool inferred = false;
+    written_unit = written;
     units = time_units(o, written, time, &inferred);
     if (inferred && notes != nullptr) notes->caveat = kNanosecondsInferred;
     interp.emplace(o, conv, out_conv, sampling_times(o, *units), o.dt);
-    return written;
   };
-  std::string written_unit;  // the first keyframe's, which every later one must share
 
   Flow flow;
   const std::size_t n_extra = o.lerp.size();
@@ -578,7 +578,7 @@ int run_interp(const InterpOptions& o, const std::vector<std::string>& args) {
     // 1403636579758555392 and 1700000000.123456789).
     const std::string& written = named != nullptr ? named->time_unit : std::string();
     if (!interp) {
-      written_unit = start(written, in.time, &notes);
+      start(written, in.time, &notes);
     } else if (written != written_unit && o.common.time_unit.empty()) {
       throw InvalidValue("the time field's name says " + (written.empty() ? std::string("no unit") : written) +
                          ", where the first keyframe's said " + (written_unit.empty() ? std::string("none") : written_unit));

@@ -21,11 +21,7 @@ struct RawField {
   std::size_t column;    // 1-based byte column
 };
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
+using detail::trim;
 
 // Splits one complete record (quotes balanced) into raw fields.
 void split(std::string_view text, bool has_quotes, char delimiter, std::vector<RawField>& out) {

@@ -50,18 +50,6 @@ std::vector<std::string> group_output_names(const std::vector<std::string>& inpu
 
 namespace {
 
-// "q_RS_w []" -> "q_rs_w": lower case, a unit in brackets and the spaces before it removed.
-std::string family_key(std::string_view name) {
-  const std::size_t bracket = name.find('[');
-  if (bracket != std::string_view::npos && name.back() == ']') name = name.substr(0, bracket);
-  while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
-  std::string key(name);
-  for (char& c : key) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return key;
-}
-
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) {
@@ -70,10 +58,12 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
-  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
-  return s;
+// "q_RS_w []" -> "q_rs_w": lower case, a unit in brackets and the spaces before it removed.
+std::string family_key(std::string_view name) {
+  const std::size_t bracket = name.find('[');
+  if (bracket != std::string_view::npos && name.back() == ']') name = name.substr(0, bracket);
+  while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+  return lower(name);
 }
 
 // A time unit's spellings in names, and the unit (core/times' names).
@@ -90,9 +80,9 @@ constexpr UnitWord kTimeUnitWords[] = {
 // Where the unit written in a name starts (a bracket, a parenthesis, an underscore), and
 // the unit; npos and empty when there is none.
 std::pair<std::size_t, std::string_view> unit_part(std::string_view name) {
-  const std::string_view n = trimmed(name);
+  const std::string_view n = trim(name);
   auto unit_of = [](std::string_view word) -> std::string_view {
-    const std::string w = lower(trimmed(word));
+    const std::string w = lower(trim(word));
     for (const UnitWord& u : kTimeUnitWords) {
       if (w == u.word) return u.unit;
     }
@@ -255,7 +245,7 @@ bool resolve(const Layout& l, const std::vector<std::string>& names, const std::
 
 std::string written_time_unit(std::string_view name) {
   if (const auto [at, unit] = unit_part(name); at != std::string_view::npos) return std::string(unit);
-  const std::string n = lower(trimmed(name));
+  const std::string n = lower(trim(name));
   if (n == "frame" || n == "frames") return "frames";
   if (n == "%time") return "ns";  // rostopic echo -p: the receipt time in nanoseconds
   return {};
@@ -263,7 +253,7 @@ std::string written_time_unit(std::string_view name) {
 
 std::string_view without_time_unit(std::string_view name) {
   const std::size_t at = unit_part(name).first;
-  return at == std::string_view::npos ? name : trimmed(trimmed(name).substr(0, at));
+  return at == std::string_view::npos ? name : trim(trim(name).substr(0, at));
 }
 
 Layout resolved(const LayoutMatch& m) {
@@ -271,6 +261,12 @@ Layout resolved(const LayoutMatch& m) {
   l.out = m.out;
   l.time_unit = m.time_unit;
   return l;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
 }
 
 const std::string* repeated_name(const std::vector<std::string>& names) {

@@ -87,6 +87,9 @@ struct LayoutMatch {
   std::string time_unit;            // the time field's unit, from its name (written_time_unit)
 };
 
+/// `s` without the spaces and tabs around it (a CSV field, a name).
+std::string_view trim(std::string_view s);
+
 /// The layout a reader gives records of a match that is not exact: the layout with the
 /// match's output names and time unit.
 Layout resolved(const LayoutMatch& m);
